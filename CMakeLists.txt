@@ -1,0 +1,48 @@
+cmake_minimum_required(VERSION 3.20)
+project(meshpro VERSION 0.1 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
+# GCC 12's SLP vectorizer (on at -O2) folds double -> float -> double into a plain copy, so
+# Vec3{float(x), float(y), float(z)} keeps x and y unrounded (caught by the STL round-trip test).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-tree-slp-vectorize)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(MESHPRO_BUILD_TESTS "Build the tests" ON)
+option(MESHPRO_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(MESHPRO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(MESHPRO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-sign-compare)
+if(MESHPRO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+find_package(CGAL REQUIRED)
+# Debian ships OpenVDB's find module, not a config package.
+list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
+find_package(OpenVDB REQUIRED)
+find_package(TBB REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_subdirectory(approx)
+add_subdirectory(exact)
+add_subdirectory(voxel)
+add_subdirectory(cli)
+
+if(MESHPRO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MESHPRO_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,440 @@
+#include "approx/mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <numeric>
+#include <string>
+
+#include "approx/errors.h"
+
+namespace meshpro {
+
+bool BuildReport::any_repair() const { return !summary().empty(); }
+
+std::string BuildReport::summary() const {
+  std::string out;
+  auto add = [&](size_t n, const char* what) {
+    if (n == 0) return;
+    if (!out.empty()) out += ", ";
+    out += std::to_string(n) + " " + what;
+  };
+  add(merged_duplicate_vertices, "duplicate vertices merged");
+  add(dropped_degenerate_faces, "degenerate faces dropped");
+  add(split_pinched_faces, "pinched faces split");
+  add(dropped_duplicate_faces, "duplicate faces dropped");
+  add(flipped_faces, "faces flipped to a consistent orientation");
+  add(cut_nonorientable_edges, "edges cut where no consistent orientation exists");
+  add(split_nonmanifold_edges, "non-manifold edges split");
+  add(split_nonmanifold_vertices, "non-manifold vertices split");
+  return out;
+}
+
+namespace {
+
+// Open-addressing hash of exact point coordinates, for merging exact duplicates in O(n).
+class PointWelder {
+ public:
+  explicit PointWelder(size_t n) {
+    size_t cap = 16;
+    while (cap < 2 * n) cap <<= 1;
+    slots_.assign(cap, kInvalid);
+    mask_ = cap - 1;
+  }
+  // Returns the index of the first point equal to p, inserting `index` if there is none.
+  Index find_or_insert(const std::vector<Vec3>& points, const Vec3& p, Index index) {
+    size_t i = hash(p) & mask_;
+    while (true) {
+      const Index s = slots_[i];
+      if (s == kInvalid) { slots_[i] = index; return index; }
+      if (points[s] == p) return s;
+      i = (i + 1) & mask_;
+    }
+  }
+
+ private:
+  static size_t hash(const Vec3& p) { return Vec3Hash{}(p); }
+  std::vector<Index> slots_;
+  size_t mask_ = 0;
+};
+
+// Faces after welding and cleaning, as a flat list.
+struct CleanFaces {
+  std::vector<Index> offsets{0};
+  std::vector<Index> verts;
+  size_t size() const { return offsets.size() - 1; }
+  Index degree(size_t f) const { return offsets[f + 1] - offsets[f]; }
+};
+
+// Removes consecutive repeats and splits a polygon that visits a vertex twice into simple loops.
+void clean_polygon(const Index* begin, size_t n, CleanFaces& out, BuildReport& report,
+                   std::vector<Index>& stack) {
+  stack.clear();
+  for (size_t i = 0; i < n; ++i) {
+    const Index v = begin[i];
+    if (!stack.empty() && stack.back() == v) continue;
+    stack.push_back(v);
+  }
+  while (stack.size() > 1 && stack.front() == stack.back()) stack.pop_back();
+  // Look for a non-consecutive repeat; common polygons have none, so test before copying.
+  bool repeated = false;
+  if (stack.size() > 3) {
+    for (size_t i = 0; i < stack.size() && !repeated; ++i)
+      for (size_t j = i + 1; j < stack.size(); ++j)
+        if (stack[i] == stack[j]) { repeated = true; break; }
+  }
+  auto emit = [&](const Index* p, size_t k) {
+    if (k < 3) { ++report.dropped_degenerate_faces; return; }
+    out.verts.insert(out.verts.end(), p, p + k);
+    out.offsets.push_back(static_cast<Index>(out.verts.size()));
+  };
+  if (!repeated) { emit(stack.data(), stack.size()); return; }
+  ++report.split_pinched_faces;
+  std::vector<Index> path;
+  for (Index v : stack) {
+    auto it = std::find(path.begin(), path.end(), v);
+    if (it != path.end()) {
+      emit(&*it, static_cast<size_t>(path.end() - it));
+      path.erase(it + 1, path.end());
+    } else {
+      path.push_back(v);
+    }
+  }
+  emit(path.data(), path.size());
+}
+
+// Sorted copy of a face's vertices, for comparing vertex sets.
+bool same_vertex_set(const CleanFaces& faces, size_t a, size_t b) {
+  if (faces.degree(a) != faces.degree(b)) return false;
+  std::vector<Index> va(faces.verts.begin() + faces.offsets[a], faces.verts.begin() + faces.offsets[a + 1]);
+  std::vector<Index> vb(faces.verts.begin() + faces.offsets[b], faces.verts.begin() + faces.offsets[b + 1]);
+  std::sort(va.begin(), va.end());
+  std::sort(vb.begin(), vb.end());
+  return va == vb;
+}
+
+// Corner c of face f is the directed edge verts[c] -> verts[next corner].
+struct Corners {
+  std::vector<Index> face_of;  // corner -> face
+  std::vector<Index> from, to;
+};
+
+Corners make_corners(const CleanFaces& faces) {
+  Corners c;
+  const size_t n = faces.verts.size();
+  c.face_of.resize(n);
+  c.from.resize(n);
+  c.to.resize(n);
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const Index b = faces.offsets[f], e = faces.offsets[f + 1];
+    for (Index i = b; i < e; ++i) {
+      c.face_of[i] = static_cast<Index>(f);
+      c.from[i] = faces.verts[i];
+      c.to[i] = faces.verts[i + 1 == e ? b : i + 1];
+    }
+  }
+  return c;
+}
+
+// Groups corners by undirected edge. mate[c] is the other corner of c's edge when exactly two
+// corners share it, else kInvalid. Calls on_group for every group of two or more corners.
+template <class OnGroup>
+std::vector<Index> pair_corners(const Corners& corners, size_t num_vertices, OnGroup&& on_group) {
+  const size_t n = corners.from.size();
+  // Counting sort of corners by the smaller endpoint.
+  std::vector<Index> start(num_vertices + 1, 0);
+  for (size_t c = 0; c < n; ++c) ++start[std::min(corners.from[c], corners.to[c]) + 1];
+  for (size_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
+  std::vector<Index> order(n);
+  {
+    std::vector<Index> fill(start.begin(), start.end() - 1);
+    for (size_t c = 0; c < n; ++c) order[fill[std::min(corners.from[c], corners.to[c])]++] = static_cast<Index>(c);
+  }
+  std::vector<Index> mate(n, kInvalid);
+  auto larger = [&](Index c) { return std::max(corners.from[c], corners.to[c]); };
+  std::vector<Index> group;
+  for (size_t v = 0; v < num_vertices; ++v) {
+    Index* b = order.data() + start[v];
+    Index* e = order.data() + start[v + 1];
+    if (e - b > 1) std::sort(b, e, [&](Index x, Index y) { return larger(x) < larger(y) || (larger(x) == larger(y) && x < y); });
+    for (Index* g = b; g != e;) {
+      Index* h = g + 1;
+      while (h != e && larger(*h) == larger(*g)) ++h;
+      if (h - g == 2) { mate[g[0]] = g[1]; mate[g[1]] = g[0]; }
+      if (h - g >= 2) { group.assign(g, h); on_group(group); }
+      g = h;
+    }
+  }
+  return mate;
+}
+
+}  // namespace
+
+Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out) {
+  BuildReport report;
+  const size_t np = soup.points.size();
+  for (size_t i = 0; i < np; ++i)
+    if (!is_finite(soup.points[i]))
+      throw InputError("vertex " + std::to_string(i) + " has a non-finite coordinate");
+
+  // 1. Merge exact-duplicate points (first occurrence wins, so order is kept).
+  std::vector<Index> remap(np);
+  Mesh mesh;
+  {
+    PointWelder welder(np);
+    for (size_t i = 0; i < np; ++i) {
+      const Index j = welder.find_or_insert(soup.points, soup.points[i], static_cast<Index>(i));
+      remap[i] = j;
+      if (j != i) ++report.merged_duplicate_vertices;
+    }
+    std::vector<Index> compact(np, kInvalid);
+    mesh.positions_.reserve(np - report.merged_duplicate_vertices);
+    for (size_t i = 0; i < np; ++i) {
+      if (remap[i] == i) {
+        compact[i] = static_cast<Index>(mesh.positions_.size());
+        mesh.positions_.push_back(soup.points[i]);
+      }
+    }
+    for (size_t i = 0; i < np; ++i) remap[i] = compact[remap[i]];
+  }
+  std::vector<Vec3> file_normals;
+  if (soup.normals.size() == np && np > 0) {
+    file_normals.resize(mesh.positions_.size());
+    for (size_t i = 0; i < np; ++i) file_normals[remap[i]] = soup.normals[i];
+  }
+
+  // 2. Clean faces: map to merged vertices, drop degenerate ones, split pinched ones.
+  CleanFaces faces;
+  faces.offsets.reserve(soup.num_faces() + 1);
+  faces.verts.reserve(soup.face_vertices.size());
+  {
+    std::vector<Index> mapped, stack;
+    for (size_t f = 0; f < soup.num_faces(); ++f) {
+      const uint32_t b = soup.face_offsets[f], e = soup.face_offsets[f + 1];
+      mapped.resize(e - b);
+      for (uint32_t i = b; i < e; ++i) {
+        const uint32_t v = soup.face_vertices[i];
+        if (v >= np)
+          throw InputError("face " + std::to_string(f) + " uses vertex " + std::to_string(v) +
+                           " but there are only " + std::to_string(np) + " vertices");
+        mapped[i - b] = remap[v];
+      }
+      clean_polygon(mapped.data(), mapped.size(), faces, report, stack);
+    }
+  }
+  const size_t nv = mesh.positions_.size();
+
+  // 3. Pair corners along edges; drop faces that repeat an earlier face's vertex set.
+  Corners corners = make_corners(faces);
+  std::vector<char> duplicate(faces.size(), 0);
+  size_t num_duplicates = 0, num_nonmanifold_edges = 0;
+  auto inspect_group = [&](const std::vector<Index>& group) {
+    // Edges of more than two faces stay unpaired: every such face gets its own copy of the edge.
+    if (group.size() > 2) ++num_nonmanifold_edges;
+    for (size_t i = 0; i < group.size(); ++i)
+      for (size_t j = i + 1; j < group.size(); ++j) {
+        const Index fa = corners.face_of[group[i]], fb = corners.face_of[group[j]];
+        const Index later = std::max(fa, fb);
+        if (fa != fb && !duplicate[later] && !duplicate[std::min(fa, fb)] && same_vertex_set(faces, fa, fb)) {
+          duplicate[later] = 1;
+          ++num_duplicates;
+        }
+      }
+  };
+  std::vector<Index> mate = pair_corners(corners, nv, inspect_group);
+  if (num_duplicates > 0) {
+    report.dropped_duplicate_faces = num_duplicates;
+    CleanFaces kept;
+    for (size_t f = 0; f < faces.size(); ++f) {
+      if (duplicate[f]) continue;
+      kept.verts.insert(kept.verts.end(), faces.verts.begin() + faces.offsets[f], faces.verts.begin() + faces.offsets[f + 1]);
+      kept.offsets.push_back(static_cast<Index>(kept.verts.size()));
+    }
+    faces = std::move(kept);
+    corners = make_corners(faces);
+    num_nonmanifold_edges = 0;
+    mate = pair_corners(corners, nv, [&](const std::vector<Index>& group) {
+      if (group.size() > 2) ++num_nonmanifold_edges;
+    });
+  }
+  report.split_nonmanifold_edges = num_nonmanifold_edges;
+
+  // 4. Orient consistently by breadth-first search over paired edges; cut edges that cannot agree.
+  const size_t nf = faces.size();
+  std::vector<char> flipped(nf, 0), visited(nf, 0);
+  auto direction = [&](Index c) { return (corners.from[c] < corners.to[c]) != (flipped[corners.face_of[c]] != 0); };
+  {
+    std::vector<Index> queue;
+    for (size_t seed = 0; seed < nf; ++seed) {
+      if (visited[seed]) continue;
+      visited[seed] = 1;
+      queue.assign(1, static_cast<Index>(seed));
+      for (size_t q = 0; q < queue.size(); ++q) {
+        const Index f = queue[q];
+        for (Index c = faces.offsets[f]; c < faces.offsets[f + 1]; ++c) {
+          const Index m = mate[c];
+          if (m == kInvalid) continue;
+          const Index g = corners.face_of[m];
+          if (!visited[g]) {
+            visited[g] = 1;
+            flipped[g] = 0;
+            if (direction(m) == direction(c)) flipped[g] = 1;
+            queue.push_back(g);
+          } else if (direction(m) == direction(c)) {
+            mate[c] = mate[m] = kInvalid;
+            ++report.cut_nonorientable_edges;
+          }
+        }
+      }
+    }
+    for (size_t f = 0; f < nf; ++f) report.flipped_faces += flipped[f];
+  }
+
+  // 5. Halfedges: a pair per paired edge, a pair (inner, boundary) per unpaired corner.
+  const size_t ncorners = corners.from.size();
+  std::vector<Index> corner_halfedge(ncorners, kInvalid);
+  size_t nh = 0;
+  for (size_t c = 0; c < ncorners; ++c) {
+    if (corner_halfedge[c] != kInvalid) continue;
+    corner_halfedge[c] = static_cast<Index>(nh);
+    if (mate[c] != kInvalid) corner_halfedge[mate[c]] = static_cast<Index>(nh + 1);
+    nh += 2;
+  }
+  mesh.to_vertex_.assign(nh, kInvalid);
+  mesh.next_.assign(nh, kInvalid);
+  mesh.prev_.assign(nh, kInvalid);
+  mesh.face_.assign(nh, kInvalid);
+  mesh.face_halfedge_.resize(nf);
+  for (size_t f = 0; f < nf; ++f) {
+    const Index b = faces.offsets[f], e = faces.offsets[f + 1], n = e - b;
+    const bool flip = flipped[f];
+    for (Index i = 0; i < n; ++i) {
+      const Index c = b + i;
+      const Index h = corner_halfedge[c];
+      const Index tail = flip ? corners.to[c] : corners.from[c];
+      const Index head = flip ? corners.from[c] : corners.to[c];
+      mesh.to_vertex_[h] = head;
+      if (mate[c] == kInvalid) mesh.to_vertex_[h ^ 1u] = tail;  // boundary twin
+      mesh.face_[h] = static_cast<Index>(f);
+      // Unflipped: corner i is followed by corner i+1. Flipped: by corner i-1.
+      const Index nc = flip ? (i == 0 ? e - 1 : c - 1) : (i + 1 == n ? b : c + 1);
+      mesh.next_[h] = corner_halfedge[nc];
+      mesh.prev_[corner_halfedge[nc]] = h;
+    }
+    // Start the face at the halfedge ending in its first listed vertex, so iteration
+    // reproduces the file's vertex order (rotated for flipped faces).
+    mesh.face_halfedge_[f] = flip ? corner_halfedge[b] : corner_halfedge[e - 1];
+  }
+
+  // 6. Give each fan of faces around a vertex its own vertex: split non-manifold vertices.
+  {
+    std::vector<Index> out_start(nv + 1, 0);
+    for (size_t h = 0; h < nh; ++h)
+      if (mesh.face_[h] != kInvalid) ++out_start[mesh.to_vertex_[h ^ 1u] + 1];
+    for (size_t v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
+    std::vector<Index> outgoing(out_start[nv]);
+    {
+      std::vector<Index> fill(out_start.begin(), out_start.end() - 1);
+      for (size_t h = 0; h < nh; ++h)
+        if (mesh.face_[h] != kInvalid) outgoing[fill[mesh.to_vertex_[h ^ 1u]]++] = static_cast<Index>(h);
+    }
+    std::vector<char> seen(nh, 0);
+    std::vector<Index> fan;
+    for (size_t v = 0; v < nv; ++v) {
+      bool first_fan = true;
+      for (Index k = out_start[v]; k < out_start[v + 1]; ++k) {
+        const Index start = outgoing[k];
+        if (seen[start]) continue;
+        // Walk backwards to the start of an open fan (or all the way round a closed one).
+        Index h = start;
+        while (true) {
+          const Index in = mesh.prev_[h];  // ends at v
+          if (mesh.face_[in ^ 1u] == kInvalid) break;
+          const Index back = in ^ 1u;      // outgoing from v in the neighbouring face
+          if (back == start) break;
+          h = back;
+        }
+        fan.clear();
+        Index g = h;
+        while (true) {
+          fan.push_back(g);
+          seen[g] = 1;
+          const Index opp = g ^ 1u;
+          if (mesh.face_[opp] == kInvalid) break;
+          g = mesh.next_[opp];
+          if (g == h) break;
+        }
+        if (first_fan) { first_fan = false; continue; }
+        const Index copy = static_cast<Index>(mesh.positions_.size());
+        mesh.positions_.push_back(mesh.positions_[v]);
+        if (!file_normals.empty()) file_normals.push_back(file_normals[v]);
+        ++report.split_nonmanifold_vertices;
+        for (Index fh : fan) {
+          mesh.to_vertex_[fh ^ 1u] = copy;
+          mesh.to_vertex_[mesh.prev_[fh]] = copy;
+        }
+      }
+    }
+  }
+
+  // 7. Link boundary halfedges into loops and choose each vertex's outgoing halfedge.
+  const size_t nv_final = mesh.positions_.size();
+  mesh.vertex_halfedge_.assign(nv_final, kInvalid);
+  for (size_t h = 0; h < nh; ++h)
+    if (mesh.face_[h] == kInvalid) mesh.vertex_halfedge_[mesh.to_vertex_[h ^ 1u]] = static_cast<Index>(h);
+  for (size_t h = 0; h < nh; ++h) {
+    if (mesh.face_[h] != kInvalid) continue;
+    const Index nxt = mesh.vertex_halfedge_[mesh.to_vertex_[h]];
+    mesh.next_[h] = nxt;
+    mesh.prev_[nxt] = static_cast<Index>(h);
+  }
+  for (size_t h = 0; h < nh; ++h) {
+    const Index v = mesh.to_vertex_[h ^ 1u];
+    if (mesh.vertex_halfedge_[v] == kInvalid) mesh.vertex_halfedge_[v] = static_cast<Index>(h);
+  }
+
+  if (!file_normals.empty()) mesh.set_vertex_normals(std::move(file_normals));
+  if (report_out) *report_out = report;
+  return mesh;
+}
+
+PolygonSoup Mesh::to_soup() const {
+  PolygonSoup soup;
+  soup.points = positions_;
+  soup.face_offsets.reserve(num_faces() + 1);
+  soup.face_vertices.reserve(num_halfedges());
+  for (Index f = 0; f < num_faces(); ++f) {
+    for_each_face_halfedge(f, [&](Index h) { soup.face_vertices.push_back(to_vertex_[h]); });
+    soup.close_face();
+  }
+  if (has_normals()) soup.normals = attributes_.normals;
+  return soup;
+}
+
+bool Mesh::is_closed() const {
+  return std::none_of(face_.begin(), face_.end(), [](Index f) { return f == kInvalid; });
+}
+
+size_t Mesh::face_degree(Index f) const {
+  size_t n = 0;
+  for_each_face_halfedge(f, [&](Index) { ++n; });
+  return n;
+}
+
+size_t Mesh::valence(Index v) const {
+  size_t n = 0;
+  for_each_outgoing(v, [&](Index) { ++n; });
+  return n;
+}
+
+void Mesh::set_vertex_normals(std::vector<Vec3> normals) {
+  if (attributes_.version != version_) attributes_ = VertexAttributes{version_, {}, {}};
+  attributes_.normals = std::move(normals);
+}
+
+void Mesh::set_vertex_curvature(std::vector<double> curvature) {
+  if (attributes_.version != version_) attributes_ = VertexAttributes{version_, {}, {}};
+  attributes_.curvature = std::move(curvature);
+}
+
+}  // namespace meshpro

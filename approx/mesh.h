@@ -1,0 +1,128 @@
+#pragma once
+// The shared double-precision polygon mesh of meshpro: an index-based halfedge structure
+// (n-gon faces, explicit boundary halfedges, halfedges allocated in opposite pairs h, h^1).
+//
+// Why hand-written rather than CGAL's Surface_mesh: building from a soup here is a linear
+// counting-sort pass that also repairs the soup (see BuildReport), and flat arrays keep the
+// double-precision operations cache-friendly; benchmarks/ measures it against Surface_mesh.
+//
+// Invariants after construction: every edge has at most two faces, every vertex has a single
+// fan of faces, orientation is consistent across every interior edge, and the outgoing halfedge
+// of a boundary vertex is a boundary halfedge. Isolated vertices are kept (they have no halfedge).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "approx/polygon_soup.h"
+#include "approx/vec3.h"
+
+namespace meshpro {
+
+using Index = uint32_t;
+inline constexpr Index kInvalid = 0xFFFFFFFFu;
+
+// What building a mesh from a soup had to repair; reported under -v, never applied silently.
+struct BuildReport {
+  size_t merged_duplicate_vertices = 0;  // exact-duplicate points merged into one vertex
+  size_t dropped_degenerate_faces = 0;   // faces with fewer than 3 distinct vertices
+  size_t split_pinched_faces = 0;        // faces that visit one vertex twice, split at it
+  size_t dropped_duplicate_faces = 0;    // faces on exactly the vertex set of an earlier face
+  size_t flipped_faces = 0;              // faces reversed to agree with their neighbours
+  size_t cut_nonorientable_edges = 0;    // edges cut because no consistent orientation exists
+  size_t split_nonmanifold_edges = 0;    // edges with more than two faces, split apart
+  size_t split_nonmanifold_vertices = 0; // extra vertex copies made for vertices with several fans
+
+  bool any_repair() const;
+  // One line, e.g. "merged 3 duplicate vertices, flipped 2 faces"; "" when nothing was repaired.
+  std::string summary() const;
+};
+
+class Mesh {
+ public:
+  Mesh() = default;
+
+  // Builds a valid mesh from a soup, repairing what it can (see BuildReport).
+  // Throws InputError for an index out of range or a non-finite coordinate.
+  static Mesh from_soup(const PolygonSoup& soup, BuildReport* report = nullptr);
+  // The faces and points of the mesh, in mesh order.
+  PolygonSoup to_soup() const;
+
+  size_t num_vertices() const { return positions_.size(); }
+  size_t num_faces() const { return face_halfedge_.size(); }
+  size_t num_halfedges() const { return to_vertex_.size(); }
+  size_t num_edges() const { return to_vertex_.size() / 2; }
+  bool empty() const { return positions_.empty(); }
+
+  // Geometry. Every change to positions or topology bumps version(), which invalidates the
+  // stored attributes computed for an earlier version.
+  const Vec3& position(Index v) const { return positions_[v]; }
+  const std::vector<Vec3>& positions() const { return positions_; }
+  void set_position(Index v, const Vec3& p) { positions_[v] = p; ++version_; }
+  std::vector<Vec3>& positions_for_update() { ++version_; return positions_; }
+  uint64_t version() const { return version_; }
+
+  // Connectivity.
+  Index to_vertex(Index h) const { return to_vertex_[h]; }
+  Index from_vertex(Index h) const { return to_vertex_[h ^ 1u]; }
+  Index next(Index h) const { return next_[h]; }
+  Index prev(Index h) const { return prev_[h]; }
+  static Index opposite(Index h) { return h ^ 1u; }
+  static Index edge(Index h) { return h >> 1; }
+  static Index edge_halfedge(Index e) { return e << 1; }
+  Index face(Index h) const { return face_[h]; }  // kInvalid for a boundary halfedge
+  bool is_boundary_halfedge(Index h) const { return face_[h] == kInvalid; }
+  bool is_boundary_edge(Index e) const {
+    return face_[2 * e] == kInvalid || face_[2 * e + 1] == kInvalid;
+  }
+  Index face_halfedge(Index f) const { return face_halfedge_[f]; }
+  // An outgoing halfedge; a boundary one for boundary vertices; kInvalid when isolated.
+  Index vertex_halfedge(Index v) const { return vertex_halfedge_[v]; }
+  bool is_isolated(Index v) const { return vertex_halfedge_[v] == kInvalid; }
+  bool is_boundary_vertex(Index v) const {
+    const Index h = vertex_halfedge_[v];
+    return h != kInvalid && face_[h] == kInvalid;
+  }
+  bool is_closed() const;
+
+  // Calls fn(h) for each halfedge of face f, in order; to_vertex(h) walks the face's corners.
+  template <class Fn>
+  void for_each_face_halfedge(Index f, Fn&& fn) const {
+    const Index h0 = face_halfedge_[f];
+    Index h = h0;
+    do { fn(h); h = next_[h]; } while (h != h0);
+  }
+  // Calls fn(h) for each outgoing halfedge of v (boundary ones included): O(valence).
+  template <class Fn>
+  void for_each_outgoing(Index v, Fn&& fn) const {
+    const Index h0 = vertex_halfedge_[v];
+    if (h0 == kInvalid) return;
+    Index h = h0;
+    do { fn(h); h = next_[h ^ 1u]; } while (h != h0);
+  }
+  size_t face_degree(Index f) const;
+  size_t valence(Index v) const;
+
+  // Attributes computed by analysis (or read from the file), valid while version() is unchanged.
+  struct VertexAttributes {
+    uint64_t version = ~uint64_t{0};
+    std::vector<Vec3> normals;
+    std::vector<double> curvature;  // Gaussian curvature, angle defect / mixed area
+  };
+  const VertexAttributes& attributes() const { return attributes_; }
+  bool has_normals() const { return attributes_.version == version_ && !attributes_.normals.empty(); }
+  bool has_curvature() const {
+    return attributes_.version == version_ && !attributes_.curvature.empty();
+  }
+  void set_vertex_normals(std::vector<Vec3> normals);
+  void set_vertex_curvature(std::vector<double> curvature);
+
+ private:
+  std::vector<Vec3> positions_;
+  std::vector<Index> vertex_halfedge_;
+  std::vector<Index> to_vertex_, next_, prev_, face_;
+  std::vector<Index> face_halfedge_;
+  uint64_t version_ = 0;
+  VertexAttributes attributes_;
+};
+
+}  // namespace meshpro

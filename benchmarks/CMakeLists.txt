@@ -1,0 +1,1 @@
+# Benchmark programs (added with the benchmarks harness).

@@ -1,0 +1,165 @@
+#include "cli/pipeline.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <iomanip>
+#include <ostream>
+
+#include "approx/errors.h"
+#include "approx/io.h"
+
+namespace meshpro::cli {
+
+namespace {
+double parse_real(const std::string& op, const Param& p, const std::string& token) {
+  char* end = nullptr;
+  const double v = std::strtod(token.c_str(), &end);
+  if (token.empty() || end != token.c_str() + token.size())
+    throw UsageError("-" + op + ": parameter " + p.name + " must be a number, got '" + token + "'");
+  if (!std::isfinite(v)) throw UsageError("-" + op + ": parameter " + p.name + " must be finite, got '" + token + "'");
+  return v;
+}
+
+double parse_int(const std::string& op, const Param& p, const std::string& token) {
+  char* end = nullptr;
+  errno = 0;
+  const long long v = std::strtoll(token.c_str(), &end, 10);
+  if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
+    throw UsageError("-" + op + ": parameter " + p.name + " must be an integer, got '" + token + "'");
+  return static_cast<double>(v);
+}
+
+std::string counts(const Mesh& m) {
+  return std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
+         std::to_string(m.num_faces()) + " faces";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Throws PreconditionError when an operation produced a NaN or infinite coordinate.
+void check_finite(const Mesh& mesh, const std::string& op) {
+  for (Index v = 0; v < mesh.num_vertices(); ++v)
+    if (!is_finite(mesh.position(v)))
+      throw PreconditionError("-" + op + " produced a non-finite coordinate at vertex " + std::to_string(v) +
+                              " (the result would not be a valid mesh)");
+}
+
+// Refuses, before any work, outputs that cannot be written or would overwrite the input.
+void check_output_path(const std::string& input, const std::string& output) {
+  format_for_writing(output);
+  if (output == "-") return;
+  struct stat in_stat, out_stat;
+  if (::stat(output.c_str(), &out_stat) == 0) {
+    if (S_ISDIR(out_stat.st_mode)) throw OutputError(output + ": is a directory");
+    if (::stat(input.c_str(), &in_stat) == 0 && in_stat.st_dev == out_stat.st_dev && in_stat.st_ino == out_stat.st_ino)
+      throw OutputError(output + ": is the input file; refusing to overwrite the input (write to another path)");
+  }
+  const size_t slash = output.find_last_of('/');
+  const std::string folder = slash == std::string::npos ? "." : (slash == 0 ? "/" : output.substr(0, slash));
+  struct stat dir_stat;
+  if (::stat(folder.c_str(), &dir_stat) != 0 || !S_ISDIR(dir_stat.st_mode))
+    throw OutputError(output + ": the folder " + folder + " does not exist");
+  if (::access(folder.c_str(), W_OK) != 0 && !(::stat(output.c_str(), &out_stat) == 0 && !S_ISREG(out_stat.st_mode)))
+    throw OutputError(output + ": the folder " + folder + " is not writable");
+}
+}  // namespace
+
+Invocation parse_arguments(const std::vector<std::string>& args) {
+  Invocation inv;
+  std::vector<std::string> positional;
+  for (size_t i = 0; i < args.size();) {
+    const std::string& a = args[i++];
+    if (a == "-help" || a == "--help" || a == "-h") { inv.help = true; continue; }
+    if (a == "-v") { inv.verbose = true; continue; }
+    if (a.size() > 1 && a[0] == '-') {
+      const Operation* op = find_operation(std::string_view(a).substr(1));
+      if (!op) throw UsageError("unknown operation '" + a + "' (meshpro -help lists them)");
+      Step step{op, {}};
+      for (const Param& p : op->params) {
+        if (i >= args.size())
+          throw UsageError("-" + op->name + ": missing parameter " + p.name + " (usage: -" + op->name + " " + parameter_list(*op) + ")");
+        Argument value;
+        value.text = args[i++];
+        if (p.type == ParamType::Real) value.number = parse_real(op->name, p, value.text);
+        else if (p.type == ParamType::Int) value.number = parse_int(op->name, p, value.text);
+        step.args.push_back(std::move(value));
+      }
+      inv.steps.push_back(std::move(step));
+      continue;
+    }
+    positional.push_back(a);
+  }
+  if (inv.help) return inv;
+  if (positional.size() < 2) throw UsageError("expected IN and OUT mesh files (usage: meshpro IN OUT [-op [param ...]] ...; meshpro -help)");
+  if (positional.size() > 2) throw UsageError("unexpected argument '" + positional[2] + "' (only IN and OUT are given without a leading '-')");
+  inv.input = positional[0];
+  inv.output = positional[1];
+  return inv;
+}
+
+void load_file_arguments(Invocation& inv) {
+  for (Step& step : inv.steps)
+    for (size_t k = 0; k < step.op->params.size(); ++k)
+      if (step.op->params[k].type == ParamType::File)
+        step.args[k].mesh = std::make_shared<const Mesh>(read_mesh(step.args[k].text));
+}
+
+void run_steps(Context& context, const std::vector<Step>& steps) {
+  for (const Step& step : steps) {
+    const auto t0 = std::chrono::steady_clock::now();
+    step.op->run(context, step.args);
+    if (step.op->changes_mesh) {
+      context.mesh_is_input = false;
+      check_finite(context.mesh, step.op->name);
+    }
+    if (context.verbose && context.log)
+      *context.log << "meshpro: -" << step.op->name << ": " << std::fixed << std::setprecision(3) << seconds_since(t0)
+                   << " s -> " << counts(context.mesh) << std::defaultfloat << "\n";
+  }
+}
+
+int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  try {
+    Invocation inv = parse_arguments(args);
+    if (inv.help) {
+      out << help_text();
+      return 0;
+    }
+    check_output_path(inv.input, inv.output);
+    Context context;
+    context.verbose = inv.verbose;
+    context.report = &out;
+    context.log = &err;
+    auto t0 = std::chrono::steady_clock::now();
+    context.mesh = read_mesh(inv.input, &context.input_repairs);
+    if (inv.verbose) {
+      err << "meshpro: read " << inv.input << ": " << std::fixed << std::setprecision(3) << seconds_since(t0) << " s -> "
+          << counts(context.mesh) << std::defaultfloat << "\n";
+      if (context.input_repairs.any_repair()) err << "meshpro: " << inv.input << ": repaired: " << context.input_repairs.summary() << "\n";
+    }
+    load_file_arguments(inv);
+    run_steps(context, inv.steps);
+    t0 = std::chrono::steady_clock::now();
+    if (inv.output == "-") out << format_off(context.mesh) << std::flush;
+    else write_mesh(context.mesh, inv.output);
+    if (inv.verbose)
+      err << "meshpro: wrote " << (inv.output == "-" ? "standard output" : inv.output) << ": " << std::fixed << std::setprecision(3)
+          << seconds_since(t0) << " s" << std::defaultfloat << "\n";
+    return 0;
+  } catch (const Error& e) {
+    out.flush();
+    err << "meshpro: error: " << e.what() << "\n";
+    return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    err << "meshpro: error: out of memory\n";
+    return static_cast<int>(ErrorKind::Precondition);
+  }
+}
+
+}  // namespace meshpro::cli

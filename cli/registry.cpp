@@ -1,0 +1,87 @@
+#include "cli/registry.h"
+
+#include <algorithm>
+#include <ostream>
+#include <sstream>
+
+#include "approx/analysis.h"
+#include "approx/transform.h"
+#include "cli/info_report.h"
+
+namespace meshpro::cli {
+
+namespace {
+Vec3 vec(const Arguments& a, size_t first) { return {a[first].number, a[first + 1].number, a[first + 2].number}; }
+
+std::vector<Operation> make_registry() {
+  const ParamType R = ParamType::Real, I = ParamType::Int;
+  std::vector<Operation> ops;
+  ops.push_back({"translate", {{"dx", R}, {"dy", R}, {"dz", R}}, "move every vertex by (dx, dy, dz)",
+                 [](Context& c, const Arguments& a) { translate(c.mesh, vec(a, 0)); }});
+  ops.push_back({"scale", {{"sx", R}, {"sy", R}, {"sz", R}}, "scale about the origin by (sx, sy, sz)",
+                 [](Context& c, const Arguments& a) { scale(c.mesh, vec(a, 0)); }});
+  ops.push_back({"rotate",
+                 {{"angle", R}, {"px", R}, {"py", R}, {"pz", R}, {"vx", R}, {"vy", R}, {"vz", R}},
+                 "rotate by angle radians, counter-clockwise about the line through p with direction v",
+                 [](Context& c, const Arguments& a) { rotate(c.mesh, a[0].number, vec(a, 1), vec(a, 4)); }});
+  ops.push_back({"analyze", {},
+                 "compute vertex normals (area-weighted) and Gaussian curvature (angle defect / mixed area) "
+                 "and keep them on the mesh: OFF, OBJ and PLY outputs carry the normals, PLY the curvature",
+                 [](Context& c, const Arguments&) { store_vertex_attributes(c.mesh); }, false});
+  ops.push_back({"info", {},
+                 "print counts, faces by degree, boundary loops, closedness, genus, exact self-intersections, "
+                 "area, volume, bounding box, edge-length and curvature ranges",
+                 [](Context& c, const Arguments&) {
+                   print_info(c.mesh, *c.report, c.mesh_is_input ? &c.input_repairs : nullptr);
+                 },
+                 false});
+  ops.push_back({"seed", {{"n", I}}, "seed the random generator for the operations that follow (default 426)",
+                 [](Context& c, const Arguments& a) { c.rng.seed(static_cast<uint64_t>(a[0].number)); }, false});
+  return ops;
+}
+}  // namespace
+
+const std::vector<Operation>& operations() {
+  static const std::vector<Operation> registry = make_registry();
+  return registry;
+}
+
+const Operation* find_operation(std::string_view name) {
+  for (const Operation& op : operations())
+    if (op.name == name) return &op;
+  return nullptr;
+}
+
+std::string parameter_list(const Operation& op) {
+  std::string s;
+  for (const Param& p : op.params) {
+    if (!s.empty()) s += ' ';
+    s += p.name;
+  }
+  return s;
+}
+
+std::string help_text() {
+  std::ostringstream out;
+  out << "usage: meshpro IN OUT [-op [param ...]] ...\n"
+         "  IN: .off .ray .obj .ply .stl, or an image (.png .jpg .ppm) read as a height field\n"
+         "  OUT: .off .ray .obj .ply (binary) .stl (binary), or - for OFF on standard output\n"
+         "  'x radius' parameters are multiplied by half the bounding-box diagonal of the working mesh\n\n"
+         "operations, applied in the order given:\n";
+  size_t width = 0;
+  for (const Operation& op : operations()) width = std::max(width, op.name.size() + 2 + parameter_list(op).size());
+  for (const Operation& op : operations()) {
+    std::string head = "-" + op.name;
+    const std::string params = parameter_list(op);
+    if (!params.empty()) head += " " + params;
+    out << "  " << head << std::string(width + 2 - head.size(), ' ') << op.help << "\n";
+  }
+  out << "\nflags:\n"
+         "  -help" << std::string(width - 3, ' ') << "print this list\n"
+         "  -v" << std::string(width, ' ') << "print per-operation timing and mesh counts on standard error\n"
+         "\nexit codes: 0 success, 1 usage, 2 unreadable or malformed input, 3 an operation's precondition "
+         "failed, 4 output could not be written\n";
+  return out.str();
+}
+
+}  // namespace meshpro::cli

@@ -1,0 +1,62 @@
+#pragma once
+// The one registry of operations. `meshpro -help`, the argument parser and the viewer's menu are
+// all generated from it: an operation is added here and nowhere else.
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <memory>
+#include <random>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "approx/mesh.h"
+
+namespace meshpro::cli {
+
+enum class ParamType { Real, Int, File };
+
+struct Param {
+  std::string name;
+  ParamType type;
+};
+
+// One parsed parameter value: a number, or a mesh read from a file parameter.
+struct Argument {
+  double number = 0;
+  std::string text;                   // the parameter as written (the path, for files)
+  std::shared_ptr<const Mesh> mesh;   // loaded before any operation runs
+};
+
+// The state every operation works on.
+struct Context {
+  static constexpr uint64_t kDefaultSeed = 426;  // fixed, so runs repeat
+  Mesh mesh;
+  std::mt19937_64 rng{kDefaultSeed};
+  bool verbose = false;
+  std::ostream* report = nullptr;  // where -info writes (standard output in meshpro)
+  std::ostream* log = nullptr;     // where -v writes (standard error in meshpro)
+  // What reading the input repaired, while the working mesh is still the input.
+  BuildReport input_repairs;
+  bool mesh_is_input = true;
+};
+
+using Arguments = std::vector<Argument>;
+
+struct Operation {
+  std::string name;  // without the leading '-'
+  std::vector<Param> params;
+  std::string help;  // one line
+  std::function<void(Context&, const Arguments&)> run;
+  bool changes_mesh = true;  // false for reports and settings (-info, -seed)
+};
+
+const std::vector<Operation>& operations();
+const Operation* find_operation(std::string_view name);  // name without '-'; nullptr if unknown
+
+// "-rotate angle px py pz vx vy vz   rotate by ..." for every operation.
+std::string help_text();
+// "angle px py pz ..." of one operation.
+std::string parameter_list(const Operation& op);
+
+}  // namespace meshpro::cli

@@ -1,0 +1,105 @@
+#include "exact/self_intersections.h"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/box_intersection_d.h>
+#include <CGAL/intersections.h>
+
+#include <algorithm>
+#include <array>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace meshpro::exact {
+
+namespace {
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point = Kernel::Point_3;
+using Triangle = Kernel::Triangle_3;
+using Segment = Kernel::Segment_3;
+using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
+
+struct SoupTriangle {
+  std::array<Index, 3> v;  // welded point ids: faces that share a point share its id
+  Index face;
+};
+
+// Whether two triangles meet other than through the points they share. The same rules as
+// CGAL's self_intersections: no shared point, any contact; one shared point, the edge opposite it
+// in either triangle meets the other triangle; a shared edge, the triangles are coplanar and fold
+// onto the same side of it.
+bool triangles_intersect(const std::vector<Point>& points, const SoupTriangle& a, const SoupTriangle& b) {
+  int shared = 0;
+  int ia = -1, ib = -1;  // positions of a shared point
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      if (a.v[i] == b.v[j]) ++shared, ia = i, ib = j;
+  const Point* pa[3] = {&points[a.v[0]], &points[a.v[1]], &points[a.v[2]]};
+  const Point* pb[3] = {&points[b.v[0]], &points[b.v[1]], &points[b.v[2]]};
+  if (shared == 0) return CGAL::do_intersect(Triangle(*pa[0], *pa[1], *pa[2]), Triangle(*pb[0], *pb[1], *pb[2]));
+  if (shared == 1) {
+    const Segment opposite_a(*pa[(ia + 1) % 3], *pa[(ia + 2) % 3]);
+    const Segment opposite_b(*pb[(ib + 1) % 3], *pb[(ib + 2) % 3]);
+    return CGAL::do_intersect(opposite_a, Triangle(*pb[0], *pb[1], *pb[2])) ||
+           CGAL::do_intersect(opposite_b, Triangle(*pa[0], *pa[1], *pa[2]));
+  }
+  if (shared == 2) {
+    int ra = 0, rb = 0;  // the unshared corners
+    for (int i = 0; i < 3; ++i) {
+      if (a.v[i] != b.v[0] && a.v[i] != b.v[1] && a.v[i] != b.v[2]) ra = i;
+      if (b.v[i] != a.v[0] && b.v[i] != a.v[1] && b.v[i] != a.v[2]) rb = i;
+    }
+    const Point& p = *pa[(ra + 1) % 3];
+    const Point& q = *pa[(ra + 2) % 3];
+    return CGAL::coplanar(p, q, *pa[ra], *pb[rb]) && CGAL::coplanar_orientation(p, q, *pa[ra], *pb[rb]) == CGAL::POSITIVE;
+  }
+  return true;  // the same three points: a duplicate triangle overlaps entirely
+}
+}  // namespace
+
+size_t count_self_intersections(const Mesh& mesh) {
+  // Weld exactly equal positions, so that faces meeting at a split non-manifold vertex count as
+  // sharing it, as they did in the file.
+  std::vector<Point> points;
+  std::vector<Index> id(mesh.num_vertices());
+  {
+    std::unordered_map<Vec3, Index, Vec3Hash> first;
+    first.reserve(mesh.num_vertices());
+    for (Index v = 0; v < mesh.num_vertices(); ++v) {
+      const Vec3& p = mesh.position(v);
+      const auto [it, inserted] = first.emplace(p, static_cast<Index>(points.size()));
+      if (inserted) points.emplace_back(p.x, p.y, p.z);
+      id[v] = it->second;
+    }
+  }
+  std::vector<SoupTriangle> triangles;
+  triangles.reserve(mesh.num_faces() * 2);
+  std::vector<Index> corners;
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    corners.clear();
+    mesh.for_each_face_halfedge(f, [&](Index h) { corners.push_back(id[mesh.to_vertex(h)]); });
+    for (size_t k = 1; k + 1 < corners.size(); ++k) {
+      const SoupTriangle t{{corners[0], corners[k], corners[k + 1]}, f};
+      // Zero-area triangles have no interior to cross (and CGAL's tests reject them).
+      if (!CGAL::collinear(points[t.v[0]], points[t.v[1]], points[t.v[2]])) triangles.push_back(t);
+    }
+  }
+  std::vector<Box> boxes;
+  boxes.reserve(triangles.size());
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    const auto& t = triangles[i];
+    boxes.emplace_back(points[t.v[0]].bbox() + points[t.v[1]].bbox() + points[t.v[2]].bbox(), i);
+  }
+  std::vector<std::pair<Index, Index>> face_pairs;
+  auto on_overlap = [&](const Box& x, const Box& y) {
+    const SoupTriangle& a = triangles[x.info()];
+    const SoupTriangle& b = triangles[y.info()];
+    if (a.face == b.face) return;  // the fan of one polygon
+    if (triangles_intersect(points, a, b)) face_pairs.emplace_back(std::min(a.face, b.face), std::max(a.face, b.face));
+  };
+  CGAL::box_self_intersection_d<CGAL::Parallel_if_available_tag>(boxes.begin(), boxes.end(), on_overlap);
+  std::sort(face_pairs.begin(), face_pairs.end());
+  return static_cast<size_t>(std::unique(face_pairs.begin(), face_pairs.end()) - face_pairs.begin());
+}
+
+}  // namespace meshpro::exact

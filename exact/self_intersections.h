@@ -1,0 +1,14 @@
+#pragma once
+// Self-intersection test with exact predicates on the mesh's double coordinates (CGAL's
+// Exact_predicates_inexact_constructions_kernel): no rounding decides whether two faces meet.
+#include <cstddef>
+
+#include "approx/mesh.h"
+
+namespace meshpro::exact {
+
+// The number of pairs of faces that intersect other than through the vertices and edges they
+// share. Polygons are fan-triangulated for the test; pairs within one polygon are not counted.
+size_t count_self_intersections(const Mesh& mesh);
+
+}  // namespace meshpro::exact

@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(MESHPRO_TEST_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+
+function(meshpro_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_compile_options(${name} PRIVATE ${MESHPRO_WARNINGS})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    MESHPRO_TEST_DATA="${MESHPRO_TEST_DATA}"
+    MESHPRO_BINARY="$<TARGET_FILE:meshpro>")
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+endfunction()
+
+meshpro_test(approx_tests
+  SOURCES approx/analysis_test.cpp approx/io_test.cpp approx/mesh_test.cpp approx/transform_test.cpp
+  LIBS meshpro_approx)
+meshpro_test(exact_tests
+  SOURCES exact/self_intersections_test.cpp exact/volume_test.cpp
+  LIBS meshpro_exact)
+meshpro_test(voxel_tests
+  SOURCES voxel/level_set_test.cpp
+  LIBS meshpro_voxel)
+meshpro_test(cli_tests
+  SOURCES cli/malformed_input_test.cpp cli/pipeline_test.cpp
+  LIBS meshpro_cli)
+add_dependencies(cli_tests meshpro)

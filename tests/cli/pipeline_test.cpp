@@ -1,0 +1,161 @@
+// The meshpro command line run in-process: parsing, exit codes, -help from the registry, -v.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "approx/io.h"
+#include "cli/pipeline.h"
+#include "cli/registry.h"
+#include "test_support.h"
+
+namespace meshpro::cli {
+namespace {
+
+using meshpro::testing::mesh_path;
+
+struct Outcome {
+  int code;
+  std::string out, err;
+};
+
+Outcome run(std::vector<std::string> args) {
+  std::ostringstream out, err;
+  const int code = run_meshpro(args, out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string temp(const std::string& name) { return ::testing::TempDir() + "meshpro_cli_" + name; }
+
+TEST(Help, ListsEveryRegisteredOperationWithItsParameters) {
+  const Outcome r = run({"-help"});
+  EXPECT_EQ(r.code, 0);
+  for (const Operation& op : operations()) {
+    std::string head = "-" + op.name;
+    if (!op.params.empty()) head += " " + parameter_list(op);
+    EXPECT_NE(r.out.find(head), std::string::npos) << head;
+  }
+}
+
+TEST(Help, TheOriginalParameterOrderIsKept) {
+  EXPECT_EQ(parameter_list(*find_operation("rotate")), "angle px py pz vx vy vz");
+  EXPECT_EQ(parameter_list(*find_operation("translate")), "dx dy dz");
+  EXPECT_EQ(parameter_list(*find_operation("scale")), "sx sy sz");
+}
+
+TEST(Usage, ErrorsAreOneLineWithExitCodeOne) {
+  const std::string in = mesh_path("cos426/cube.off"), out = temp("u.off");
+  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
+           {in, out, "-frobnicate"},            // unknown op
+           {in, out, "-translate", "1", "2"},   // missing parameter
+           {in, out, "-translate", "1", "x", "3"},  // not a number
+           {in, out, "-translate", "1", "nan", "3"},  // not finite
+           {in, out, "-scale", "1", "2", "3e"},  // trailing junk
+           {in, out, "-seed", "1.5"},           // not an integer
+           {in},                                // no OUT
+           {in, out, "extra"},                  // too many files
+           {in, out, "-rotate", "1", "0", "0", "0", "0", "0", "0"}}) {  // zero axis
+    const Outcome r = run(args);
+    EXPECT_EQ(r.code, 1) << r.err;
+    EXPECT_EQ(r.err.rfind("meshpro: error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+TEST(Usage, NegativeNumbersAreParametersNotOperations) {
+  const std::string out = temp("neg.off");
+  const Outcome r = run({mesh_path("cos426/cube.off"), out, "-translate", "-1", "-2.5", "-3e-1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Mesh m = read_mesh(out);
+  EXPECT_EQ(m.position(0), Vec3(-1.5, -3.0, 0.5 - 0.3));
+}
+
+TEST(Pipeline, AppliesOperationsInOrder) {
+  const std::string out = temp("order.off");
+  // Scale then translate differs from translate then scale.
+  ASSERT_EQ(run({mesh_path("cos426/cube.off"), out, "-scale", "2", "2", "2", "-translate", "1", "0", "0"}).code, 0);
+  EXPECT_EQ(read_mesh(out).position(0), Vec3(0, -1, 1));
+  ASSERT_EQ(run({mesh_path("cos426/cube.off"), out, "-translate", "1", "0", "0", "-scale", "2", "2", "2"}).code, 0);
+  EXPECT_EQ(read_mesh(out).position(0), Vec3(1, -1, 1));
+}
+
+TEST(Pipeline, VerbosePrintsTimingAndCountsPerOperation) {
+  const Outcome r = run({mesh_path("cos426/cube.off"), temp("v.off"), "-v", "-translate", "1", "0", "0", "-rotate", "1", "0", "0", "0", "0", "0", "1"});
+  ASSERT_EQ(r.code, 0);
+  EXPECT_NE(r.err.find("meshpro: -translate: "), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(" s -> 8 vertices, 12 edges, 6 faces"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("meshpro: -rotate: "), std::string::npos) << r.err;
+}
+
+TEST(Pipeline, VerboseReportsWhatReadingRepaired) {
+  const Outcome r = run({mesh_path("real/cracks/cubevt.obj"), temp("r.off"), "-v"});
+  ASSERT_EQ(r.code, 0);
+  EXPECT_NE(r.err.find("repaired: 16 duplicate vertices merged"), std::string::npos) << r.err;
+}
+
+TEST(Pipeline, InfoReportsTheCube) {
+  const Outcome r = run({mesh_path("cos426/cube.off"), temp("i.off"), "-info"});
+  ASSERT_EQ(r.code, 0);
+  for (const char* line : {"vertices: 8", "edges: 12", "faces: 6 (quads: 6)", "closed: yes", "genus: 0",
+                           "self-intersections: 0", "area: 6", "volume: 1", "boundary loops: 0"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << "\n" << r.out;
+}
+
+TEST(Pipeline, DashWritesOffToStandardOutput) {
+  const Outcome r = run({mesh_path("cos426/tetra.off"), "-"});
+  ASSERT_EQ(r.code, 0);
+  EXPECT_EQ(r.out.substr(0, 4), "OFF\n");
+}
+
+TEST(Pipeline, NonFiniteResultsAreCaughtAndNamed) {
+  const std::string out = temp("inf.off");
+  std::remove(out.c_str());
+  const Outcome r = run({mesh_path("cos426/cube.off"), out, "-scale", "1e308", "1e308", "1e308", "-scale", "10", "10", "10"});
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("-scale produced a non-finite coordinate"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::ifstream(out).good());
+}
+
+TEST(Pipeline, AnalyzeStoresNormalsAndCurvatureInTheOutput) {
+  const std::string out = temp("analyzed.ply");
+  ASSERT_EQ(run({mesh_path("cos426/ico.off"), out, "-analyze"}).code, 0);
+  EXPECT_TRUE(read_mesh(out).has_normals());
+  const std::string bare = temp("bare.off");
+  ASSERT_EQ(run({mesh_path("cos426/ico.off"), bare, "-analyze", "-translate", "0", "0", "1"}).code, 0);
+  EXPECT_FALSE(read_mesh(bare).has_normals());  // moved after analysis: the normals are stale
+}
+
+TEST(Pipeline, SeedIsAnIntegerOperation) {
+  EXPECT_EQ(run({mesh_path("cos426/cube.off"), temp("s.off"), "-seed", "7"}).code, 0);
+}
+
+TEST(Output, RefusesToOverwriteTheInput) {
+  const std::string path = temp("self.off");
+  ASSERT_EQ(run({mesh_path("cos426/cube.off"), path}).code, 0);
+  const Outcome r = run({path, path, "-translate", "1", "0", "0"});
+  EXPECT_EQ(r.code, 4);
+  EXPECT_NE(r.err.find("is the input file"), std::string::npos);
+  EXPECT_EQ(read_mesh(path).position(0), Vec3(-0.5, -0.5, 0.5));
+}
+
+TEST(Output, WritesOffDirectlyIntoDevNullWithoutReplacingIt) {
+  const Outcome r = run({mesh_path("cos426/cube.off"), "/dev/null", "-translate", "1", "0", "0"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  struct stat st;
+  ASSERT_EQ(::stat("/dev/null", &st), 0);
+  EXPECT_TRUE(S_ISCHR(st.st_mode));
+}
+
+TEST(Output, UnwritableFolderIsRefusedBeforeAnyWork) {
+  const Outcome r = run({mesh_path("cos426/cube.off"), "/nonexistent-folder/out.off", "-info"});
+  EXPECT_EQ(r.code, 4);
+  EXPECT_TRUE(r.out.empty());  // -info did not run
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace meshpro::cli

@@ -1,0 +1,64 @@
+// The exact self-intersection count, against the counts the shared MANIFEST records (computed by
+// an independent exact-predicate checker on the files' own indices).
+#include <gtest/gtest.h>
+
+#include "approx/io.h"
+#include "approx/primitives.h"
+#include "approx/transform.h"
+#include "exact/self_intersections.h"
+#include "test_support.h"
+
+namespace meshpro {
+namespace {
+
+using testing::mesh_path;
+
+TEST(SelfIntersections, CleanMeshesHaveNone) {
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("cos426/cube.off"))), 0u);
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("cos426/dodeca.off"))), 0u);
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/clean/spot.obj"))), 0u);
+  EXPECT_EQ(exact::count_self_intersections(geodesic_sphere(20)), 0u);
+}
+
+TEST(SelfIntersections, MatchTheManifestCounts) {
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/selfintersect/bad-stl-wing.stl"))), 53u);
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj"))), 338u);
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/degenerate/issue1580-zero-area-triangle.stl"))), 3u);
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/degenerate/cgal_overlapping_triangles.off"))), 1u);
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/degenerate/adns2610_dev_circuit_inv.stl"))), 34u);
+}
+
+TEST(SelfIntersections, FacesMeetingAtASplitNonManifoldVertexDoNotCount) {
+  // Two icospheres touching at one vertex: the build splits the vertex, but the faces still only
+  // touch there.
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/nonmanifold/hourglass_ico.obj"))), 0u);
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/nonmanifold/fan3.obj"))), 0u);
+}
+
+TEST(SelfIntersections, TwoOverlappingSpheresInOneMesh) {
+  PolygonSoup a = geodesic_sphere(6).to_soup();
+  const PolygonSoup b = geodesic_sphere(6, 1.0, {0.5, 0.1, 0.05}).to_soup();
+  const uint32_t offset = static_cast<uint32_t>(a.points.size());
+  a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+  for (size_t f = 0; f < b.num_faces(); ++f) {
+    for (uint32_t i = b.face_offsets[f]; i < b.face_offsets[f + 1]; ++i) a.face_vertices.push_back(b.face_vertices[i] + offset);
+    a.close_face();
+  }
+  EXPECT_GT(exact::count_self_intersections(Mesh::from_soup(a)), 20u);
+}
+
+TEST(SelfIntersections, TinyPenetrationIsFoundExactly) {
+  // A triangle whose tip pierces a square by 1e-300: only exact predicates see it.
+  PolygonSoup s;
+  s.points = {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}, {0, 0, -1e-300}, {0.5, 0, 5}, {-0.5, 0, 5}};
+  for (uint32_t v : {0, 1, 2, 3}) s.face_vertices.push_back(v);
+  s.close_face();
+  for (uint32_t v : {4, 5, 6}) s.face_vertices.push_back(v);
+  s.close_face();
+  EXPECT_EQ(exact::count_self_intersections(Mesh::from_soup(s)), 1u);
+  s.points[4].z = 1e-300;  // now it stops just above
+  EXPECT_EQ(exact::count_self_intersections(Mesh::from_soup(s)), 0u);
+}
+
+}  // namespace
+}  // namespace meshpro

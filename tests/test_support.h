@@ -1,0 +1,48 @@
+#pragma once
+// Helpers shared by the tests: paths to shipped data, a full structural check of a mesh, and
+// small meshes built in code.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "approx/mesh.h"
+
+namespace meshpro::testing {
+
+inline std::string data_path(const std::string& relative) { return std::string(MESHPRO_TEST_DATA) + "/" + relative; }
+inline std::string mesh_path(const std::string& relative) { return data_path("meshes/" + relative); }
+
+// Checks every invariant the mesh promises: halfedge pairing, next/prev cycles, one fan per
+// vertex, boundary outgoing halfedges, consistent orientation.
+inline ::testing::AssertionResult is_valid(const Mesh& m) {
+  auto fail = [](const std::string& what) { return ::testing::AssertionFailure() << what; };
+  const Index nh = static_cast<Index>(m.num_halfedges());
+  for (Index h = 0; h < nh; ++h) {
+    if (m.next(h) >= nh || m.prev(h) >= nh) return fail("halfedge " + std::to_string(h) + " has no next/prev");
+    if (m.prev(m.next(h)) != h) return fail("prev(next(h)) != h at " + std::to_string(h));
+    if (m.from_vertex(m.next(h)) != m.to_vertex(h)) return fail("next(h) does not start where h ends at " + std::to_string(h));
+    if (m.to_vertex(h) == m.from_vertex(h)) return fail("halfedge " + std::to_string(h) + " is a loop");
+    if (m.is_boundary_halfedge(h) && m.is_boundary_halfedge(Mesh::opposite(h))) return fail("an edge with no face");
+    if (m.face(h) != m.face(m.next(h))) return fail("next(h) in another face at " + std::to_string(h));
+  }
+  std::vector<size_t> outgoing(m.num_vertices(), 0);
+  for (Index h = 0; h < nh; ++h) ++outgoing[m.from_vertex(h)];
+  for (Index v = 0; v < m.num_vertices(); ++v) {
+    if (m.is_isolated(v)) {
+      if (outgoing[v] != 0) return fail("vertex " + std::to_string(v) + " has halfedges but none is recorded");
+      continue;
+    }
+    if (m.from_vertex(m.vertex_halfedge(v)) != v) return fail("vertex halfedge does not leave the vertex");
+    if (m.valence(v) != outgoing[v]) return fail("vertex " + std::to_string(v) + " has more than one fan");
+    size_t boundary = 0;
+    m.for_each_outgoing(v, [&](Index h) { boundary += m.is_boundary_halfedge(h); });
+    if (boundary > 1) return fail("vertex " + std::to_string(v) + " is pinched");
+    if (boundary == 1 && !m.is_boundary_vertex(v)) return fail("boundary vertex's halfedge is not the boundary one");
+  }
+  for (Index f = 0; f < m.num_faces(); ++f)
+    if (m.face(m.face_halfedge(f)) != f) return fail("face halfedge in another face");
+  return ::testing::AssertionSuccess();
+}
+
+}  // namespace meshpro::testing
