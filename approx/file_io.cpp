@@ -1,6 +1,7 @@
 #include "approx/file_io.h"
 
 #include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -36,17 +37,26 @@ bool write_all(int fd, const std::string& content) {
 }
 }  // namespace
 
-std::string read_file(const std::string& path) {
+FileContents::FileContents(const std::string& path) {
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) throw InputError(path + ": cannot open: " + describe_errno());
   if (S_ISDIR(st.st_mode)) throw InputError(path + ": is a directory, not a mesh file");
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) throw InputError(path + ": cannot open: " + describe_errno());
-  std::string data;
-  if (S_ISREG(st.st_mode)) data.reserve(static_cast<size_t>(st.st_size));
-  char buffer[1 << 16];
+  if (S_ISREG(st.st_mode) && st.st_size > 0) {
+    size_ = static_cast<size_t>(st.st_size);
+    void* p = ::mmap(nullptr, size_, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+    if (p != MAP_FAILED) {
+      mapped_ = p;
+      ::close(fd);
+      return;
+    }
+  }
+  size_t used = 0;
+  buffer_.resize(size_t{1} << 16);
   while (true) {
-    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (used == buffer_.size()) buffer_.resize(buffer_.size() * 2);
+    const ssize_t n = ::read(fd, &buffer_[used], buffer_.size() - used);
     if (n < 0) {
       if (errno == EINTR) continue;
       const std::string why = describe_errno();
@@ -54,11 +64,17 @@ std::string read_file(const std::string& path) {
       throw InputError(path + ": read failed: " + why);
     }
     if (n == 0) break;
-    data.append(buffer, static_cast<size_t>(n));
+    used += static_cast<size_t>(n);
   }
+  buffer_.resize(used);
   ::close(fd);
-  return data;
 }
+
+FileContents::~FileContents() {
+  if (mapped_) ::munmap(mapped_, size_);
+}
+
+std::string read_file(const std::string& path) { return std::string(FileContents(path).view()); }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
   struct stat st;

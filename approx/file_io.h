@@ -1,8 +1,25 @@
 #pragma once
 // Whole-file reading and crash-safe writing, shared by every format.
 #include <string>
+#include <string_view>
 
 namespace meshpro {
+
+// A whole file in memory: regular files are mapped (no copy, no zero-filled buffer), anything
+// else (pipes, devices) is read into a buffer.
+class FileContents {
+ public:
+  explicit FileContents(const std::string& path);  // throws InputError
+  ~FileContents();
+  FileContents(const FileContents&) = delete;
+  FileContents& operator=(const FileContents&) = delete;
+  std::string_view view() const { return mapped_ ? std::string_view(static_cast<const char*>(mapped_), size_) : std::string_view(buffer_); }
+
+ private:
+  void* mapped_ = nullptr;
+  size_t size_ = 0;
+  std::string buffer_;
+};
 
 // Reads a whole file. Throws InputError for a missing file, a directory or a read failure.
 std::string read_file(const std::string& path);

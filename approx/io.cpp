@@ -56,7 +56,8 @@ MeshFormat format_for_writing(const std::string& path) {
 
 PolygonSoup read_soup(const std::string& path) {
   const MeshFormat format = format_for_reading(path);
-  const std::string data = read_file(path);
+  const FileContents file(path);
+  const std::string_view data = file.view();
   switch (format) {
     case MeshFormat::Off: return parse_off(data, path);
     case MeshFormat::Ray: return parse_ray(data, path);

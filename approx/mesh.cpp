@@ -113,23 +113,22 @@ bool same_vertex_set(const CleanFaces& faces, size_t a, size_t b) {
   return va == vb;
 }
 
-// Corner c of face f is the directed edge verts[c] -> verts[next corner].
+// Corner c of face f is the directed edge from[c] -> to[c], from[c] being the face's vertex c.
 struct Corners {
   std::vector<Index> face_of;  // corner -> face
-  std::vector<Index> from, to;
+  const std::vector<Index>& from;
+  std::vector<Index> to;
 };
 
 Corners make_corners(const CleanFaces& faces) {
-  Corners c;
+  Corners c{{}, faces.verts, {}};
   const size_t n = faces.verts.size();
   c.face_of.resize(n);
-  c.from.resize(n);
   c.to.resize(n);
   for (size_t f = 0; f < faces.size(); ++f) {
     const Index b = faces.offsets[f], e = faces.offsets[f + 1];
     for (Index i = b; i < e; ++i) {
       c.face_of[i] = static_cast<Index>(f);
-      c.from[i] = faces.verts[i];
       c.to[i] = faces.verts[i + 1 == e ? b : i + 1];
     }
   }
@@ -137,31 +136,43 @@ Corners make_corners(const CleanFaces& faces) {
 }
 
 // Groups corners by undirected edge. mate[c] is the other corner of c's edge when exactly two
-// corners share it, else kInvalid. Calls on_group for every group of two or more corners.
+// corners share it, else kInvalid. Calls on_group(first, last) for every group of two or more.
 template <class OnGroup>
 std::vector<Index> pair_corners(const Corners& corners, size_t num_vertices, OnGroup&& on_group) {
   const size_t n = corners.from.size();
-  // Counting sort of corners by the smaller endpoint.
+  // Counting sort of corners by the smaller endpoint, carrying the larger one along.
   std::vector<Index> start(num_vertices + 1, 0);
   for (size_t c = 0; c < n; ++c) ++start[std::min(corners.from[c], corners.to[c]) + 1];
   for (size_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
-  std::vector<Index> order(n);
+  struct Entry { Index larger, corner; };
+  std::vector<Entry> order(n);
   {
     std::vector<Index> fill(start.begin(), start.end() - 1);
-    for (size_t c = 0; c < n; ++c) order[fill[std::min(corners.from[c], corners.to[c])]++] = static_cast<Index>(c);
+    for (size_t c = 0; c < n; ++c) {
+      const Index a = corners.from[c], b = corners.to[c];
+      order[fill[std::min(a, b)]++] = {std::max(a, b), static_cast<Index>(c)};
+    }
   }
   std::vector<Index> mate(n, kInvalid);
-  auto larger = [&](Index c) { return std::max(corners.from[c], corners.to[c]); };
   std::vector<Index> group;
+  auto before = [](const Entry& x, const Entry& y) { return x.larger < y.larger || (x.larger == y.larger && x.corner < y.corner); };
   for (size_t v = 0; v < num_vertices; ++v) {
-    Index* b = order.data() + start[v];
-    Index* e = order.data() + start[v + 1];
-    if (e - b > 1) std::sort(b, e, [&](Index x, Index y) { return larger(x) < larger(y) || (larger(x) == larger(y) && x < y); });
-    for (Index* g = b; g != e;) {
-      Index* h = g + 1;
-      while (h != e && larger(*h) == larger(*g)) ++h;
-      if (h - g == 2) { mate[g[0]] = g[1]; mate[g[1]] = g[0]; }
-      if (h - g >= 2) { group.assign(g, h); on_group(group); }
+    Entry* b = order.data() + start[v];
+    Entry* e = order.data() + start[v + 1];
+    // Buckets hold a vertex's edges to higher-numbered neighbours: a handful, so insertion sort.
+    if (e - b > 16) std::sort(b, e, before);
+    else
+      for (Entry* i = b + 1; i < e; ++i)
+        for (Entry* j = i; j > b && before(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
+    for (Entry* g = b; g != e;) {
+      Entry* h = g + 1;
+      while (h != e && h->larger == g->larger) ++h;
+      if (h - g == 2) { mate[g[0].corner] = g[1].corner; mate[g[1].corner] = g[0].corner; }
+      if (h - g >= 2) {
+        group.clear();
+        for (Entry* k = g; k != h; ++k) group.push_back(k->corner);
+        on_group(group);
+      }
       g = h;
     }
   }
@@ -228,6 +239,15 @@ Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out) {
   Corners corners = make_corners(faces);
   std::vector<char> duplicate(faces.size(), 0);
   size_t num_duplicates = 0, num_nonmanifold_edges = 0;
+  // Cheap order-independent signatures reject almost every pair before the exact set comparison.
+  auto signature = [&](Index f) {
+    uint64_t sum = 0, mix = 0;
+    for (Index i = faces.offsets[f]; i < faces.offsets[f + 1]; ++i) {
+      sum += faces.verts[i];
+      mix ^= uint64_t{faces.verts[i]} * 0x9E3779B97F4A7C15ull;
+    }
+    return std::make_pair(sum + (uint64_t{faces.degree(f)} << 40), mix);
+  };
   auto inspect_group = [&](const std::vector<Index>& group) {
     // Edges of more than two faces stay unpaired: every such face gets its own copy of the edge.
     if (group.size() > 2) ++num_nonmanifold_edges;
@@ -235,7 +255,8 @@ Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out) {
       for (size_t j = i + 1; j < group.size(); ++j) {
         const Index fa = corners.face_of[group[i]], fb = corners.face_of[group[j]];
         const Index later = std::max(fa, fb);
-        if (fa != fb && !duplicate[later] && !duplicate[std::min(fa, fb)] && same_vertex_set(faces, fa, fb)) {
+        if (fa != fb && !duplicate[later] && !duplicate[std::min(fa, fb)] && signature(fa) == signature(fb) &&
+            same_vertex_set(faces, fa, fb)) {
           duplicate[later] = 1;
           ++num_duplicates;
         }
@@ -251,7 +272,11 @@ Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out) {
       kept.offsets.push_back(static_cast<Index>(kept.verts.size()));
     }
     faces = std::move(kept);
-    corners = make_corners(faces);
+    corners.face_of.clear();
+    corners.to.clear();
+    Corners rebuilt = make_corners(faces);
+    corners.face_of = std::move(rebuilt.face_of);
+    corners.to = std::move(rebuilt.to);
     num_nonmanifold_edges = 0;
     mate = pair_corners(corners, nv, [&](const std::vector<Index>& group) {
       if (group.size() > 2) ++num_nonmanifold_edges;

@@ -1,4 +1,5 @@
 // meshpro IN OUT [-op [param ...]] ...
+#include <malloc.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -18,6 +19,10 @@ void on_signal(int sig) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep large blocks in the heap and reuse them: on VMs every fresh page costs a fault, and a
+  // mesh pipeline frees and reallocates buffers of the same sizes over and over.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::ios::sync_with_stdio(false);
