@@ -1,1 +1,20 @@
-# Benchmark programs (added with the benchmarks harness).
+# Benchmark programs: meshpro against the peers (CGAL, OpenMesh, OpenVDB), linked only here.
+find_package(OpenMesh CONFIG REQUIRED)
+
+add_library(meshpro_bench_harness STATIC harness.cpp inputs.cpp)
+target_link_libraries(meshpro_bench_harness PUBLIC meshpro_approx)
+target_compile_options(meshpro_bench_harness PRIVATE ${MESHPRO_WARNINGS})
+
+add_executable(bench_io bench_io.cpp)
+target_link_libraries(bench_io PRIVATE meshpro_bench_harness CGAL::CGAL OpenMeshCore)
+
+add_executable(bench_report bench_report.cpp)
+target_compile_options(bench_report PRIVATE ${MESHPRO_WARNINGS})
+
+if(MESHPRO_BUILD_TESTS)
+  # Keeps the benchmarks building and running; no timing is asserted.
+  add_test(NAME benchmarks_quick
+           COMMAND ${CMAKE_COMMAND} -E env MESHPRO_BUILD_DIR=${PROJECT_BINARY_DIR}
+                   bash ${CMAKE_CURRENT_SOURCE_DIR}/run.sh --quick --out ${PROJECT_BINARY_DIR}/benchmarks-quick)
+  set_tests_properties(benchmarks_quick PROPERTIES LABELS benchmarks TIMEOUT 600)
+endif()

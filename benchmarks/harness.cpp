@@ -1,0 +1,87 @@
+#include "harness.h"
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+namespace meshpro::bench {
+
+Options parse_options(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--quick") o.quick = true;
+    else if (a == "--reps") o.repetitions = std::stoi(value());
+    else if (a == "--csv") o.csv_path = value();
+    else if (a == "--work") o.work_dir = value();
+    else if (a == "--shared") o.shared_meshes = value();
+    else throw std::runtime_error("unknown option " + a);
+  }
+  if (o.quick) o.repetitions = std::min(o.repetitions, 2);
+  if (o.work_dir.empty()) o.work_dir = "/tmp";
+  return o;
+}
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+double seconds_since(double start) { return now() - start; }
+
+void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
+             const std::string& tool, const std::function<Sample()>& run) {
+  int fds[2];
+  if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  std::cout.flush();
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    ::close(fds[0]);
+    std::vector<Sample> samples;
+    try {
+      for (int r = 0; r < options.repetitions; ++r) samples.push_back(run());
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "  %s / %s / %s failed: %s\n", operation.c_str(), input.c_str(), tool.c_str(), e.what());
+      ::_exit(3);
+    }
+    std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.seconds < b.seconds; });
+    const Sample median = samples[samples.size() / 2];
+    char line[128];
+    const int n = std::snprintf(line, sizeof line, "%.9g %zu\n", median.seconds, median.output_faces);
+    if (::write(fds[1], line, static_cast<size_t>(n)) != n) ::_exit(4);
+    ::_exit(0);
+  }
+  ::close(fds[1]);
+  std::string reply;
+  char buffer[256];
+  ssize_t n;
+  while ((n = ::read(fds[0], buffer, sizeof buffer)) > 0) reply.append(buffer, static_cast<size_t>(n));
+  ::close(fds[0]);
+  int status = 0;
+  struct rusage usage;
+  ::wait4(pid, &status, 0, &usage);
+  double seconds = 0;
+  size_t faces = 0;
+  std::string verdict = "ok";
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || std::sscanf(reply.c_str(), "%lf %zu", &seconds, &faces) != 2)
+    verdict = WIFSIGNALED(status) ? "crashed" : "failed";
+  const double peak_mb = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
+  std::printf("  %-28s %-22s %-9s %10.4f s %8.1f MB  %s\n", operation.c_str(), input.c_str(), tool.c_str(), seconds, peak_mb,
+              verdict.c_str());
+  std::fflush(stdout);
+  if (!options.csv_path.empty()) {
+    std::ofstream csv(options.csv_path, std::ios::app);
+    csv << operation << ',' << input << ',' << input_faces << ',' << tool << ',' << seconds << ',' << peak_mb << ',' << faces << ','
+        << options.repetitions << ',' << verdict << '\n';
+  }
+}
+
+}  // namespace meshpro::bench

@@ -1,0 +1,42 @@
+#pragma once
+// The benchmark harness: each case runs in a forked child, so its peak memory is its own, and
+// reports the median of its repetitions. Rows go to a CSV that bench_report turns into Markdown.
+#include <cstdio>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace meshpro::bench {
+
+struct Options {
+  bool quick = false;        // small inputs and few repetitions: keeps the benchmarks running in ctest
+  int repetitions = 5;
+  std::string csv_path;      // rows are appended here
+  std::string work_dir;      // scratch files (inputs written in each format)
+  std::string shared_meshes; // ../shared/meshes/real when present, else ""
+};
+// Parses --quick, --reps N, --csv PATH, --work DIR, --shared DIR.
+Options parse_options(int argc, char** argv);
+
+// One run of a case: the seconds of the part being measured and the output's face count.
+struct Sample {
+  double seconds = 0;
+  size_t output_faces = 0;
+};
+
+// Times `run` `repetitions` times in a child process and appends a CSV row
+// operation,input,input_faces,tool,median_seconds,peak_rss_mb,output_faces,repetitions,status.
+// A case that fails (throws, crashes or returns false) is recorded with its status, not dropped.
+void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
+             const std::string& tool, const std::function<Sample()>& run);
+
+// Seconds since `start` (steady clock), for timing the measured part inside `run`.
+double seconds_since(double start);
+double now();
+
+struct NamedInput {
+  std::string name;
+  std::string path;  // a file in one of the formats, or "" for inputs made in code
+};
+
+}  // namespace meshpro::bench
