@@ -4,7 +4,7 @@
 
 #include "approx/io.h"
 #include "approx/text_scanner.h"
-#include "approx/text_writer.h"
+#include "approx/output_buffer.h"
 
 namespace meshpro {
 
@@ -76,7 +76,7 @@ PolygonSoup parse_obj(std::string_view data, const std::string& name) {
 }
 
 std::string format_obj(const Mesh& mesh) {
-  TextWriter out(mesh.num_vertices() * 70 + mesh.num_faces() * 40);
+  OutputBuffer out(mesh.num_vertices() * 70 + mesh.num_faces() * 40);
   const bool normals = mesh.has_normals();
   for (Index v = 0; v < mesh.num_vertices(); ++v) out << "v ", out.point(mesh.position(v)) << '\n';
   if (normals)

@@ -5,7 +5,7 @@
 
 #include "approx/io.h"
 #include "approx/text_scanner.h"
-#include "approx/text_writer.h"
+#include "approx/output_buffer.h"
 
 namespace meshpro {
 
@@ -76,7 +76,7 @@ PolygonSoup parse_off(std::string_view data, const std::string& name) {
 }
 
 std::string format_off(const Mesh& mesh) {
-  TextWriter out(mesh.num_vertices() * 40 + mesh.num_faces() * 24 + 64);
+  OutputBuffer out(mesh.num_vertices() * 40 + mesh.num_faces() * 24 + 64);
   const bool normals = mesh.has_normals();
   out << (normals ? "NOFF\n" : "OFF\n");
   out.integer(mesh.num_vertices()) << ' ';

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "approx/io.h"
+#include "approx/output_buffer.h"
 #include "approx/text_scanner.h"
 
 namespace meshpro {
@@ -258,48 +259,39 @@ PolygonSoup parse_ply(std::string_view data, const std::string& name) {
   return soup;
 }
 
-namespace {
-template <class T>
-void append_binary(std::string& out, T value) {
-  char b[sizeof(T)];
-  std::memcpy(b, &value, sizeof(T));
-  if (!host_is_little_endian()) for (size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
-  out.append(b, sizeof(T));
-}
-}  // namespace
-
 std::string format_ply(const Mesh& mesh) {
   const bool normals = mesh.has_normals();
   const bool curvature = mesh.has_curvature();
   size_t max_degree = 0;
   for (Index f = 0; f < mesh.num_faces(); ++f) max_degree = std::max(max_degree, mesh.face_degree(f));
   const bool small_faces = max_degree <= 255;
-  std::string out;
-  out.reserve(256 + mesh.num_vertices() * (24 + (normals ? 24 : 0) + (curvature ? 8 : 0)) + mesh.num_faces() * 13);
-  out += "ply\nformat binary_little_endian 1.0\ncomment written by meshpro\n";
-  out += "element vertex " + std::to_string(mesh.num_vertices()) + "\n";
-  out += "property double x\nproperty double y\nproperty double z\n";
-  if (normals) out += "property double nx\nproperty double ny\nproperty double nz\n";
-  if (curvature) out += "property double curvature\n";
-  out += "element face " + std::to_string(mesh.num_faces()) + "\n";
-  out += small_faces ? "property list uchar int vertex_indices\n" : "property list uint int vertex_indices\n";
-  out += "end_header\n";
+  OutputBuffer out(256 + mesh.num_vertices() * (24 + (normals ? 24 : 0) + (curvature ? 8 : 0)) + mesh.num_halfedges() * 4 + mesh.num_faces() * 4);
+  out << "ply\nformat binary_little_endian 1.0\ncomment written by meshpro\n";
+  out << "element vertex ";
+  out.integer(mesh.num_vertices()) << "\n";
+  out << "property double x\nproperty double y\nproperty double z\n";
+  if (normals) out << "property double nx\nproperty double ny\nproperty double nz\n";
+  if (curvature) out << "property double curvature\n";
+  out << "element face ";
+  out.integer(mesh.num_faces()) << "\n";
+  out << (small_faces ? "property list uchar int vertex_indices\n" : "property list uint int vertex_indices\n");
+  out << "end_header\n";
   for (Index v = 0; v < mesh.num_vertices(); ++v) {
     const Vec3& p = mesh.position(v);
-    append_binary(out, p.x), append_binary(out, p.y), append_binary(out, p.z);
+    out.binary(p.x).binary(p.y).binary(p.z);
     if (normals) {
       const Vec3& n = mesh.attributes().normals[v];
-      append_binary(out, n.x), append_binary(out, n.y), append_binary(out, n.z);
+      out.binary(n.x).binary(n.y).binary(n.z);
     }
-    if (curvature) append_binary(out, mesh.attributes().curvature[v]);
+    if (curvature) out.binary(mesh.attributes().curvature[v]);
   }
   for (Index f = 0; f < mesh.num_faces(); ++f) {
     const size_t n = mesh.face_degree(f);
-    if (small_faces) append_binary(out, static_cast<uint8_t>(n));
-    else append_binary(out, static_cast<uint32_t>(n));
-    mesh.for_each_face_halfedge(f, [&](Index h) { append_binary(out, static_cast<int32_t>(mesh.to_vertex(h))); });
+    if (small_faces) out.binary(static_cast<uint8_t>(n));
+    else out.binary(static_cast<uint32_t>(n));
+    mesh.for_each_face_halfedge(f, [&](Index h) { out.binary(static_cast<int32_t>(mesh.to_vertex(h))); });
   }
-  return out;
+  return out.take();
 }
 
 }  // namespace meshpro

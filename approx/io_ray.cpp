@@ -5,7 +5,7 @@
 
 #include "approx/io.h"
 #include "approx/text_scanner.h"
-#include "approx/text_writer.h"
+#include "approx/output_buffer.h"
 
 namespace meshpro {
 
@@ -45,7 +45,7 @@ PolygonSoup parse_ray(std::string_view data, const std::string& name) {
 }
 
 std::string format_ray(const Mesh& mesh) {
-  TextWriter out(mesh.num_vertices() * 80 + mesh.num_faces() * 40);
+  OutputBuffer out(mesh.num_vertices() * 80 + mesh.num_faces() * 40);
   const bool normals = mesh.has_normals();
   out << "#vertex_num ";
   out.integer(mesh.num_vertices()) << '\n';

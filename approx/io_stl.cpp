@@ -6,6 +6,7 @@
 #include <string>
 
 #include "approx/io.h"
+#include "approx/output_buffer.h"
 #include "approx/text_scanner.h"
 
 namespace meshpro {
@@ -27,16 +28,6 @@ uint32_t read_u32_le(const char* p) {
   std::memcpy(b, p, 4);
   return uint32_t{b[0]} | uint32_t{b[1]} << 8 | uint32_t{b[2]} << 16 | uint32_t{b[3]} << 24;
 }
-void append_u32_le(std::string& out, uint32_t u) {
-  const char b[4] = {static_cast<char>(u), static_cast<char>(u >> 8), static_cast<char>(u >> 16), static_cast<char>(u >> 24)};
-  out.append(b, 4);
-}
-void append_float_le(std::string& out, float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, 4);
-  append_u32_le(out, u);
-}
-
 bool looks_ascii(std::string_view data) {
   size_t i = 0;
   while (i < data.size() && TextScanner::is_space(data[i])) ++i;
@@ -117,30 +108,27 @@ PolygonSoup parse_stl(std::string_view data, const std::string& name) {
 std::string format_stl(const Mesh& mesh) {
   size_t triangles = 0;
   for (Index f = 0; f < mesh.num_faces(); ++f) triangles += mesh.face_degree(f) - 2;
-  std::string out;
-  out.reserve(kBinaryHeader + triangles * kBinaryTriangle);
+  OutputBuffer out(kBinaryHeader + triangles * kBinaryTriangle);
   std::string header = "binary STL written by meshpro";
   header.resize(80, ' ');
-  out += header;
-  append_u32_le(out, static_cast<uint32_t>(triangles));
-  std::vector<Index> corners;
+  out << header;
+  out.binary(static_cast<uint32_t>(triangles));
+  auto point = [&](const Vec3& p) {
+    out.binary(static_cast<float>(p.x)).binary(static_cast<float>(p.y)).binary(static_cast<float>(p.z));
+  };
   for (Index f = 0; f < mesh.num_faces(); ++f) {
-    corners.clear();
-    mesh.for_each_face_halfedge(f, [&](Index h) { corners.push_back(mesh.to_vertex(h)); });
-    for (size_t k = 1; k + 1 < corners.size(); ++k) {
-      const Vec3& a = mesh.position(corners[0]);
-      const Vec3& b = mesh.position(corners[k]);
-      const Vec3& c = mesh.position(corners[k + 1]);
-      const Vec3 n = normalized(cross(b - a, c - a));
-      for (const Vec3& p : {n, a, b, c}) {
-        append_float_le(out, static_cast<float>(p.x));
-        append_float_le(out, static_cast<float>(p.y));
-        append_float_le(out, static_cast<float>(p.z));
-      }
-      out.append(2, '\0');
+    // Fan from the face's first corner.
+    const Index h0 = mesh.face_halfedge(f);
+    const Vec3& a = mesh.position(mesh.to_vertex(h0));
+    for (Index h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h)) {
+      const Vec3& b = mesh.position(mesh.to_vertex(h));
+      const Vec3& c = mesh.position(mesh.to_vertex(mesh.next(h)));
+      point(normalized(cross(b - a, c - a)));
+      point(a), point(b), point(c);
+      out.binary(uint16_t{0});
     }
   }
-  return out;
+  return out.take();
 }
 
 }  // namespace meshpro

@@ -317,13 +317,24 @@ Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out) {
 
   // 5. Halfedges: a pair per paired edge, a pair (inner, boundary) per unpaired corner.
   const size_t ncorners = corners.from.size();
-  std::vector<Index> corner_halfedge(ncorners, kInvalid);
+  // Each corner's halfedge, computed in place over `mate` (fresh pages are costly; mate[c] is
+  // read before corner c's slot is written, and mate[m] only after m's partner c is done).
+  std::vector<char> paired(ncorners, 0);
+  for (size_t c = 0; c < ncorners; ++c) paired[c] = mate[c] != kInvalid;
+  std::vector<Index>& corner_halfedge = mate;
   size_t nh = 0;
-  for (size_t c = 0; c < ncorners; ++c) {
-    if (corner_halfedge[c] != kInvalid) continue;
-    corner_halfedge[c] = static_cast<Index>(nh);
-    if (mate[c] != kInvalid) corner_halfedge[mate[c]] = static_cast<Index>(nh + 1);
-    nh += 2;
+  {
+    size_t& next_halfedge = nh;
+    for (size_t c = 0; c < ncorners; ++c) {
+      if (paired[c] == 2) continue;  // already given the odd halfedge of its pair
+      const Index m = mate[c];
+      corner_halfedge[c] = static_cast<Index>(next_halfedge);
+      if (paired[c]) {
+        corner_halfedge[m] = static_cast<Index>(next_halfedge + 1);
+        paired[m] = 2;
+      }
+      next_halfedge += 2;
+    }
   }
   mesh.to_vertex_.assign(nh, kInvalid);
   mesh.next_.assign(nh, kInvalid);
@@ -339,7 +350,7 @@ Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out) {
       const Index tail = flip ? corners.to[c] : corners.from[c];
       const Index head = flip ? corners.from[c] : corners.to[c];
       mesh.to_vertex_[h] = head;
-      if (mate[c] == kInvalid) mesh.to_vertex_[h ^ 1u] = tail;  // boundary twin
+      if (!paired[c]) mesh.to_vertex_[h ^ 1u] = tail;  // boundary twin
       mesh.face_[h] = static_cast<Index>(f);
       // Unflipped: corner i is followed by corner i+1. Flipped: by corner i-1.
       const Index nc = flip ? (i == 0 ? e - 1 : c - 1) : (i + 1 == n ? b : c + 1);

@@ -1,5 +1,6 @@
 #include "harness.h"
 
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -29,6 +30,9 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--shared") o.shared_meshes = value();
     else throw std::runtime_error("unknown option " + a);
   }
+  // The allocation policy meshpro's main uses, for every tool alike: large blocks stay in the heap.
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   if (o.quick) o.repetitions = std::min(o.repetitions, 2);
   if (o.work_dir.empty()) o.work_dir = "/tmp";
   return o;
