@@ -11,9 +11,13 @@ add_library(meshpro_approx STATIC
   io_ray.cpp
   io_stl.cpp
   mesh.cpp
+  filters.cpp
   primitives.cpp
+  remeshing.cpp
+  subdivision.cpp
   text_scanner.cpp
   transform.cpp
+  warps.cpp
 )
 target_include_directories(meshpro_approx PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(meshpro_approx PRIVATE ${MESHPRO_WARNINGS})

@@ -8,6 +8,9 @@ target_compile_options(meshpro_bench_harness PRIVATE ${MESHPRO_WARNINGS})
 add_executable(bench_io bench_io.cpp)
 target_link_libraries(bench_io PRIVATE meshpro_bench_harness CGAL::CGAL OpenMeshCore)
 
+add_executable(bench_ops bench_ops.cpp)
+target_link_libraries(bench_ops PRIVATE meshpro_bench_harness CGAL::CGAL OpenMeshCore OpenMeshTools)
+
 add_executable(bench_report bench_report.cpp)
 target_compile_options(bench_report PRIVATE ${MESHPRO_WARNINGS})
 

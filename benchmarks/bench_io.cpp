@@ -24,10 +24,10 @@ OpenMesh::IO::Options openmesh_write_options(const std::string& ext) {
 }
 
 void bench_formats(const Options& options, const Input& input) {
-  const size_t faces = input.mesh.num_faces();
+  const size_t faces = input.faces;
   for (const std::string ext : kFormats) {
     const std::string path = options.work_dir + "/" + input.name + "." + ext;
-    write_mesh(input.mesh, path);
+    write_mesh(read_mesh(input.ply), path);
     const std::string out_path = options.work_dir + "/" + input.name + ".out." + ext;
     const std::string upper = std::string(ext == "off" ? "OFF" : ext == "ply" ? "PLY" : ext == "obj" ? "OBJ" : "STL");
 
@@ -50,8 +50,9 @@ void bench_formats(const Options& options, const Input& input) {
     });
 
     measure(options, "write " + upper, input.name, faces, "meshpro", [&] {
+      const Mesh m = read_mesh(path);
       const double t0 = now();
-      write_mesh(input.mesh, out_path);
+      write_mesh(m, out_path);
       return Sample{seconds_since(t0), faces};
     });
     measure(options, "write " + upper, input.name, faces, "CGAL", [&] {
@@ -75,24 +76,26 @@ void bench_formats(const Options& options, const Input& input) {
 
 // The halfedge structure from a polygon soup, without any file IO.
 void bench_build(const Options& options, const Input& input) {
-  const PolygonSoup soup = input.mesh.to_soup();
-  const size_t faces = soup.num_faces();
+  const size_t faces = input.faces;
   measure(options, "build from soup", input.name, faces, "meshpro", [&] {
+    const PolygonSoup soup = read_soup(input.ply);
     const double t0 = now();
     const Mesh m = Mesh::from_soup(soup);
     return Sample{seconds_since(t0), m.num_faces()};
   });
-  std::vector<CgalKernel::Point_3> points;
-  for (const Vec3& p : soup.points) points.emplace_back(p.x, p.y, p.z);
-  std::vector<std::vector<size_t>> polygons(faces);
-  for (size_t f = 0; f < faces; ++f) polygons[f].assign(soup.face_vertices.begin() + soup.face_offsets[f], soup.face_vertices.begin() + soup.face_offsets[f + 1]);
   measure(options, "build from soup", input.name, faces, "CGAL", [&] {
+    const PolygonSoup soup = read_soup(input.ply);
+    std::vector<CgalKernel::Point_3> points;
+    for (const Vec3& p : soup.points) points.emplace_back(p.x, p.y, p.z);
+    std::vector<std::vector<size_t>> polygons(faces);
+    for (size_t f = 0; f < faces; ++f) polygons[f].assign(soup.face_vertices.begin() + soup.face_offsets[f], soup.face_vertices.begin() + soup.face_offsets[f + 1]);
     CgalMesh m;
     const double t0 = now();
     CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, m);
     return Sample{seconds_since(t0), m.number_of_faces()};
   });
   measure(options, "build from soup", input.name, faces, "OpenMesh", [&] {
+    const PolygonSoup soup = read_soup(input.ply);
     OpenMeshPoly m;
     const double t0 = now();
     std::vector<OpenMeshPoly::VertexHandle> vh;

@@ -1,25 +1,47 @@
 #include "inputs.h"
 
+#include <malloc.h>
 #include <sys/stat.h>
+
+#include <cmath>
 
 #include "approx/io.h"
 #include "approx/primitives.h"
 
 namespace meshpro::bench {
 
-std::vector<Input> standard_inputs(const Options& options) {
+namespace {
+// A cube of n x n quads per side projected onto the unit sphere: 6 n^2 quads.
+Mesh quad_sphere(int n) {
+  Mesh m = box_grid(n, {2, 2, 2});
+  for (Vec3& p : m.positions_for_update()) p = normalized(p - Vec3(1, 1, 1));
+  return m;
+}
+
+Input save(const Options& options, const std::string& name, const Mesh& mesh) {
+  Input in{name, mesh.num_faces(), options.work_dir + "/" + name + ".ply"};
+  write_mesh(mesh, in.ply);
+  return in;
+}
+}  // namespace
+
+std::vector<Input> standard_inputs(const Options& options, InputKind kind) {
   std::vector<Input> inputs;
-  inputs.push_back({"sphere-20k", geodesic_sphere(32)});
-  if (options.quick) return inputs;
-  inputs.push_back({"sphere-200k", geodesic_sphere(100)});
-  inputs.push_back({"sphere-1.3M", geodesic_sphere(256)});
-  if (!options.shared_meshes.empty()) {
+  const std::vector<std::pair<std::string, int>> sizes =
+      kind == InputKind::Triangles ? std::vector<std::pair<std::string, int>>{{"sphere-20k", 32}, {"sphere-200k", 100}, {"sphere-1.3M", 256}}
+                                   : std::vector<std::pair<std::string, int>>{{"quadsphere-20k", 58}, {"quadsphere-200k", 183}, {"quadsphere-1.3M", 466}};
+  for (const auto& [name, n] : sizes) {
+    inputs.push_back(save(options, name, kind == InputKind::Triangles ? geodesic_sphere(n) : quad_sphere(n)));
+    if (options.quick) break;
+  }
+  if (!options.quick && kind == InputKind::Triangles && !options.shared_meshes.empty()) {
     for (const char* name : {"armadillo_loop1", "stanford-bunny_mid2"}) {
       const std::string path = options.shared_meshes + "/big/" + name + ".ply";
       struct stat st;
-      if (::stat(path.c_str(), &st) == 0) inputs.push_back({name, read_mesh(path)});
+      if (::stat(path.c_str(), &st) == 0) inputs.push_back(save(options, name, read_mesh(path)));
     }
   }
+  malloc_trim(0);  // give the inputs' memory back, so forked cases start small
   return inputs;
 }
 

@@ -1,6 +1,11 @@
 #pragma once
-// Benchmark inputs: closed spheres made in code at about 20k, 200k and 1.3M faces, plus the
-// large real scans of ../shared/meshes/real/big when that folder is present.
+// Benchmark inputs: closed spheres made in code at about 20k, 200k and 1.3M faces (triangles for
+// most operations, quads for Catmull-Clark), plus the large real scans of
+// ../shared/meshes/real/big when that folder is present.
+//
+// Inputs are written to files once; every case reads its own copy in its forked process, so the
+// parent stays small and each case's peak memory is its own.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,10 +16,13 @@ namespace meshpro::bench {
 
 struct Input {
   std::string name;
-  Mesh mesh;
+  size_t faces = 0;
+  std::string ply;  // binary PLY written by meshpro: the fastest exact way to load it in a case
 };
 
-// Quick mode: the 20k sphere only. Full mode: all three spheres and the big real meshes.
-std::vector<Input> standard_inputs(const Options& options);
+enum class InputKind { Triangles, Quads };
+
+// Quick mode: the 20k mesh only. Full mode: all three sizes and (for triangles) the big real meshes.
+std::vector<Input> standard_inputs(const Options& options, InputKind kind = InputKind::Triangles);
 
 }  // namespace meshpro::bench

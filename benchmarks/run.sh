@@ -24,7 +24,7 @@ shared=""
 args=($quick --csv "$csv" --work "$out/work")
 [ -n "$shared" ] && args+=(--shared "$shared")
 
-for program in bench_io; do
+for program in bench_io bench_ops; do
   "$bin/benchmarks/$program" "${args[@]}"
 done
 

@@ -5,13 +5,25 @@
 #include <sstream>
 
 #include "approx/analysis.h"
+#include "approx/errors.h"
+#include "approx/filters.h"
+#include "approx/remeshing.h"
+#include "approx/subdivision.h"
 #include "approx/transform.h"
+#include "approx/warps.h"
 #include "cli/info_report.h"
 
 namespace meshpro::cli {
 
 namespace {
 Vec3 vec(const Arguments& a, size_t first) { return {a[first].number, a[first + 1].number, a[first + 2].number}; }
+
+// "x radius" parameters: the radius of the working mesh when the operation is reached.
+double times_radius(const Context& c, double value) { return value * bounding_box(c.mesh).radius(); }
+
+void log_repairs(Context& c, const std::string& op, const BuildReport& report) {
+  if (c.verbose && c.log && report.any_repair()) *c.log << "meshpro: -" << op << ": " << report.summary() << "\n";
+}
 
 std::vector<Operation> make_registry() {
   const ParamType R = ParamType::Real, I = ParamType::Int;
@@ -24,6 +36,51 @@ std::vector<Operation> make_registry() {
                  {{"angle", R}, {"px", R}, {"py", R}, {"pz", R}, {"vx", R}, {"vy", R}, {"vz", R}},
                  "rotate by angle radians, counter-clockwise about the line through p with direction v",
                  [](Context& c, const Arguments& a) { rotate(c.mesh, a[0].number, vec(a, 1), vec(a, 4)); }});
+  ops.push_back({"noise", {{"factor", R}},
+                 "move each vertex randomly, at most factor x its average edge length (direction uniform; see -seed)",
+                 [](Context& c, const Arguments& a) { add_noise(c.mesh, a[0].number, c.rng); }});
+  ops.push_back({"inflate", {{"factor", R}},
+                 "move each vertex along its normal by factor x its average edge length (negative deflates)",
+                 [](Context& c, const Arguments& a) { inflate(c.mesh, a[0].number); }});
+  ops.push_back({"fun", {},
+                 "twist: turn each vertex about the vertical axis through the centre, from 0 at the bottom to a quarter "
+                 "turn at the top",
+                 [](Context& c, const Arguments&) { twist(c.mesh); }});
+  ops.push_back({"smooth", {},
+                 "Gaussian-weighted average of each vertex and its neighbours, sigma = its average edge length",
+                 [](Context& c, const Arguments&) { smooth(c.mesh); }});
+  ops.push_back({"sharpen", {}, "move each vertex by exactly the opposite of the -smooth displacement",
+                 [](Context& c, const Arguments&) { sharpen(c.mesh); }});
+  ops.push_back({"smoothbilateral", {},
+                 "feature-preserving bilateral smoothing (Jones, Durand, Desbrun 2003): vertices move onto nearby face planes",
+                 [](Context& c, const Arguments&) { smooth_bilateral(c.mesh); }});
+  ops.push_back({"splitfaces", {}, "every k-gon becomes k+1 faces through its edge midpoints",
+                 [](Context& c, const Arguments&) { split_faces(c.mesh); }});
+  ops.push_back({"starfaces", {{"factor", R}},
+                 "every face becomes a fan around its centroid, moved along the face normal by factor x the face's "
+                 "average edge length",
+                 [](Context& c, const Arguments& a) { star_faces(c.mesh, a[0].number); }});
+  ops.push_back({"vertexcluster", {{"cell", R}},
+                 "merge the vertices of each grid cell of size cell x radius into their centroid, removing collapsed "
+                 "and duplicate faces",
+                 [](Context& c, const Arguments& a) {
+                   if (!(a[0].number > 0)) throw UsageError("-vertexcluster: cell must be positive");
+                   const double h = times_radius(c, a[0].number);
+                   BuildReport report;
+                   cluster_vertices(c.mesh, {h, h, h}, &report);
+                   log_repairs(c, "vertexcluster", report);
+                 }});
+  ops.push_back({"clustervertices", {{"dx", R}, {"dy", R}, {"dz", R}},
+                 "vertex clustering on a grid with spacings dx, dy, dz (absolute units)",
+                 [](Context& c, const Arguments& a) {
+                   BuildReport report;
+                   cluster_vertices(c.mesh, vec(a, 0), &report);
+                   log_repairs(c, "clustervertices", report);
+                 }});
+  ops.push_back({"loop", {}, "Loop subdivision (triangle meshes; boundary rules for open meshes)",
+                 [](Context& c, const Arguments&) { loop_subdivision(c.mesh); }});
+  ops.push_back({"catmullclark", {}, "Catmull-Clark subdivision of any polygon mesh (boundary rules for open meshes)",
+                 [](Context& c, const Arguments&) { catmull_clark_subdivision(c.mesh); }});
   ops.push_back({"analyze", {},
                  "compute vertex normals (area-weighted) and Gaussian curvature (angle defect / mixed area) "
                  "and keep them on the mesh: OFF, OBJ and PLY outputs carry the normals, PLY the curvature",

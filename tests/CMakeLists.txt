@@ -16,8 +16,14 @@ function(meshpro_test name)
 endfunction()
 
 meshpro_test(approx_tests
-  SOURCES approx/analysis_test.cpp approx/io_test.cpp approx/mesh_test.cpp approx/transform_test.cpp
+  SOURCES approx/analysis_test.cpp approx/filters_test.cpp approx/io_test.cpp approx/mesh_test.cpp
+          approx/remeshing_test.cpp approx/subdivision_test.cpp approx/transform_test.cpp approx/warps_test.cpp
   LIBS meshpro_approx)
+# Agreement with reference implementations (CGAL, OpenMesh), linked only here and in benchmarks/.
+find_package(OpenMesh CONFIG REQUIRED)
+meshpro_test(reference_tests
+  SOURCES approx/subdivision_reference_test.cpp
+  LIBS meshpro_approx CGAL::CGAL OpenMeshCore OpenMeshTools)
 meshpro_test(exact_tests
   SOURCES exact/self_intersections_test.cpp exact/volume_test.cpp
   LIBS meshpro_exact)

@@ -1,0 +1,141 @@
+// Double-precision operations: Loop, Catmull-Clark and smoothing against CGAL's
+// Subdivision_method_3 and OpenMesh's subdividers and smoother, plus our other operations alone
+// (no peer offers them) for their speed and scaling.
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
+
+#include <iostream>
+#include <random>
+
+#include "approx/filters.h"
+#include "approx/io.h"
+#include "approx/remeshing.h"
+#include "approx/subdivision.h"
+#include "approx/warps.h"
+#include "harness.h"
+#include "inputs.h"
+#include "peers.h"
+
+using namespace meshpro;
+using namespace meshpro::bench;
+
+namespace {
+
+CgalMesh cgal_mesh(const Mesh& m) {
+  CgalMesh c;
+  c.reserve(static_cast<CgalMesh::size_type>(m.num_vertices()), static_cast<CgalMesh::size_type>(m.num_edges()),
+            static_cast<CgalMesh::size_type>(m.num_faces()));
+  for (const Vec3& p : m.positions()) c.add_vertex({p.x, p.y, p.z});
+  std::vector<CgalMesh::Vertex_index> face;
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    face.clear();
+    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(CgalMesh::Vertex_index(m.to_vertex(h))); });
+    c.add_face(face);
+  }
+  return c;
+}
+
+template <class OM>
+OM openmesh_mesh(const Mesh& m) {
+  OM o;
+  std::vector<typename OM::VertexHandle> vh;
+  for (const Vec3& p : m.positions()) vh.push_back(o.add_vertex({p.x, p.y, p.z}));
+  std::vector<typename OM::VertexHandle> face;
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    face.clear();
+    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(vh[m.to_vertex(h)]); });
+    o.add_face(face);
+  }
+  return o;
+}
+
+// Times one of our operations on a fresh copy of the input.
+void ours(const Options& options, const std::string& operation, const Input& input, const std::function<void(Mesh&)>& op) {
+  measure(options, operation, input.name, input.faces, "meshpro", [&] {
+    Mesh m = read_mesh(input.ply);
+    const double t0 = now();
+    op(m);
+    return Sample{seconds_since(t0), m.num_faces()};
+  });
+}
+
+void bench_loop(const Options& options, const Input& input) {
+  ours(options, "loop", input, loop_subdivision);
+  measure(options, "loop", input.name, input.faces, "CGAL", [&] {
+    CgalMesh c = cgal_mesh(read_mesh(input.ply));
+    const double t0 = now();
+    CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(1));
+    return Sample{seconds_since(t0), c.number_of_faces()};
+  });
+  measure(options, "loop", input.name, input.faces, "OpenMesh", [&] {
+    OpenMeshTri o = openmesh_mesh<OpenMeshTri>(read_mesh(input.ply));
+    OpenMesh::Subdivider::Uniform::LoopT<OpenMeshTri> loop;
+    const double t0 = now();
+    loop.attach(o);
+    loop(1);
+    loop.detach();
+    return Sample{seconds_since(t0), o.n_faces()};
+  });
+}
+
+void bench_catmull_clark(const Options& options, const Input& input) {
+  ours(options, "catmull-clark", input, catmull_clark_subdivision);
+  measure(options, "catmull-clark", input.name, input.faces, "CGAL", [&] {
+    CgalMesh c = cgal_mesh(read_mesh(input.ply));
+    const double t0 = now();
+    CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(1));
+    return Sample{seconds_since(t0), c.number_of_faces()};
+  });
+  measure(options, "catmull-clark", input.name, input.faces, "OpenMesh", [&] {
+    OpenMeshPoly o = openmesh_mesh<OpenMeshPoly>(read_mesh(input.ply));
+    OpenMesh::Subdivider::Uniform::CatmullClarkT<OpenMeshPoly> cc;
+    const double t0 = now();
+    cc.attach(o);
+    cc(1);
+    cc.detach();
+    return Sample{seconds_since(t0), o.n_faces()};
+  });
+}
+
+void bench_smooth(const Options& options, const Input& input) {
+  ours(options, "smooth", input, smooth);
+  // OpenMesh's smoother is a uniform Laplacian, not our Gaussian weights: the nearest peer.
+  measure(options, "smooth", input.name, input.faces, "OpenMesh", [&] {
+    OpenMeshTri o = openmesh_mesh<OpenMeshTri>(read_mesh(input.ply));
+    o.request_vertex_normals();
+    o.request_face_normals();
+    o.update_normals();
+    OpenMesh::Smoother::JacobiLaplaceSmootherT<OpenMeshTri> smoother(o);
+    smoother.initialize(OpenMesh::Smoother::SmootherT<OpenMeshTri>::Tangential_and_Normal,
+                        OpenMesh::Smoother::SmootherT<OpenMeshTri>::C0);
+    const double t0 = now();
+    smoother.smooth(1);
+    return Sample{seconds_since(t0), o.n_faces()};
+  });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Options options = parse_options(argc, argv);
+  std::cout << "bench_ops: " << (options.quick ? "quick" : "full") << " mode, " << options.repetitions << " repetitions\n";
+  for (const Input& input : standard_inputs(options, InputKind::Triangles)) {
+    bench_loop(options, input);
+    bench_smooth(options, input);
+    ours(options, "sharpen", input, sharpen);
+    ours(options, "smoothbilateral", input, smooth_bilateral);
+    ours(options, "inflate", input, [](Mesh& m) { inflate(m, 0.5); });
+    ours(options, "noise", input, [](Mesh& m) {
+      std::mt19937_64 rng(1);
+      add_noise(m, 0.5, rng);
+    });
+    ours(options, "splitfaces", input, split_faces);
+    ours(options, "starfaces", input, [](Mesh& m) { star_faces(m, 0.5); });
+    ours(options, "vertexcluster 0.01", input, [](Mesh& m) { cluster_vertices(m, {0.02, 0.02, 0.02}); });
+  }
+  for (const Input& input : standard_inputs(options, InputKind::Quads)) bench_catmull_clark(options, input);
+  return 0;
+}

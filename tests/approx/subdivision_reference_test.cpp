@@ -1,0 +1,130 @@
+// Loop and Catmull-Clark against the reference implementations: CGAL's Subdivision_method_3 and
+// OpenMesh's subdividers (linked only here and in benchmarks/), on closed meshes, to 1e-12.
+#include <gtest/gtest.h>
+
+#include <CGAL/Simple_cartesian.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <CGAL/Surface_mesh.h>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
+
+#include <algorithm>
+#include <map>
+
+#include "approx/io.h"
+#include "approx/primitives.h"
+#include "approx/subdivision.h"
+#include "test_support.h"
+
+namespace meshpro {
+namespace {
+
+using Cgal = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
+// OpenMesh's LoopT computes in the mesh's Normal type: both must be double.
+struct Traits : OpenMesh::DefaultTraits {
+  typedef OpenMesh::Vec3d Point;
+  typedef OpenMesh::Vec3d Normal;
+};
+using OmTri = OpenMesh::TriMesh_ArrayKernelT<Traits>;
+using OmPoly = OpenMesh::PolyMesh_ArrayKernelT<Traits>;
+
+Cgal to_cgal(const Mesh& m) {
+  Cgal c;
+  for (const Vec3& p : m.positions()) c.add_vertex({p.x, p.y, p.z});
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    std::vector<Cgal::Vertex_index> face;
+    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(Cgal::Vertex_index(m.to_vertex(h))); });
+    c.add_face(face);
+  }
+  return c;
+}
+
+template <class OM>
+OM to_openmesh(const Mesh& m) {
+  OM o;
+  std::vector<typename OM::VertexHandle> vh;
+  for (const Vec3& p : m.positions()) vh.push_back(o.add_vertex({p.x, p.y, p.z}));
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    std::vector<typename OM::VertexHandle> face;
+    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(vh[m.to_vertex(h)]); });
+    o.add_face(face);
+  }
+  return o;
+}
+
+// Every point of `ours` has a partner in `theirs` within tol, and the counts agree. Matched
+// through a grid of cell 1e-6, so vertex order does not matter.
+void expect_same_points(const std::vector<Vec3>& ours, const std::vector<Vec3>& theirs, double tol) {
+  ASSERT_EQ(ours.size(), theirs.size());
+  std::multimap<std::array<long long, 3>, Vec3> grid;
+  auto cell = [](const Vec3& p) { return std::array<long long, 3>{std::llround(p.x * 1e6), std::llround(p.y * 1e6), std::llround(p.z * 1e6)}; };
+  for (const Vec3& p : theirs) grid.emplace(cell(p), p);
+  double worst = 0;
+  for (const Vec3& p : ours) {
+    const auto c = cell(p);
+    double best = 1e300;
+    for (long long dx = -1; dx <= 1; ++dx)
+      for (long long dy = -1; dy <= 1; ++dy)
+        for (long long dz = -1; dz <= 1; ++dz) {
+          auto range = grid.equal_range({c[0] + dx, c[1] + dy, c[2] + dz});
+          for (auto it = range.first; it != range.second; ++it) best = std::min(best, distance(p, it->second));
+        }
+    worst = std::max(worst, best);
+  }
+  EXPECT_LT(worst, tol) << "worst distance to the reference";
+}
+
+std::vector<Vec3> points_of(const Cgal& c) {
+  std::vector<Vec3> out;
+  for (auto v : c.vertices()) out.push_back({c.point(v).x(), c.point(v).y(), c.point(v).z()});
+  return out;
+}
+
+template <class OM>
+std::vector<Vec3> points_of(const OM& o) {
+  std::vector<Vec3> out;
+  for (auto v : o.vertices()) out.push_back({o.point(v)[0], o.point(v)[1], o.point(v)[2]});
+  return out;
+}
+
+TEST(SubdivisionReference, LoopMatchesCgalAndOpenMesh) {
+  for (const Mesh& input : {read_mesh(testing::mesh_path("cos426/ico.off")), geodesic_sphere(5, 2.0), torus(10, 7, 2, 0.7, true),
+                            read_mesh(testing::mesh_path("real/clean/bob_small.ply"))}) {
+    Mesh ours = input;
+    loop_subdivision(ours);
+    loop_subdivision(ours);
+    Cgal c = to_cgal(input);
+    CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(2));
+    expect_same_points(ours.positions(), points_of(c), 1e-12);
+    OmTri o = to_openmesh<OmTri>(input);
+    OpenMesh::Subdivider::Uniform::LoopT<OmTri> loop;
+    loop.attach(o);
+    loop(2);
+    loop.detach();
+    expect_same_points(ours.positions(), points_of(o), 1e-12);
+    EXPECT_EQ(ours.num_faces(), c.number_of_faces());
+  }
+}
+
+TEST(SubdivisionReference, CatmullClarkMatchesCgalAndOpenMesh) {
+  for (const Mesh& input : {read_mesh(testing::mesh_path("cos426/cube.off")), read_mesh(testing::mesh_path("real/polygon/fandisk_quads.off")),
+                            torus(9, 6, 2, 0.6, false), read_mesh(testing::mesh_path("cos426/dodeca.off"))}) {
+    Mesh ours = input;
+    catmull_clark_subdivision(ours);
+    catmull_clark_subdivision(ours);
+    Cgal c = to_cgal(input);
+    CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(2));
+    expect_same_points(ours.positions(), points_of(c), 1e-12);
+    OmPoly o = to_openmesh<OmPoly>(input);
+    OpenMesh::Subdivider::Uniform::CatmullClarkT<OmPoly> cc;
+    cc.attach(o);
+    cc(2);
+    cc.detach();
+    expect_same_points(ours.positions(), points_of(o), 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace meshpro
