@@ -11,9 +11,15 @@ add_library(meshpro_approx STATIC
   io_ray.cpp
   io_stl.cpp
   mesh.cpp
+  parametric.cpp
+  edge_queue.cpp
+  editable_mesh.cpp
+  erosion.cpp
   filters.cpp
   primitives.cpp
+  procedural.cpp
   remeshing.cpp
+  simplification.cpp
   subdivision.cpp
   text_scanner.cpp
   transform.cpp

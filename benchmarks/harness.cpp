@@ -46,6 +46,7 @@ void measure(const Options& options, const std::string& operation, const std::st
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
   std::cout.flush();
+  malloc_trim(0);  // the child's peak memory counts the pages it inherits: start it small
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::close(fds[0]);

@@ -106,8 +106,16 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
 void load_file_arguments(Invocation& inv) {
   for (Step& step : inv.steps)
     for (size_t k = 0; k < step.op->params.size(); ++k)
-      if (step.op->params[k].type == ParamType::File)
-        step.args[k].mesh = std::make_shared<const Mesh>(read_mesh(step.args[k].text));
+      if (step.op->params[k].type == ParamType::File) {
+        Argument& arg = step.args[k];
+        auto soup = std::make_shared<PolygonSoup>(read_soup(arg.text));
+        try {
+          arg.mesh = std::make_shared<const Mesh>(Mesh::from_soup(*soup));
+        } catch (const InputError& e) {
+          throw InputError(arg.text + ": " + e.what());
+        }
+        arg.soup = std::move(soup);
+      }
 }
 
 void run_steps(Context& context, const std::vector<Step>& steps) {

@@ -5,9 +5,14 @@
 #include <sstream>
 
 #include "approx/analysis.h"
+#include "approx/edge_queue.h"
+#include "approx/erosion.h"
 #include "approx/errors.h"
+#include "approx/parametric.h"
+#include "approx/procedural.h"
 #include "approx/filters.h"
 #include "approx/remeshing.h"
+#include "approx/simplification.h"
 #include "approx/subdivision.h"
 #include "approx/transform.h"
 #include "approx/warps.h"
@@ -21,12 +26,28 @@ Vec3 vec(const Arguments& a, size_t first) { return {a[first].number, a[first + 
 // "x radius" parameters: the radius of the working mesh when the operation is reached.
 double times_radius(const Context& c, double value) { return value * bounding_box(c.mesh).radius(); }
 
+// A file parameter as an ordered point list: closed when the file has a face, or when its last
+// point repeats its first.
+PointList point_list(const Argument& a) {
+  PointList list{a.soup->points, a.soup->num_faces() > 0};
+  if (list.points.size() > 1 && list.points.front() == list.points.back()) {
+    list.points.pop_back();
+    list.closed = true;
+  }
+  return list;
+}
+
+int grid_size(const Argument& a, const char* op, const char* name) {
+  if (a.number < 1 || a.number > 1e6) throw UsageError(std::string(op) + ": " + name + " must be between 1 and 1000000");
+  return static_cast<int>(a.number);
+}
+
 void log_repairs(Context& c, const std::string& op, const BuildReport& report) {
   if (c.verbose && c.log && report.any_repair()) *c.log << "meshpro: -" << op << ": " << report.summary() << "\n";
 }
 
 std::vector<Operation> make_registry() {
-  const ParamType R = ParamType::Real, I = ParamType::Int;
+  const ParamType R = ParamType::Real, I = ParamType::Int, F = ParamType::File;
   std::vector<Operation> ops;
   ops.push_back({"translate", {{"dx", R}, {"dy", R}, {"dz", R}}, "move every vertex by (dx, dy, dz)",
                  [](Context& c, const Arguments& a) { translate(c.mesh, vec(a, 0)); }});
@@ -60,6 +81,20 @@ std::vector<Operation> make_registry() {
                  "every face becomes a fan around its centroid, moved along the face normal by factor x the face's "
                  "average edge length",
                  [](Context& c, const Arguments& a) { star_faces(c.mesh, a[0].number); }});
+  ops.push_back({"splitlongedges", {{"len", R}}, "split edges longer than len x radius, longest first, until none is longer",
+                 [](Context& c, const Arguments& a) {
+                   const size_t splits = split_long_edges(c.mesh, times_radius(c, a[0].number));
+                   if (c.verbose && c.log) *c.log << "meshpro: -splitlongedges: " << splits << " edges split\n";
+                 }});
+  ops.push_back({"collapseshortedges", {{"len", R}},
+                 "collapse edges shorter than len x radius to their midpoints, shortest first (collapses that would "
+                 "break manifoldness or flip a face are skipped and counted under -v)",
+                 [](Context& c, const Arguments& a) {
+                   const CollapseReport r = collapse_short_edges(c.mesh, times_radius(c, a[0].number));
+                   if (c.verbose && c.log)
+                     *c.log << "meshpro: -collapseshortedges: " << r.collapsed << " edges collapsed, " << r.skipped_nonmanifold
+                            << " skipped (would break manifoldness), " << r.skipped_flip << " skipped (would flip a face)\n";
+                 }});
   ops.push_back({"vertexcluster", {{"cell", R}},
                  "merge the vertices of each grid cell of size cell x radius into their centroid, removing collapsed "
                  "and duplicate faces",
@@ -77,10 +112,43 @@ std::vector<Operation> make_registry() {
                    cluster_vertices(c.mesh, vec(a, 0), &report);
                    log_repairs(c, "clustervertices", report);
                  }});
+  ops.push_back({"truncate", {{"t", R}},
+                 "cut off every vertex corner t (0-0.5) of the way along its edges, capping with planar faces",
+                 [](Context& c, const Arguments& a) { truncate(c.mesh, a[0].number); }});
+  ops.push_back({"bevel", {{"t", R}}, "truncate by t (0-0.5), then replace every original edge by a new face",
+                 [](Context& c, const Arguments& a) { bevel(c.mesh, a[0].number); }});
+  ops.push_back({"simplify", {{"f", R}},
+                 "quadric-error (Garland-Heckbert) decimation to the fraction f (0-1) of the faces, keeping the mesh "
+                 "manifold and its boundaries",
+                 [](Context& c, const Arguments& a) {
+                   const SimplifyReport r = simplify(c.mesh, a[0].number);
+                   if (c.verbose && c.log)
+                     *c.log << "meshpro: -simplify: " << r.collapsed << " edges collapsed, " << r.skipped << " collapses refused\n";
+                 }});
   ops.push_back({"loop", {}, "Loop subdivision (triangle meshes; boundary rules for open meshes)",
                  [](Context& c, const Arguments&) { loop_subdivision(c.mesh); }});
   ops.push_back({"catmullclark", {}, "Catmull-Clark subdivision of any polygon mesh (boundary rules for open meshes)",
                  [](Context& c, const Arguments&) { catmull_clark_subdivision(c.mesh); }});
+  ops.push_back({"bezier", {{"file", F}, {"m", I}, {"n", I}},
+                 "add the cubic Bezier surface of the m x n control grid in file (4m x 4n vertices, triangulated)",
+                 [](Context& c, const Arguments& a) {
+                   append_mesh(c.mesh, bezier_surface(a[0].soup->points, grid_size(a[1], "-bezier", "m"), grid_size(a[2], "-bezier", "n")));
+                 }});
+  ops.push_back({"bspline", {{"file", F}, {"m", I}, {"n", I}},
+                 "add the uniform cubic B-spline surface of the m x n control grid in file (4m x 4n vertices)",
+                 [](Context& c, const Arguments& a) {
+                   append_mesh(c.mesh, bspline_surface(a[0].soup->points, grid_size(a[1], "-bspline", "m"), grid_size(a[2], "-bspline", "n")));
+                 }});
+  ops.push_back({"revolution",
+                 {{"file", F}, {"px", R}, {"py", R}, {"pz", R}, {"vx", R}, {"vy", R}, {"vz", R}, {"angle_step", R}},
+                 "add the surface swept by the profile vertices of file around the axis (p, v) in steps of angle_step radians",
+                 [](Context& c, const Arguments& a) {
+                   append_mesh(c.mesh, revolution_surface(point_list(a[0]), vec(a, 1), vec(a, 4), a[7].number));
+                 }});
+  ops.push_back({"sweep", {{"file1", F}, {"file2", F}},
+                 "add the surface swept by the cross-section polygon of file1 along the centerline of file2 "
+                 "(rotation-minimizing frames; open ends capped)",
+                 [](Context& c, const Arguments& a) { append_mesh(c.mesh, sweep_surface(point_list(a[0]), point_list(a[1]))); }});
   ops.push_back({"analyze", {},
                  "compute vertex normals (area-weighted) and Gaussian curvature (angle defect / mixed area) "
                  "and keep them on the mesh: OFF, OBJ and PLY outputs carry the normals, PLY the curvature",

@@ -24,8 +24,9 @@ struct Param {
 // One parsed parameter value: a number, or a mesh read from a file parameter.
 struct Argument {
   double number = 0;
-  std::string text;                   // the parameter as written (the path, for files)
-  std::shared_ptr<const Mesh> mesh;   // loaded before any operation runs
+  std::string text;                         // the parameter as written (the path, for files)
+  std::shared_ptr<const PolygonSoup> soup;  // the file as read, points in file order
+  std::shared_ptr<const Mesh> mesh;         // the mesh built from it; both loaded before any work
 };
 
 // The state every operation works on.

@@ -17,7 +17,7 @@ endfunction()
 
 meshpro_test(approx_tests
   SOURCES approx/analysis_test.cpp approx/filters_test.cpp approx/io_test.cpp approx/mesh_test.cpp
-          approx/remeshing_test.cpp approx/subdivision_test.cpp approx/transform_test.cpp approx/warps_test.cpp
+          approx/edge_queue_test.cpp approx/erosion_test.cpp approx/parametric_test.cpp approx/procedural_test.cpp approx/remeshing_test.cpp approx/subdivision_test.cpp approx/transform_test.cpp approx/warps_test.cpp
   LIBS meshpro_approx)
 # Agreement with reference implementations (CGAL, OpenMesh), linked only here and in benchmarks/.
 find_package(OpenMesh CONFIG REQUIRED)
