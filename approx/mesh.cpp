@@ -434,6 +434,28 @@ Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out) {
   return mesh;
 }
 
+Mesh Mesh::from_halfedges(std::vector<Vec3> positions, std::vector<Index> to_vertex, std::vector<Index> next,
+                          std::vector<Index> face, size_t num_faces) {
+  Mesh mesh;
+  mesh.positions_ = std::move(positions);
+  mesh.to_vertex_ = std::move(to_vertex);
+  mesh.next_ = std::move(next);
+  mesh.face_ = std::move(face);
+  const size_t nh = mesh.to_vertex_.size();
+  mesh.prev_.resize(nh);
+  mesh.face_halfedge_.assign(num_faces, kInvalid);
+  mesh.vertex_halfedge_.assign(mesh.positions_.size(), kInvalid);
+  for (Index h = 0; h < nh; ++h) {
+    mesh.prev_[mesh.next_[h]] = h;
+    const Index f = mesh.face_[h];
+    if (f != kInvalid && mesh.face_halfedge_[f] == kInvalid) mesh.face_halfedge_[f] = h;
+    const Index from = mesh.to_vertex_[h ^ 1u];
+    Index& out = mesh.vertex_halfedge_[from];
+    if (out == kInvalid || (f == kInvalid && mesh.face_[out] != kInvalid)) out = h;
+  }
+  return mesh;
+}
+
 PolygonSoup Mesh::to_soup() const {
   PolygonSoup soup;
   soup.points = positions_;

@@ -47,6 +47,13 @@ class Mesh {
   // The faces and points of the mesh, in mesh order.
   PolygonSoup to_soup() const;
 
+  // Builds a mesh from complete halfedge connectivity, for algorithms that know it (subdivision):
+  // halfedges in opposite pairs h, h^1; to_vertex, next and face (kInvalid on boundary halfedges)
+  // for each. prev, the face halfedges and the vertex halfedges (boundary ones preferred) are
+  // derived. The caller guarantees the invariants listed at the top of this file.
+  static Mesh from_halfedges(std::vector<Vec3> positions, std::vector<Index> to_vertex, std::vector<Index> next,
+                             std::vector<Index> face, size_t num_faces);
+
   size_t num_vertices() const { return positions_.size(); }
   size_t num_faces() const { return face_halfedge_.size(); }
   size_t num_halfedges() const { return to_vertex_.size(); }
