@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "approx/analysis.h"
 #include "approx/io.h"
 #include "cli/pipeline.h"
 #include "cli/registry.h"
@@ -155,6 +156,63 @@ TEST(Output, UnwritableFolderIsRefusedBeforeAnyWork) {
   EXPECT_EQ(r.code, 4);
   EXPECT_TRUE(r.out.empty());  // -info did not run
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace meshpro::cli
+
+namespace meshpro::cli {
+namespace {
+
+std::string shape(const std::string& name) { return meshpro::testing::data_path("shapes/" + name); }
+
+TEST(SurfaceOperations, RevolutionOfTheShippedProfileMakesATorusFromTheEmptyMesh) {
+  const std::string out = temp("torus.off");
+  const Outcome r = run({shape("empty.off"), out, "-revolution", shape("torus_profile.off"), "0", "0", "0", "0", "0", "1", "0.05"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const MeshReport rep = report_mesh(read_mesh(out));
+  EXPECT_TRUE(rep.closed);
+  EXPECT_EQ(rep.genus, 1);
+  const double pi = 3.14159265358979323846;
+  EXPECT_NEAR(rep.volume, 2 * pi * pi * 1.0 * 0.25 * 0.25, 0.01 * 2 * pi * pi * 0.0625);
+}
+
+TEST(SurfaceOperations, BezierAndSweepAddToTheWorkingMesh) {
+  const std::string out = temp("added.off");
+  const Outcome r = run({shape("empty.off"), out, "-bezier", shape("bump_grid_4x4.off"), "4", "4", "-sweep", shape("circle_section.off"),
+                         shape("line_centerline.off")});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Mesh m = read_mesh(out);
+  EXPECT_EQ(count_components(m), 2u);
+  EXPECT_EQ(m.num_vertices(), 16u * 16u + 11u * 24u);
+}
+
+TEST(SurfaceOperations, AControlGridOfTheWrongSizeIsAPreconditionError) {
+  const std::string out = temp("bad-grid.off");
+  std::remove(out.c_str());
+  const Outcome r = run({shape("empty.off"), out, "-bezier", shape("bump_grid_4x4.off"), "3", "4"});
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("-bezier: the control mesh has 16 vertices, but a 3 x 4 grid needs 12"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::ifstream(out).good());
+}
+
+TEST(SurfaceOperations, AMissingOrMalformedExtraMeshIsAnInputErrorBeforeAnyWork) {
+  const Outcome missing = run({shape("empty.off"), temp("x.off"), "-info", "-sweep", shape("no-such.off"), shape("line_centerline.off")});
+  EXPECT_EQ(missing.code, 2);
+  EXPECT_TRUE(missing.out.empty());  // -info did not run
+  EXPECT_NE(missing.err.find("no-such.off: cannot open"), std::string::npos) << missing.err;
+  const Outcome malformed = run({shape("empty.off"), temp("x.off"), "-bezier", meshpro::testing::data_path("malformed/nan_coordinate.off"), "2", "2"});
+  EXPECT_EQ(malformed.code, 2);
+  EXPECT_NE(malformed.err.find("nan_coordinate.off:4:"), std::string::npos) << malformed.err;
+}
+
+TEST(SurfaceOperations, AnImageInputIsAHeightField) {
+  std::string ppm = "P6\n2 2\n255\n";
+  for (int i = 0; i < 4; ++i) ppm.append(3, static_cast<char>(i * 80));
+  const std::string in = temp("field.ppm"), out = temp("field.off");
+  { std::ofstream(in, std::ios::binary) << ppm; }
+  ASSERT_EQ(run({in, out}).code, 0);
+  EXPECT_EQ(read_mesh(out).num_faces(), 1u);
 }
 
 }  // namespace
