@@ -1,5 +1,6 @@
 # Benchmark programs: meshpro against the peers (CGAL, OpenMesh, OpenVDB), linked only here.
 find_package(OpenMesh CONFIG REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # CGAL's Garland-Heckbert policies solve with Eigen
 
 add_library(meshpro_bench_harness STATIC harness.cpp inputs.cpp)
 target_link_libraries(meshpro_bench_harness PUBLIC meshpro_approx)
@@ -10,6 +11,9 @@ target_link_libraries(bench_io PRIVATE meshpro_bench_harness CGAL::CGAL OpenMesh
 
 add_executable(bench_ops bench_ops.cpp)
 target_link_libraries(bench_ops PRIVATE meshpro_bench_harness CGAL::CGAL OpenMeshCore OpenMeshTools)
+
+add_executable(bench_simplify bench_simplify.cpp)
+target_link_libraries(bench_simplify PRIVATE meshpro_bench_harness CGAL::CGAL Eigen3::Eigen)
 
 add_executable(bench_report bench_report.cpp)
 target_compile_options(bench_report PRIVATE ${MESHPRO_WARNINGS})

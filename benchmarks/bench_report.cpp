@@ -17,6 +17,7 @@ struct Row {
   std::string operation, input, tool, status;
   size_t input_faces = 0, output_faces = 0;
   double seconds = 0, peak_mb = 0;
+  double quality = -1;
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
     Row r;
     r.operation = f[0], r.input = f[1], r.input_faces = std::stoull(f[2]), r.tool = f[3];
     r.seconds = std::stod(f[4]), r.peak_mb = std::stod(f[5]), r.output_faces = std::stoull(f[6]), r.status = f[8];
+    if (f.size() > 9 && !f[9].empty()) r.quality = std::stod(f[9]);
     rows.push_back(r);
   }
   // Keyed by (operation, input) in first-seen order.
@@ -107,6 +109,16 @@ int main(int argc, char** argv) {
     const double k = std::log(b->seconds / a->seconds) / std::log(double(b->input_faces) / double(a->input_faces));
     std::cout << "| " << key.first << " | " << key.second << " | " << a->input_faces << ", " << fmt("%.4f", a->seconds) << " | "
               << b->input_faces << ", " << fmt("%.4f", b->seconds) << " | " << fmt("%.2f", k) << " |\n";
+  }
+  bool any_quality = false;
+  for (const Row& r : rows) any_quality = any_quality || r.quality >= 0;
+  if (any_quality) {
+    std::cout << "\n### Quality (symmetric Hausdorff distance to the input / its radius; smaller is better)\n\n"
+                 "| operation | input | tool | output faces | Hausdorff / radius |\n|---|---|---|---|---|\n";
+    for (const Row& r : rows)
+      if (r.quality >= 0)
+        std::cout << "| " << r.operation << " | " << r.input << " | " << r.tool << " | " << r.output_faces << " | " << fmt("%.5f", r.quality)
+                  << " |\n";
   }
   return 0;
 }

@@ -18,13 +18,13 @@ while [ $# -gt 0 ]; do
 done
 mkdir -p "$out/work"
 csv="$out/results.csv"
-echo "operation,input,input_faces,tool,median_seconds,peak_rss_mb,output_faces,repetitions,status" > "$csv"
+echo "operation,input,input_faces,tool,median_seconds,peak_rss_mb,output_faces,repetitions,status,quality" > "$csv"
 shared=""
 [ -d "$top/../shared/meshes/real" ] && shared="$(cd "$top/../shared/meshes/real" && pwd)"
 args=($quick --csv "$csv" --work "$out/work")
 [ -n "$shared" ] && args+=(--shared "$shared")
 
-for program in bench_io bench_ops; do
+for program in bench_io bench_ops bench_simplify; do
   "$bin/benchmarks/$program" "${args[@]}"
 done
 
@@ -37,7 +37,7 @@ if [ -z "$quick" ] && [ -x /usr/bin/time ]; then
     /usr/bin/time -v "$bin/meshpro" "$input" "$out/work/process-out.ply" 2> "$out/work/time.txt"
     wall="$(sed -n 's/.*Elapsed (wall clock) time (h:mm:ss or m:ss): //p' "$out/work/time.txt" | awk -F: '{ if (NF == 3) print $1 * 3600 + $2 * 60 + $3; else print $1 * 60 + $2 }')"
     rss="$(sed -n 's/.*Maximum resident set size (kbytes): //p' "$out/work/time.txt")"
-    echo "whole process: read + write PLY,$name,$faces,meshpro,$wall,$(awk "BEGIN { print $rss / 1024 }"),$faces,1,ok" >> "$csv"
+    echo "whole process: read + write PLY,$name,$faces,meshpro,$wall,$(awk "BEGIN { print $rss / 1024 }"),$faces,1,ok," >> "$csv"
   done
 fi
 
