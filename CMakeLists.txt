@@ -22,6 +22,7 @@ option(MESHPRO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSaniti
 set(MESHPRO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-sign-compare)
 if(MESHPRO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_compile_definitions(MESHPRO_SANITIZED=1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 

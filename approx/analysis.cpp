@@ -42,6 +42,13 @@ Vec3 face_area_vector(const Mesh& mesh, Index f) {
 
 double face_area(const Mesh& mesh, Index f) { return 0.5 * norm(face_area_vector(mesh, f)); }
 
+Vec3 face_centroid(const Mesh& mesh, Index f) {
+  Vec3 sum;
+  size_t n = 0;
+  mesh.for_each_face_halfedge(f, [&](Index h) { sum += mesh.position(mesh.to_vertex(h)); ++n; });
+  return sum / static_cast<double>(n);
+}
+
 std::vector<Vec3> face_normals(const Mesh& mesh) {
   std::vector<Vec3> normals(mesh.num_faces());
   for (Index f = 0; f < mesh.num_faces(); ++f) normals[f] = normalized(face_area_vector(mesh, f));
@@ -218,13 +225,9 @@ MeshReport report_mesh(const Mesh& mesh) {
   const Vec3 origin = r.box.center();
   for (Index f = 0; f < mesh.num_faces(); ++f) {
     r.area += face_area(mesh, f);
-    const Index h0 = mesh.face_halfedge(f);
-    const Vec3 p0 = mesh.position(mesh.to_vertex(h0)) - origin;
-    for (Index h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h)) {
-      const Vec3 p1 = mesh.position(mesh.to_vertex(h)) - origin;
-      const Vec3 p2 = mesh.position(mesh.to_vertex(mesh.next(h))) - origin;
-      r.volume += dot(p0, cross(p1, p2)) / 6.0;
-    }
+    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      r.volume += dot(mesh.position(a) - origin, cross(mesh.position(b) - origin, mesh.position(c) - origin)) / 6.0;
+    });
   }
   if (mesh.num_edges() > 0) {
     r.min_edge = std::numeric_limits<double>::infinity();

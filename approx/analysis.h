@@ -27,6 +27,8 @@ BoundingBox bounding_box(const Mesh& mesh);
 // Twice the face's area times its unit normal (Newell's method, exact for planar polygons).
 Vec3 face_area_vector(const Mesh& mesh, Index f);
 double face_area(const Mesh& mesh, Index f);
+// The average of the face's corners.
+Vec3 face_centroid(const Mesh& mesh, Index f);
 std::vector<Vec3> face_normals(const Mesh& mesh);
 std::vector<Vec3> vertex_normals(const Mesh& mesh);
 // The mean length of the edges at each vertex (0 for isolated vertices).

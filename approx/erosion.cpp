@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <string>
 
+#include "approx/analysis.h"
 #include "approx/errors.h"
 
 namespace meshpro {
@@ -65,12 +66,7 @@ void bevel(Mesh& mesh, double t) {
   check_t("-bevel", t, false);
   require_closed(mesh, "-bevel");
   std::vector<Vec3> centroid(mesh.num_faces());
-  for (Index f = 0; f < mesh.num_faces(); ++f) {
-    Vec3 c;
-    size_t n = 0;
-    mesh.for_each_face_halfedge(f, [&](Index h) { c += mesh.position(mesh.to_vertex(h)); ++n; });
-    centroid[f] = c / static_cast<double>(n);
-  }
+  for (Index f = 0; f < mesh.num_faces(); ++f) centroid[f] = face_centroid(mesh, f);
   // Each halfedge h (in face f) owns two points of f's shrunken copy: near its tail and near its head.
   PolygonSoup soup;
   std::vector<uint32_t> near_tail(mesh.num_halfedges()), near_head(mesh.num_halfedges());

@@ -46,10 +46,7 @@ void smooth_bilateral(Mesh& mesh) {
   std::vector<Vec3> centroids(mesh.num_faces());
   std::vector<double> areas(mesh.num_faces());
   for (Index f = 0; f < mesh.num_faces(); ++f) {
-    Vec3 c;
-    size_t n = 0;
-    mesh.for_each_face_halfedge(f, [&](Index h) { c += mesh.position(mesh.to_vertex(h)); ++n; });
-    centroids[f] = c / static_cast<double>(n);
+    centroids[f] = face_centroid(mesh, f);
     areas[f] = face_area(mesh, f);
   }
   std::vector<Vec3> result = mesh.positions();

@@ -117,16 +117,12 @@ std::string format_stl(const Mesh& mesh) {
     out.binary(static_cast<float>(p.x)).binary(static_cast<float>(p.y)).binary(static_cast<float>(p.z));
   };
   for (Index f = 0; f < mesh.num_faces(); ++f) {
-    // Fan from the face's first corner.
-    const Index h0 = mesh.face_halfedge(f);
-    const Vec3& a = mesh.position(mesh.to_vertex(h0));
-    for (Index h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h)) {
-      const Vec3& b = mesh.position(mesh.to_vertex(h));
-      const Vec3& c = mesh.position(mesh.to_vertex(mesh.next(h)));
+    mesh.for_each_fan_triangle(f, [&](Index ia, Index ib, Index ic) {
+      const Vec3 &a = mesh.position(ia), &b = mesh.position(ib), &c = mesh.position(ic);
       point(normalized(cross(b - a, c - a)));
       point(a), point(b), point(c);
       out.binary(uint16_t{0});
-    }
+    });
   }
   return out.take();
 }

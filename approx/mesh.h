@@ -106,6 +106,14 @@ class Mesh {
     Index h = h0;
     do { fn(h); h = next_[h ^ 1u]; } while (h != h0);
   }
+  // Calls fn(a, b, c) with the vertices of each triangle of the fan of face f from its first
+  // corner: the one triangulation every fan-based computation (volume, STL, tests) agrees on.
+  template <class Fn>
+  void for_each_fan_triangle(Index f, Fn&& fn) const {
+    const Index h0 = face_halfedge_[f];
+    const Index a = to_vertex_[h0];
+    for (Index h = next_[h0]; next_[h] != h0; h = next_[h]) fn(a, to_vertex_[h], to_vertex_[next_[h]]);
+  }
   size_t face_degree(Index f) const;
   size_t valence(Index v) const;
 

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "approx/analysis.h"
 #include "approx/errors.h"
 
 namespace meshpro {
@@ -39,11 +40,18 @@ Refined split_old_edges(const Mesh& m, size_t total_halfedges) {
   return r;
 }
 
-// The two boundary neighbours of a boundary vertex.
-void boundary_neighbours(const Mesh& m, Index v, Vec3& before, Vec3& after) {
-  const Index out = m.vertex_halfedge(v);  // the boundary halfedge leaving v
-  after = m.position(m.to_vertex(out));
-  before = m.position(m.from_vertex(m.prev(out)));
+// The rules Loop and Catmull-Clark share: an isolated vertex stays, a boundary vertex follows the
+// cubic B-spline curve rule 3/4 v + 1/8 (b1 + b2) along its boundary. False for interior vertices.
+bool shared_vertex_rule(const Mesh& m, Index v, Vec3& out) {
+  const Vec3& p = m.position(v);
+  if (m.is_isolated(v)) {
+    out = p;
+    return true;
+  }
+  if (!m.is_boundary_vertex(v)) return false;
+  const Index leaving = m.vertex_halfedge(v);  // the boundary halfedge leaving v
+  out = p * 0.75 + (m.position(m.to_vertex(leaving)) + m.position(m.from_vertex(m.prev(leaving)))) * 0.125;
+  return true;
 }
 }  // namespace
 
@@ -57,13 +65,7 @@ void loop_subdivision(Mesh& mesh) {
   points.resize(nv + ne);
   for (Index v = 0; v < nv; ++v) {
     const Vec3& p = mesh.position(v);
-    if (mesh.is_isolated(v)) {
-      points[v] = p;
-    } else if (mesh.is_boundary_vertex(v)) {
-      Vec3 a, b;
-      boundary_neighbours(mesh, v, a, b);
-      points[v] = p * 0.75 + (a + b) * 0.125;
-    } else {
+    if (!shared_vertex_rule(mesh, v, points[v])) {
       Vec3 sum;
       size_t n = 0;
       mesh.for_each_outgoing(v, [&](Index h) { sum += mesh.position(mesh.to_vertex(h)); ++n; });
@@ -115,13 +117,7 @@ void catmull_clark_subdivision(Mesh& mesh) {
   std::vector<Vec3> points;
   points.resize(nv + ne + nf);
   std::vector<Vec3> face_point(nf);
-  for (Index f = 0; f < nf; ++f) {
-    Vec3 sum;
-    size_t n = 0;
-    mesh.for_each_face_halfedge(f, [&](Index h) { sum += mesh.position(mesh.to_vertex(h)); ++n; });
-    face_point[f] = sum / static_cast<double>(n);
-    points[nv + ne + f] = face_point[f];
-  }
+  for (Index f = 0; f < nf; ++f) points[nv + ne + f] = face_point[f] = face_centroid(mesh, f);
   for (Index e = 0; e < ne; ++e) {
     const Index h = Mesh::edge_halfedge(e), o = Mesh::opposite(h);
     const Vec3 mid = (mesh.position(mesh.to_vertex(h)) + mesh.position(mesh.to_vertex(o))) * 0.5;
@@ -130,13 +126,7 @@ void catmull_clark_subdivision(Mesh& mesh) {
   }
   for (Index v = 0; v < nv; ++v) {
     const Vec3& p = mesh.position(v);
-    if (mesh.is_isolated(v)) {
-      points[v] = p;
-    } else if (mesh.is_boundary_vertex(v)) {
-      Vec3 a, b;
-      boundary_neighbours(mesh, v, a, b);
-      points[v] = p * 0.75 + (a + b) * 0.125;
-    } else {
+    if (!shared_vertex_rule(mesh, v, points[v])) {
       Vec3 faces, mids;
       size_t n = 0;
       mesh.for_each_outgoing(v, [&](Index h) {

@@ -15,6 +15,10 @@ target_link_libraries(bench_ops PRIVATE meshpro_bench_harness CGAL::CGAL OpenMes
 add_executable(bench_simplify bench_simplify.cpp)
 target_link_libraries(bench_simplify PRIVATE meshpro_bench_harness CGAL::CGAL Eigen3::Eigen)
 
+# One translation unit holds every exact-kernel template of the benchmarks (slow to compile).
+add_executable(bench_peers bench_peers.cpp)
+target_link_libraries(bench_peers PRIVATE meshpro_bench_harness CGAL::CGAL Eigen3::Eigen OpenVDB::openvdb TBB::tbb)
+
 add_executable(bench_report bench_report.cpp)
 target_compile_options(bench_report PRIVATE ${MESHPRO_WARNINGS})
 

@@ -24,34 +24,6 @@ using namespace meshpro::bench;
 
 namespace {
 
-CgalMesh cgal_mesh(const Mesh& m) {
-  CgalMesh c;
-  c.reserve(static_cast<CgalMesh::size_type>(m.num_vertices()), static_cast<CgalMesh::size_type>(m.num_edges()),
-            static_cast<CgalMesh::size_type>(m.num_faces()));
-  for (const Vec3& p : m.positions()) c.add_vertex({p.x, p.y, p.z});
-  std::vector<CgalMesh::Vertex_index> face;
-  for (Index f = 0; f < m.num_faces(); ++f) {
-    face.clear();
-    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(CgalMesh::Vertex_index(m.to_vertex(h))); });
-    c.add_face(face);
-  }
-  return c;
-}
-
-template <class OM>
-OM openmesh_mesh(const Mesh& m) {
-  OM o;
-  std::vector<typename OM::VertexHandle> vh;
-  for (const Vec3& p : m.positions()) vh.push_back(o.add_vertex({p.x, p.y, p.z}));
-  std::vector<typename OM::VertexHandle> face;
-  for (Index f = 0; f < m.num_faces(); ++f) {
-    face.clear();
-    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(vh[m.to_vertex(h)]); });
-    o.add_face(face);
-  }
-  return o;
-}
-
 // Times one of our operations on a fresh copy of the input.
 void ours(const Options& options, const std::string& operation, const Input& input, const std::function<void(Mesh&)>& op) {
   measure(options, operation, input.name, input.faces, "meshpro", [&] {
@@ -65,13 +37,13 @@ void ours(const Options& options, const std::string& operation, const Input& inp
 void bench_loop(const Options& options, const Input& input) {
   ours(options, "loop", input, loop_subdivision);
   measure(options, "loop", input.name, input.faces, "CGAL", [&] {
-    CgalMesh c = cgal_mesh(read_mesh(input.ply));
+    CgalMesh c = to_cgal(read_mesh(input.ply));
     const double t0 = now();
     CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(1));
     return Sample{seconds_since(t0), c.number_of_faces()};
   });
   measure(options, "loop", input.name, input.faces, "OpenMesh", [&] {
-    OpenMeshTri o = openmesh_mesh<OpenMeshTri>(read_mesh(input.ply));
+    OpenMeshTri o = to_openmesh<OpenMeshTri>(read_mesh(input.ply));
     OpenMesh::Subdivider::Uniform::LoopT<OpenMeshTri> loop;
     const double t0 = now();
     loop.attach(o);
@@ -84,13 +56,13 @@ void bench_loop(const Options& options, const Input& input) {
 void bench_catmull_clark(const Options& options, const Input& input) {
   ours(options, "catmull-clark", input, catmull_clark_subdivision);
   measure(options, "catmull-clark", input.name, input.faces, "CGAL", [&] {
-    CgalMesh c = cgal_mesh(read_mesh(input.ply));
+    CgalMesh c = to_cgal(read_mesh(input.ply));
     const double t0 = now();
     CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(1));
     return Sample{seconds_since(t0), c.number_of_faces()};
   });
   measure(options, "catmull-clark", input.name, input.faces, "OpenMesh", [&] {
-    OpenMeshPoly o = openmesh_mesh<OpenMeshPoly>(read_mesh(input.ply));
+    OpenMeshPoly o = to_openmesh<OpenMeshPoly>(read_mesh(input.ply));
     OpenMesh::Subdivider::Uniform::CatmullClarkT<OpenMeshPoly> cc;
     const double t0 = now();
     cc.attach(o);
@@ -104,7 +76,7 @@ void bench_smooth(const Options& options, const Input& input) {
   ours(options, "smooth", input, smooth);
   // OpenMesh's smoother is a uniform Laplacian, not our Gaussian weights: the nearest peer.
   measure(options, "smooth", input.name, input.faces, "OpenMesh", [&] {
-    OpenMeshTri o = openmesh_mesh<OpenMeshTri>(read_mesh(input.ply));
+    OpenMeshTri o = to_openmesh<OpenMeshTri>(read_mesh(input.ply));
     o.request_vertex_normals();
     o.request_face_normals();
     o.update_normals();

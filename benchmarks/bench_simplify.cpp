@@ -21,17 +21,6 @@ namespace SMS = CGAL::Surface_mesh_simplification;
 
 namespace {
 
-CgalMesh cgal_mesh(const Mesh& m) {
-  CgalMesh c;
-  for (const Vec3& p : m.positions()) c.add_vertex({p.x, p.y, p.z});
-  for (Index f = 0; f < m.num_faces(); ++f) {
-    std::vector<CgalMesh::Vertex_index> face;
-    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(CgalMesh::Vertex_index(m.to_vertex(h))); });
-    c.add_face(face);
-  }
-  return c;
-}
-
 double hausdorff_over_radius(const CgalMesh& a, const CgalMesh& b, double radius) {
   const double d = CGAL::Polygon_mesh_processing::approximate_symmetric_Hausdorff_distance<CGAL::Sequential_tag>(
       a, b, CGAL::parameters::number_of_points_per_area_unit(4000.0 / std::max(1e-300, radius * radius)),
@@ -57,11 +46,11 @@ int main(int argc, char** argv) {
       const double t0 = now();
       simplify(m, fraction);
       const double seconds = seconds_since(t0);
-      return Sample{seconds, m.num_faces(), hausdorff_over_radius(cgal_mesh(original), cgal_mesh(m), bounding_box(original).radius())};
+      return Sample{seconds, m.num_faces(), hausdorff_over_radius(to_cgal(original), to_cgal(m), bounding_box(original).radius())};
     });
     measure(options, op, input.name, input.faces, "CGAL", [&] {
       const Mesh original = read_mesh(input.ply);
-      CgalMesh c = cgal_mesh(original);
+      CgalMesh c = to_cgal(original);
       const CgalMesh reference = c;
       SMS::Count_stop_predicate<CgalMesh> stop(target_edges);  // CGAL 5.5 stops on edge counts
       SMS::GarlandHeckbert_plane_policies<CgalMesh, CgalKernel> policies(c);

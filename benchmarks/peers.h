@@ -5,6 +5,10 @@
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <vector>
+
+#include "approx/mesh.h"
+
 namespace meshpro::bench {
 
 using CgalKernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -17,5 +21,35 @@ struct OpenMeshTraits : public OpenMesh::DefaultTraits {
 };
 using OpenMeshPoly = OpenMesh::PolyMesh_ArrayKernelT<OpenMeshTraits>;
 using OpenMeshTri = OpenMesh::TriMesh_ArrayKernelT<OpenMeshTraits>;
+
+// Our mesh in the peers' structures, vertex for vertex and face for face.
+inline CgalMesh to_cgal(const Mesh& m) {
+  CgalMesh c;
+  c.reserve(static_cast<CgalMesh::size_type>(m.num_vertices()), static_cast<CgalMesh::size_type>(m.num_edges()),
+            static_cast<CgalMesh::size_type>(m.num_faces()));
+  for (const Vec3& p : m.positions()) c.add_vertex({p.x, p.y, p.z});
+  std::vector<CgalMesh::Vertex_index> face;
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    face.clear();
+    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(CgalMesh::Vertex_index(m.to_vertex(h))); });
+    c.add_face(face);
+  }
+  return c;
+}
+
+template <class OM>
+OM to_openmesh(const Mesh& m) {
+  OM o;
+  std::vector<typename OM::VertexHandle> vh;
+  vh.reserve(m.num_vertices());
+  for (const Vec3& p : m.positions()) vh.push_back(o.add_vertex({p.x, p.y, p.z}));
+  std::vector<typename OM::VertexHandle> face;
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    face.clear();
+    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(vh[m.to_vertex(h)]); });
+    o.add_face(face);
+  }
+  return o;
+}
 
 }  // namespace meshpro::bench

@@ -24,7 +24,7 @@ shared=""
 args=($quick --csv "$csv" --work "$out/work")
 [ -n "$shared" ] && args+=(--shared "$shared")
 
-for program in bench_io bench_ops bench_simplify; do
+for program in bench_io bench_ops bench_simplify bench_peers; do
   "$bin/benchmarks/$program" "${args[@]}"
 done
 

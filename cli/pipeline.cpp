@@ -75,7 +75,11 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
   std::vector<std::string> positional;
   for (size_t i = 0; i < args.size();) {
     const std::string& a = args[i++];
-    if (a == "-help" || a == "--help" || a == "-h") { inv.help = true; continue; }
+    if (a == "-help" || a == "--help" || a == "-h") {
+      inv.help = true;
+      if (i < args.size() && args[i] == "markdown") inv.help_markdown = true, ++i;
+      continue;
+    }
     if (a == "-v") { inv.verbose = true; continue; }
     if (a.size() > 1 && a[0] == '-') {
       const Operation* op = find_operation(std::string_view(a).substr(1));
@@ -136,7 +140,7 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
   try {
     Invocation inv = parse_arguments(args);
     if (inv.help) {
-      out << help_text();
+      out << (inv.help_markdown ? markdown_table() : help_text());
       return 0;
     }
     check_output_path(inv.input, inv.output);

@@ -15,6 +15,7 @@ struct Step {
 
 struct Invocation {
   bool help = false;
+  bool help_markdown = false;
   bool verbose = false;
   std::string input, output;
   std::vector<Step> steps;

@@ -130,7 +130,7 @@ std::vector<Operation> make_registry() {
   ops.push_back({"catmullclark", {}, "Catmull-Clark subdivision of any polygon mesh (boundary rules for open meshes)",
                  [](Context& c, const Arguments&) { catmull_clark_subdivision(c.mesh); }});
   ops.push_back({"bezier", {{"file", F}, {"m", I}, {"n", I}},
-                 "add the cubic Bezier surface of the m x n control grid in file (4m x 4n vertices, triangulated)",
+                 "add the Bezier surface of the m x n control grid in file (degree m-1 by n-1: cubic for 4 x 4; 4m x 4n vertices, triangulated)",
                  [](Context& c, const Arguments& a) {
                    append_mesh(c.mesh, bezier_surface(a[0].soup->points, grid_size(a[1], "-bezier", "m"), grid_size(a[2], "-bezier", "n")));
                  }});
@@ -186,6 +186,12 @@ std::string parameter_list(const Operation& op) {
   return s;
 }
 
+std::string markdown_table() {
+  std::string s = "| operation | parameters | what it does |\n|---|---|---|\n";
+  for (const Operation& op : operations()) s += "| `-" + op.name + "` | " + parameter_list(op) + " | " + op.help + " |\n";
+  return s;
+}
+
 std::string help_text() {
   std::ostringstream out;
   out << "usage: meshpro IN OUT [-op [param ...]] ...\n"
@@ -202,7 +208,7 @@ std::string help_text() {
     out << "  " << head << std::string(width + 2 - head.size(), ' ') << op.help << "\n";
   }
   out << "\nflags:\n"
-         "  -help" << std::string(width - 3, ' ') << "print this list\n"
+         "  -help" << std::string(width - 3, ' ') << "print this list (-help markdown: as the README's table)\n"
          "  -v" << std::string(width, ' ') << "print per-operation timing and mesh counts on standard error\n"
          "\nexit codes: 0 success, 1 usage, 2 unreadable or malformed input, 3 an operation's precondition "
          "failed, 4 output could not be written\n";

@@ -57,6 +57,8 @@ const Operation* find_operation(std::string_view name);  // name without '-'; nu
 
 // "-rotate angle px py pz vx vy vz   rotate by ..." for every operation.
 std::string help_text();
+// The same list as a Markdown table (| op | parameters | what it does |), for the README.
+std::string markdown_table();
 // "angle px py pz ..." of one operation.
 std::string parameter_list(const Operation& op);
 

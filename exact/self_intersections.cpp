@@ -74,15 +74,12 @@ size_t count_self_intersections(const Mesh& mesh) {
   }
   std::vector<SoupTriangle> triangles;
   triangles.reserve(mesh.num_faces() * 2);
-  std::vector<Index> corners;
   for (Index f = 0; f < mesh.num_faces(); ++f) {
-    corners.clear();
-    mesh.for_each_face_halfedge(f, [&](Index h) { corners.push_back(id[mesh.to_vertex(h)]); });
-    for (size_t k = 1; k + 1 < corners.size(); ++k) {
-      const SoupTriangle t{{corners[0], corners[k], corners[k + 1]}, f};
+    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      const SoupTriangle t{{id[a], id[b], id[c]}, f};
       // Zero-area triangles have no interior to cross (and CGAL's tests reject them).
       if (!CGAL::collinear(points[t.v[0]], points[t.v[1]], points[t.v[2]])) triangles.push_back(t);
-    }
+    });
   }
   std::vector<Box> boxes;
   boxes.reserve(triangles.size());

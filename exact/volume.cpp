@@ -14,15 +14,12 @@ double exact_volume(const Mesh& mesh) {
   // sum of those builds an expression tree whose destruction overflows the stack.
   Exact six_volume = 0;
   for (Index f = 0; f < mesh.num_faces(); ++f) {
-    const Index h0 = mesh.face_halfedge(f);
-    const Vec3& a = mesh.position(mesh.to_vertex(h0));
-    for (Index h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h)) {
-      const Vec3& b = mesh.position(mesh.to_vertex(h));
-      const Vec3& c = mesh.position(mesh.to_vertex(mesh.next(h)));
+    mesh.for_each_fan_triangle(f, [&](Index ia, Index ib, Index ic) {
+      const Vec3 &a = mesh.position(ia), &b = mesh.position(ib), &c = mesh.position(ic);
       const Exact ax(a.x), ay(a.y), az(a.z), bx(b.x), by(b.y), bz(b.z), cx(c.x), cy(c.y), cz(c.z);
       // a . (b x c): six times the signed volume of the tetrahedron (0, a, b, c).
       six_volume += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
-    }
+    });
   }
   return CGAL::to_double(six_volume / Exact(6));
 }

@@ -31,6 +31,6 @@ meshpro_test(voxel_tests
   SOURCES voxel/level_set_test.cpp
   LIBS meshpro_voxel)
 meshpro_test(cli_tests
-  SOURCES cli/malformed_input_test.cpp cli/operations_test.cpp cli/pipeline_test.cpp
+  SOURCES cli/bad_input_test.cpp cli/malformed_input_test.cpp cli/operations_test.cpp cli/pipeline_test.cpp
   LIBS meshpro_cli)
 add_dependencies(cli_tests meshpro)

@@ -2,10 +2,8 @@
 // OpenMesh's subdividers (linked only here and in benchmarks/), on closed meshes, to 1e-12.
 #include <gtest/gtest.h>
 
-#include <CGAL/Simple_cartesian.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
-#include <CGAL/Surface_mesh.h>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>  // before the subdividers, which need them
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
@@ -16,43 +14,17 @@
 #include "approx/io.h"
 #include "approx/primitives.h"
 #include "approx/subdivision.h"
+#include "benchmarks/peers.h"
 #include "test_support.h"
 
 namespace meshpro {
 namespace {
 
-using Cgal = CGAL::Surface_mesh<CGAL::Simple_cartesian<double>::Point_3>;
-// OpenMesh's LoopT computes in the mesh's Normal type: both must be double.
-struct Traits : OpenMesh::DefaultTraits {
-  typedef OpenMesh::Vec3d Point;
-  typedef OpenMesh::Vec3d Normal;
-};
-using OmTri = OpenMesh::TriMesh_ArrayKernelT<Traits>;
-using OmPoly = OpenMesh::PolyMesh_ArrayKernelT<Traits>;
-
-Cgal to_cgal(const Mesh& m) {
-  Cgal c;
-  for (const Vec3& p : m.positions()) c.add_vertex({p.x, p.y, p.z});
-  for (Index f = 0; f < m.num_faces(); ++f) {
-    std::vector<Cgal::Vertex_index> face;
-    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(Cgal::Vertex_index(m.to_vertex(h))); });
-    c.add_face(face);
-  }
-  return c;
-}
-
-template <class OM>
-OM to_openmesh(const Mesh& m) {
-  OM o;
-  std::vector<typename OM::VertexHandle> vh;
-  for (const Vec3& p : m.positions()) vh.push_back(o.add_vertex({p.x, p.y, p.z}));
-  for (Index f = 0; f < m.num_faces(); ++f) {
-    std::vector<typename OM::VertexHandle> face;
-    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(vh[m.to_vertex(h)]); });
-    o.add_face(face);
-  }
-  return o;
-}
+using bench::CgalMesh;
+using bench::OpenMeshPoly;
+using bench::OpenMeshTri;
+using bench::to_cgal;
+using bench::to_openmesh;
 
 // Every point of `ours` has a partner in `theirs` within tol, and the counts agree. Matched
 // through a grid of cell 1e-6, so vertex order does not matter.
@@ -76,7 +48,7 @@ void expect_same_points(const std::vector<Vec3>& ours, const std::vector<Vec3>& 
   EXPECT_LT(worst, tol) << "worst distance to the reference";
 }
 
-std::vector<Vec3> points_of(const Cgal& c) {
+std::vector<Vec3> points_of(const CgalMesh& c) {
   std::vector<Vec3> out;
   for (auto v : c.vertices()) out.push_back({c.point(v).x(), c.point(v).y(), c.point(v).z()});
   return out;
@@ -95,11 +67,11 @@ TEST(SubdivisionReference, LoopMatchesCgalAndOpenMesh) {
     Mesh ours = input;
     loop_subdivision(ours);
     loop_subdivision(ours);
-    Cgal c = to_cgal(input);
+    CgalMesh c = to_cgal(input);
     CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(2));
     expect_same_points(ours.positions(), points_of(c), 1e-12);
-    OmTri o = to_openmesh<OmTri>(input);
-    OpenMesh::Subdivider::Uniform::LoopT<OmTri> loop;
+    OpenMeshTri o = to_openmesh<OpenMeshTri>(input);
+    OpenMesh::Subdivider::Uniform::LoopT<OpenMeshTri> loop;
     loop.attach(o);
     loop(2);
     loop.detach();
@@ -114,11 +86,11 @@ TEST(SubdivisionReference, CatmullClarkMatchesCgalAndOpenMesh) {
     Mesh ours = input;
     catmull_clark_subdivision(ours);
     catmull_clark_subdivision(ours);
-    Cgal c = to_cgal(input);
+    CgalMesh c = to_cgal(input);
     CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(2));
     expect_same_points(ours.positions(), points_of(c), 1e-12);
-    OmPoly o = to_openmesh<OmPoly>(input);
-    OpenMesh::Subdivider::Uniform::CatmullClarkT<OmPoly> cc;
+    OpenMeshPoly o = to_openmesh<OpenMeshPoly>(input);
+    OpenMesh::Subdivider::Uniform::CatmullClarkT<OpenMeshPoly> cc;
     cc.attach(o);
     cc(2);
     cc.detach();

@@ -42,6 +42,20 @@ TEST(Help, ListsEveryRegisteredOperationWithItsParameters) {
   }
 }
 
+TEST(Help, TheReadmeTableIsTheRegistrysTable) {
+  std::ifstream in(std::string(MESHPRO_TEST_DATA) + "/../../README.md");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string readme = buffer.str();
+  const std::string begin = "<!-- operations:begin -->\n", end = "<!-- operations:end -->";
+  const size_t b = readme.find(begin), e = readme.find(end);
+  ASSERT_NE(b, std::string::npos);
+  ASSERT_NE(e, std::string::npos);
+  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), markdown_table())
+      << "regenerate the README table with: build/meshpro -help markdown";
+  EXPECT_EQ(run({"-help", "markdown"}).out, markdown_table());
+}
+
 TEST(Help, TheOriginalParameterOrderIsKept) {
   EXPECT_EQ(parameter_list(*find_operation("rotate")), "angle px py pz vx vy vz");
   EXPECT_EQ(parameter_list(*find_operation("translate")), "dx dy dz");

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (in
+# build-sanitize/), benchmarks excluded: run by .ci/run after the normal test command.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DMESHPRO_SANITIZE=ON -DMESHPRO_BUILD_BENCHMARKS=OFF > build-sanitize.configure.log 2>&1 || { cat build-sanitize.configure.log; exit 1; }
+cmake --build build-sanitize -j"$(nproc)"
+cd build-sanitize
+# halt_on_error: any report fails the test that triggered it.
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+ctest --output-on-failure -j"$(nproc)"

@@ -1,0 +1,55 @@
+#pragma once
+// Sample arguments for every registered operation, shared by the table-driven tests
+// (operations_test.cpp, bad_input_test.cpp). An operation missing here fails both.
+#include <map>
+#include <string>
+#include <vector>
+
+#include "test_support.h"
+
+namespace meshpro::cli {
+
+enum class Input { Triangles, Quads };
+enum class Closed { Kept, MayOpen, Added };
+
+struct Row {
+  std::vector<std::string> args;
+  Input input;
+  Closed closed;
+};
+
+inline const std::map<std::string, Row>& table() {
+  const std::string shapes = meshpro::testing::data_path("shapes/");
+  static const std::map<std::string, Row> rows = {
+      {"translate", {{"1", "2", "3"}, Input::Triangles, Closed::Kept}},
+      {"scale", {{"2", "0.5", "1"}, Input::Triangles, Closed::Kept}},
+      {"rotate", {{"1", "0", "0", "0", "1", "1", "0"}, Input::Triangles, Closed::Kept}},
+      {"noise", {{"0.3"}, Input::Triangles, Closed::Kept}},
+      {"inflate", {{"0.5"}, Input::Triangles, Closed::Kept}},
+      {"fun", {{}, Input::Triangles, Closed::Kept}},
+      {"smooth", {{}, Input::Triangles, Closed::Kept}},
+      {"sharpen", {{}, Input::Triangles, Closed::Kept}},
+      {"smoothbilateral", {{}, Input::Triangles, Closed::Kept}},
+      {"truncate", {{"0.3"}, Input::Quads, Closed::Kept}},
+      {"bevel", {{"0.2"}, Input::Quads, Closed::Kept}},
+      {"splitfaces", {{}, Input::Quads, Closed::Kept}},
+      {"starfaces", {{"0.3"}, Input::Quads, Closed::Kept}},
+      {"splitlongedges", {{"0.1"}, Input::Triangles, Closed::Kept}},
+      {"collapseshortedges", {{"0.2"}, Input::Triangles, Closed::Kept}},
+      {"vertexcluster", {{"0.2"}, Input::Triangles, Closed::MayOpen}},
+      {"clustervertices", {{"0.3", "0.2", "0.25"}, Input::Triangles, Closed::MayOpen}},
+      {"simplify", {{"0.3"}, Input::Triangles, Closed::Kept}},
+      {"loop", {{}, Input::Triangles, Closed::Kept}},
+      {"catmullclark", {{}, Input::Quads, Closed::Kept}},
+      {"bezier", {{shapes + "bump_grid_4x4.off", "4", "4"}, Input::Triangles, Closed::Added}},
+      {"bspline", {{shapes + "wave_grid_6x6.off", "6", "6"}, Input::Triangles, Closed::Added}},
+      {"revolution", {{shapes + "torus_profile.off", "0", "0", "0", "0", "0", "1", "0.2"}, Input::Triangles, Closed::Kept}},
+      {"sweep", {{shapes + "circle_section.off", shapes + "helix_centerline.off"}, Input::Triangles, Closed::Kept}},
+      {"analyze", {{}, Input::Triangles, Closed::Kept}},
+      {"info", {{}, Input::Triangles, Closed::Kept}},
+      {"seed", {{"7"}, Input::Triangles, Closed::Kept}},
+  };
+  return rows;
+}
+
+}  // namespace meshpro::cli
