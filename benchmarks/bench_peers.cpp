@@ -57,20 +57,20 @@ Mesh sphere_b(int k) { return geodesic_sphere(k, 1.0, {0.6, 0.2, 0.1}); }
 void bench_union(const Options& options, const Pair& pair) {
   const Mesh a = sphere_a(pair.frequency), b = sphere_b(pair.frequency);
   const size_t faces = a.num_faces() + b.num_faces();
-  measure(options, "union, exact kernel", pair.name, faces, "CGAL", [&] {
+  measure(options, "union (exact kernel)", pair.name, faces, "CGAL", [&] {
     ExactMesh x = as<ExactMesh>(a), y = as<ExactMesh>(b), out;
     const double t0 = now();
     if (!PMP::corefine_and_compute_union(x, y, out)) throw std::runtime_error("union failed");
     return Sample{seconds_since(t0), out.number_of_faces()};
   });
-  measure(options, "union, inexact constructions", pair.name, faces, "CGAL", [&] {
+  measure(options, "union (inexact constructions)", pair.name, faces, "CGAL", [&] {
     CgalMesh x = as<CgalMesh>(a), y = as<CgalMesh>(b), out;
     const double t0 = now();
     if (!PMP::corefine_and_compute_union(x, y, out)) throw std::runtime_error("union failed");
     return Sample{seconds_since(t0), out.number_of_faces()};
   });
   if (pair.frequency <= 32) {
-    measure(options, "union, Nef polyhedra", pair.name, faces, "CGAL", [&] {
+    measure(options, "union (Nef polyhedra)", pair.name, faces, "CGAL", [&] {
       ExactMesh x = as<ExactMesh>(a), y = as<ExactMesh>(b);
       const double t0 = now();
       CGAL::Nef_polyhedron_3<ExactKernel> nx(x), ny(y);
@@ -80,7 +80,7 @@ void bench_union(const Options& options, const Pair& pair) {
       return Sample{seconds_since(t0), out.number_of_faces()};
     });
   }
-  measure(options, "union, voxel r/128", pair.name, faces, "OpenVDB", [&] {
+  measure(options, "union (voxel r/128)", pair.name, faces, "OpenVDB", [&] {
     openvdb::initialize();
     const double voxel = 1.0 / 128;
     auto transform = openvdb::math::Transform::createLinearTransform(voxel);
@@ -109,7 +109,7 @@ void bench_union(const Options& options, const Pair& pair) {
 void bench_repairs(const Options& options, const Pair& pair) {
   const Mesh sphere = sphere_a(pair.frequency);
   const size_t faces = sphere.num_faces();
-  measure(options, "crop by a plane (clip, closed)", pair.name, faces, "CGAL", [&] {
+  measure(options, "crop by a plane (clip_volume)", pair.name, faces, "CGAL", [&] {
     CgalMesh m = as<CgalMesh>(sphere);
     const double t0 = now();
     PMP::clip(m, CgalKernel::Plane_3(0, 0.3, 1, -0.1), CGAL::parameters::clip_volume(true));

@@ -43,6 +43,8 @@ double seconds_since(double start) { return now() - start; }
 
 void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
              const std::string& tool, const std::function<Sample()>& run) {
+  for (const std::string* field : {&operation, &input, &tool})
+    if (field->find(',') != std::string::npos) throw std::runtime_error("benchmark names may not contain commas (CSV): " + *field);
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
   std::cout.flush();

@@ -16,6 +16,8 @@ packages=(
   libglfw3-dev libepoxy-dev libimgui-dev xvfb xauth libgl1-mesa-dri
   # reference implementation for tests and benchmarks
   libopenmesh-dev
+  # fuzzing (libFuzzer) and sanitizers
+  clang libclang-rt-14-dev
   # timing of whole processes in benchmarks
   time
 )
