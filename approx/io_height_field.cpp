@@ -7,6 +7,8 @@
 #include <stb/stb_image.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -19,8 +21,20 @@ PolygonSoup parse_height_field(std::string_view data, const std::string& name) {
   int width = 0, height = 0, channels = 0;
   if (data.size() > static_cast<size_t>(std::numeric_limits<int>::max()))
     throw InputError(name + ": image file too large");
+  // Check the declared size before decoding: a binary PNM must hold every pixel (stb would pad a
+  // short file with zeros), and no image may make more than kMaxPixels vertices.
+  constexpr uint64_t kMaxPixels = uint64_t{1} << 26;
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data.data());
+  if (!stbi_info_from_memory(bytes, static_cast<int>(data.size()), &width, &height, &channels))
+    throw InputError(name + ": cannot decode image: " + stbi_failure_reason());
+  const uint64_t pixel_count = uint64_t(width) * uint64_t(height);
+  if (pixel_count > kMaxPixels)
+    throw InputError(name + ": image of " + std::to_string(width) + " x " + std::to_string(height) + " pixels is too large for a height field");
+  if (data.size() >= 2 && data[0] == 'P' && (data[1] == '5' || data[1] == '6') && data.size() < pixel_count * (data[1] == '6' ? 3 : 1))
+    throw InputError(name + ": the header declares " + std::to_string(width) + " x " + std::to_string(height) +
+                     " pixels but the file is only " + std::to_string(data.size()) + " bytes");
   std::unique_ptr<unsigned char, void (*)(void*)> pixels(
-      stbi_load_from_memory(reinterpret_cast<const unsigned char*>(data.data()), static_cast<int>(data.size()), &width, &height, &channels, 3),
+      stbi_load_from_memory(bytes, static_cast<int>(data.size()), &width, &height, &channels, 3),
       stbi_image_free);
   if (!pixels) throw InputError(name + ": cannot decode image: " + stbi_failure_reason());
   if (width < 2 || height < 2) throw InputError(name + ": a height field needs an image of at least 2 x 2 pixels");

@@ -157,6 +157,7 @@ std::vector<Index> pair_corners(const Corners& corners, size_t num_vertices, OnG
   std::vector<Index> group;
   auto before = [](const Entry& x, const Entry& y) { return x.larger < y.larger || (x.larger == y.larger && x.corner < y.corner); };
   for (size_t v = 0; v < num_vertices; ++v) {
+    if (start[v + 1] - start[v] < 2) continue;  // no edge shared here (and no pointer into an empty buffer)
     Entry* b = order.data() + start[v];
     Entry* e = order.data() + start[v + 1];
     // Buckets hold a vertex's edges to higher-numbered neighbours: a handful, so insertion sort.

@@ -139,6 +139,15 @@ TEST(MeshBuild, KeepsIsolatedVertices) {
   EXPECT_TRUE(m.is_isolated(3));
 }
 
+// Regression, found by fuzz_off: a soup with points and no faces made the edge pairing do pointer
+// arithmetic on an empty buffer (undefined behaviour; reported by the sanitizer test run).
+TEST(MeshBuild, PointsWithoutFacesBuildCleanly) {
+  const Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {}));
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(m.num_vertices(), 3u);
+  EXPECT_EQ(m.num_faces(), 0u);
+}
+
 TEST(MeshBuild, RejectsIndicesOutOfRangeAndNonFiniteCoordinates) {
   EXPECT_THROW(Mesh::from_soup(soup_of(kTetra, {{0, 1, 7}})), InputError);
   EXPECT_THROW(Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {0, std::nan(""), 0}}, {{0, 1, 2}})), InputError);

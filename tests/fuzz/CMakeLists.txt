@@ -1,7 +1,7 @@
 # Fuzz targets (clang's libFuzzer), built only with -DMESHPRO_FUZZ=ON and clang: scripts/fuzz.sh.
 # ctest runs each for a fixed number of runs over its seed corpus; scripts/fuzz.sh --seconds N runs
 # them for as long as wanted.
-set(MESHPRO_FUZZ_RUNS 3000 CACHE STRING "iterations per fuzz target under ctest")
+set(MESHPRO_FUZZ_RUNS 20000 CACHE STRING "iterations per fuzz target under ctest")
 foreach(format off ray obj ply stl image)
   add_executable(fuzz_${format} fuzz_reader.cpp)
   target_compile_definitions(fuzz_${format} PRIVATE MESHPRO_FUZZ_FORMAT="${format}")

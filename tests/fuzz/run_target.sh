@@ -3,7 +3,7 @@
 # Seeds the corpus from the shipped meshes of that format and the malformed corpus, then fuzzes.
 # A crash leaves its input as crash-* in the corpus folder: copy it into tests/data/malformed/.
 set -euo pipefail
-fuzzer="$1"; format="$2"; data="$3"; budget="$4"
+fuzzer="$(cd "$(dirname "$1")" && pwd)/$(basename "$1")"; format="$2"; data="$3"; budget="$4"
 corpus="$(dirname "$fuzzer")/corpus-$format"
 mkdir -p "$corpus"
 case "$format" in
@@ -24,4 +24,7 @@ else
   limit=(-max_total_time="${5:-60}")
 fi
 cd "$(dirname "$fuzzer")"
+# Any sanitizer report is a failure, not a warning.
+export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1"
 exec "$fuzzer" "${limit[@]}" -max_len=65536 -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 "$corpus"
