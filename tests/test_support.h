@@ -13,6 +13,17 @@ namespace meshpro::testing {
 inline std::string data_path(const std::string& relative) { return std::string(MESHPRO_TEST_DATA) + "/" + relative; }
 inline std::string mesh_path(const std::string& relative) { return data_path("meshes/" + relative); }
 
+// A soup from points and faces written out as index lists.
+inline PolygonSoup soup_of(std::vector<Vec3> points, std::vector<std::vector<uint32_t>> faces) {
+  PolygonSoup s;
+  s.points = std::move(points);
+  for (const auto& f : faces) {
+    s.face_vertices.insert(s.face_vertices.end(), f.begin(), f.end());
+    s.close_face();
+  }
+  return s;
+}
+
 // Checks every invariant the mesh promises: halfedge pairing, next/prev cycles, one fan per
 // vertex, boundary outgoing halfedges, consistent orientation.
 inline ::testing::AssertionResult is_valid(const Mesh& m) {

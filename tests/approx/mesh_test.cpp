@@ -13,16 +13,7 @@ namespace {
 
 using testing::is_valid;
 using testing::mesh_path;
-
-PolygonSoup soup_of(std::vector<Vec3> points, std::vector<std::vector<uint32_t>> faces) {
-  PolygonSoup s;
-  s.points = std::move(points);
-  for (const auto& f : faces) {
-    s.face_vertices.insert(s.face_vertices.end(), f.begin(), f.end());
-    s.close_face();
-  }
-  return s;
-}
+using testing::soup_of;
 
 const std::vector<Vec3> kTetra = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
 

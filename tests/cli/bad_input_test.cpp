@@ -17,51 +17,33 @@ namespace meshpro::cli {
 namespace {
 
 using meshpro::testing::is_valid;
+using meshpro::testing::soup_of;
 
 struct BadMesh {
   const char* name;
   PolygonSoup soup;
 };
 
-PolygonSoup soup(std::vector<Vec3> points, std::vector<std::vector<uint32_t>> faces) {
-  PolygonSoup s;
-  s.points = std::move(points);
-  for (const auto& f : faces) {
-    s.face_vertices.insert(s.face_vertices.end(), f.begin(), f.end());
-    s.close_face();
-  }
-  return s;
-}
-
 std::vector<BadMesh> bad_meshes() {
   const double big = 1e300, tiny = 1e-300;
   return {
-      {"empty", soup({}, {})},
-      {"single triangle", soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}})},
-      {"isolated vertices only", soup({{0, 0, 0}, {1, 2, 3}, {4, 5, 6}}, {})},
-      {"zero-area triangles", soup({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 0, 1}}, {{0, 1, 2}, {0, 2, 3}, {1, 2, 3}})},
-      {"duplicate faces", soup({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 1, 2}, {2, 1, 0}})},
-      {"coordinates of 1e300", soup({{big, 0, 0}, {0, big, 0}, {0, 0, big}, {-big, -big, -big}}, {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}})},
-      {"coordinates of 1e-300", soup({{tiny, 0, 0}, {0, tiny, 0}, {0, 0, tiny}, {-tiny, -tiny, -tiny}}, {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}})},
-      {"all points equal", soup({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, {{0, 1, 2}})},
+      {"empty", soup_of({}, {})},
+      {"single triangle", soup_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}})},
+      {"isolated vertices only", soup_of({{0, 0, 0}, {1, 2, 3}, {4, 5, 6}}, {})},
+      {"zero-area triangles", soup_of({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 0, 1}}, {{0, 1, 2}, {0, 2, 3}, {1, 2, 3}})},
+      {"duplicate faces", soup_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 1, 2}, {2, 1, 0}})},
+      {"coordinates of 1e300", soup_of({{big, 0, 0}, {0, big, 0}, {0, 0, big}, {-big, -big, -big}}, {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}})},
+      {"coordinates of 1e-300", soup_of({{tiny, 0, 0}, {0, tiny, 0}, {0, 0, tiny}, {-tiny, -tiny, -tiny}}, {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}})},
+      {"all points equal", soup_of({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, {{0, 1, 2}})},
   };
 }
 
 // Runs one operation; returns "" on success with a valid finite mesh, or the error's exit code.
 std::string run_one(const Operation& op, const std::vector<std::string>& params, const PolygonSoup& input) {
-  std::vector<std::string> args = {"in.off", "out.off", "-" + op.name};
-  args.insert(args.end(), params.begin(), params.end());
   try {
-    Invocation inv = parse_arguments(args);
-    load_file_arguments(inv);
-    Context context;
-    std::ostringstream sink;
-    context.report = &sink;
-    context.log = &sink;
-    context.mesh = Mesh::from_soup(input);
-    run_steps(context, inv.steps);
-    if (!is_valid(context.mesh)) return "invalid mesh";
-    for (const Vec3& p : context.mesh.positions())
+    const Mesh result = run_operation(op, params, Mesh::from_soup(input));
+    if (!is_valid(result)) return "invalid mesh";
+    for (const Vec3& p : result.positions())
       if (!is_finite(p)) return "non-finite coordinate";
     return "";
   } catch (const Error& e) {

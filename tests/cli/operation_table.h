@@ -5,6 +5,10 @@
 #include <string>
 #include <vector>
 
+#include <sstream>
+
+#include "cli/pipeline.h"
+#include "cli/registry.h"
 #include "test_support.h"
 
 namespace meshpro::cli {
@@ -50,6 +54,22 @@ inline const std::map<std::string, Row>& table() {
       {"seed", {{"7"}, Input::Triangles, Closed::Kept}},
   };
   return rows;
+}
+
+// Parses "-op params..." as meshpro would, loads its file parameters, runs it on `input` through
+// the pipeline and returns the result. Throws meshpro::Error as the pipeline does.
+inline Mesh run_operation(const Operation& op, const std::vector<std::string>& params, Mesh input) {
+  std::vector<std::string> args = {"in.off", "out.off", "-" + op.name};
+  args.insert(args.end(), params.begin(), params.end());
+  Invocation inv = parse_arguments(args);
+  load_file_arguments(inv);
+  Context context;
+  std::ostringstream sink;
+  context.report = &sink;
+  context.log = &sink;
+  context.mesh = std::move(input);
+  run_steps(context, inv.steps);
+  return std::move(context.mesh);
 }
 
 }  // namespace meshpro::cli

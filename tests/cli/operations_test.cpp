@@ -32,21 +32,13 @@ TEST(Operations, EachGivesAValidMeshAndKeepsClosedInputsClosed) {
     const auto it = table().find(op.name);
     if (it == table().end()) continue;
     const Row& row = it->second;
-    std::vector<std::string> args = {"in.off", "out.off", "-" + op.name};
-    args.insert(args.end(), row.args.begin(), row.args.end());
-    Invocation inv = parse_arguments(args);
-    load_file_arguments(inv);
-    Context context;
-    std::ostringstream sink;
-    context.report = &sink;
-    context.log = &sink;
-    context.mesh = row.input == Input::Triangles ? geodesic_sphere(6) : read_mesh(mesh_path("cos426/cube.off"));
-    ASSERT_TRUE(context.mesh.is_closed());
-    run_steps(context, inv.steps);
-    EXPECT_TRUE(is_valid(context.mesh));
-    EXPECT_GT(context.mesh.num_faces(), 0u);
-    if (row.closed == Closed::Kept) EXPECT_TRUE(context.mesh.is_closed());
-    for (const Vec3& p : context.mesh.positions()) ASSERT_TRUE(is_finite(p));
+    const Mesh input = row.input == Input::Triangles ? geodesic_sphere(6) : read_mesh(mesh_path("cos426/cube.off"));
+    ASSERT_TRUE(input.is_closed());
+    const Mesh result = run_operation(op, row.args, input);
+    EXPECT_TRUE(is_valid(result));
+    EXPECT_GT(result.num_faces(), 0u);
+    if (row.closed == Closed::Kept) EXPECT_TRUE(result.is_closed());
+    for (const Vec3& p : result.positions()) ASSERT_TRUE(is_finite(p));
   }
 }
 
