@@ -63,7 +63,9 @@ void cluster_vertices(Mesh& mesh, const Vec3& spacing, BuildReport* report) {
   if (box.empty) return;
   struct CellHash {
     size_t operator()(const std::array<int64_t, 3>& c) const {
-      return static_cast<size_t>(c[0] * 73856093 ^ c[1] * 19349663 ^ c[2] * 83492791);
+      // Unsigned arithmetic: cells far from the origin would overflow a signed product.
+      const auto u = [](int64_t x) { return static_cast<uint64_t>(x); };
+      return static_cast<size_t>(u(c[0]) * 73856093u ^ u(c[1]) * 19349663u ^ u(c[2]) * 83492791u);
     }
   };
   std::unordered_map<std::array<int64_t, 3>, uint32_t, CellHash> cell_vertex;

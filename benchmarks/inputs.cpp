@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 
 #include <cmath>
+#include <string>
 
 #include "approx/io.h"
 #include "approx/primitives.h"
@@ -34,11 +35,22 @@ std::vector<Input> standard_inputs(const Options& options, InputKind kind) {
     inputs.push_back(save(options, name, kind == InputKind::Triangles ? geodesic_sphere(n) : quad_sphere(n)));
     if (options.quick) break;
   }
-  if (!options.quick && kind == InputKind::Triangles && !options.shared_meshes.empty()) {
-    for (const char* name : {"armadillo_loop1", "stanford-bunny_mid2"}) {
-      const std::string path = options.shared_meshes + "/big/" + name + ".ply";
+  if (!options.quick && !options.shared_meshes.empty()) {
+    // The real meshes of ../shared/meshes/real: the clean closed ones (triangles, or quads for
+    // Catmull-Clark) and the large scans.
+    const std::vector<const char*> files =
+        kind == InputKind::Triangles
+            ? std::vector<const char*>{"clean/spot.obj", "clean/fandisk.obj", "clean/bunny_watertight.off", "big/armadillo_loop1.ply",
+                                       "big/stanford-bunny_mid2.ply"}
+            : std::vector<const char*>{"polygon/horse_quad.obj", "polygon/fandisk_quads.off"};
+    for (const char* file : files) {
+      const std::string path = options.shared_meshes + "/" + file;
       struct stat st;
-      if (::stat(path.c_str(), &st) == 0) inputs.push_back(save(options, name, read_mesh(path)));
+      if (::stat(path.c_str(), &st) != 0) continue;
+      std::string name = file;
+      name = name.substr(name.find('/') + 1);
+      name = name.substr(0, name.find('.'));
+      inputs.push_back(save(options, name, read_mesh(path)));
     }
   }
   malloc_trim(0);  // give the inputs' memory back, so forked cases start small
