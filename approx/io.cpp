@@ -69,8 +69,9 @@ PolygonSoup read_soup(const std::string& path) {
   throw InputError(path + ": unknown format");
 }
 
-Mesh read_mesh(const std::string& path, BuildReport* report) {
-  const PolygonSoup soup = read_soup(path);
+Mesh read_mesh(const std::string& path, BuildReport* report) { return build_file_mesh(read_soup(path), path, report); }
+
+Mesh build_file_mesh(const PolygonSoup& soup, const std::string& path, BuildReport* report) {
   try {
     return Mesh::from_soup(soup, report);
   } catch (const InputError& e) {

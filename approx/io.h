@@ -22,6 +22,8 @@ MeshFormat format_for_writing(const std::string& path);
 
 PolygonSoup read_soup(const std::string& path);
 Mesh read_mesh(const std::string& path, BuildReport* report = nullptr);
+// Builds the mesh of a soup read from `path`; the builder's errors are prefixed with the path.
+Mesh build_file_mesh(const PolygonSoup& soup, const std::string& path, BuildReport* report = nullptr);
 
 // Parsers on an in-memory file; `name` is used in error messages. Exposed for tests and fuzzers.
 PolygonSoup parse_off(std::string_view data, const std::string& name);

@@ -15,8 +15,8 @@ PolygonSoup parse_ray(std::string_view data, const std::string& name) {
   std::vector<Vec3> normals;
   bool all_normals = true;
   while (true) {
-    in.skip_spaces();
-    while (!in.at_end() && (*in.position() == '\n' || TextScanner::is_space(*in.position()))) in.advance(1);
+    // Not skip_blank_lines_and_comments: every RAY record starts with '#'.
+    while (!in.at_end() && TextScanner::is_space(*in.position())) in.advance(1);
     if (in.at_end()) break;
     const std::string_view record = in.token();
     if (record == "#vertex") {

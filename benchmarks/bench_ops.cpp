@@ -4,8 +4,6 @@
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
-#include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
-#include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 
 #include <iostream>
 #include <random>
@@ -34,42 +32,28 @@ void ours(const Options& options, const std::string& operation, const Input& inp
   });
 }
 
-void bench_loop(const Options& options, const Input& input) {
-  ours(options, "loop", input, loop_subdivision);
-  measure(options, "loop", input.name, input.faces, "CGAL", [&] {
+// One subdivision step by us, CGAL (`cgal`, e.g. Loop_subdivision) and OpenMesh (`Subdivider`).
+template <template <class, class> class Subdivider, class OM>
+void bench_subdivision(const Options& options, const std::string& operation, const Input& input, void (*op)(Mesh&),
+                       void (*cgal)(CgalMesh&)) {
+  ours(options, operation, input, op);
+  measure(options, operation, input.name, input.faces, "CGAL", [&] {
     CgalMesh c = to_cgal(read_mesh(input.ply));
     const double t0 = now();
-    CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(1));
+    cgal(c);
     return Sample{seconds_since(t0), c.number_of_faces()};
   });
-  measure(options, "loop", input.name, input.faces, "OpenMesh", [&] {
-    OpenMeshTri o = to_openmesh<OpenMeshTri>(read_mesh(input.ply));
-    OpenMesh::Subdivider::Uniform::LoopT<OpenMeshTri> loop;
+  measure(options, operation, input.name, input.faces, "OpenMesh", [&] {
+    OM o = to_openmesh<OM>(read_mesh(input.ply));
     const double t0 = now();
-    loop.attach(o);
-    loop(1);
-    loop.detach();
+    openmesh_subdivide<Subdivider>(o, 1);
     return Sample{seconds_since(t0), o.n_faces()};
   });
 }
 
-void bench_catmull_clark(const Options& options, const Input& input) {
-  ours(options, "catmull-clark", input, catmull_clark_subdivision);
-  measure(options, "catmull-clark", input.name, input.faces, "CGAL", [&] {
-    CgalMesh c = to_cgal(read_mesh(input.ply));
-    const double t0 = now();
-    CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(1));
-    return Sample{seconds_since(t0), c.number_of_faces()};
-  });
-  measure(options, "catmull-clark", input.name, input.faces, "OpenMesh", [&] {
-    OpenMeshPoly o = to_openmesh<OpenMeshPoly>(read_mesh(input.ply));
-    OpenMesh::Subdivider::Uniform::CatmullClarkT<OpenMeshPoly> cc;
-    const double t0 = now();
-    cc.attach(o);
-    cc(1);
-    cc.detach();
-    return Sample{seconds_since(t0), o.n_faces()};
-  });
+void cgal_loop(CgalMesh& c) { CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(1)); }
+void cgal_catmull_clark(CgalMesh& c) {
+  CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(1));
 }
 
 void bench_smooth(const Options& options, const Input& input) {
@@ -95,7 +79,7 @@ int main(int argc, char** argv) {
   const Options options = parse_options(argc, argv);
   std::cout << "bench_ops: " << (options.quick ? "quick" : "full") << " mode, " << options.repetitions << " repetitions\n";
   for (const Input& input : standard_inputs(options, InputKind::Triangles)) {
-    bench_loop(options, input);
+    bench_subdivision<OpenMesh::Subdivider::Uniform::LoopT, OpenMeshTri>(options, "loop", input, loop_subdivision, cgal_loop);
     bench_smooth(options, input);
     ours(options, "sharpen", input, sharpen);
     ours(options, "smoothbilateral", input, smooth_bilateral);
@@ -108,6 +92,8 @@ int main(int argc, char** argv) {
     ours(options, "starfaces", input, [](Mesh& m) { star_faces(m, 0.5); });
     ours(options, "vertexcluster 0.01", input, [](Mesh& m) { cluster_vertices(m, {0.02, 0.02, 0.02}); });
   }
-  for (const Input& input : standard_inputs(options, InputKind::Quads)) bench_catmull_clark(options, input);
+  for (const Input& input : standard_inputs(options, InputKind::Quads))
+    bench_subdivision<OpenMesh::Subdivider::Uniform::CatmullClarkT, OpenMeshPoly>(options, "catmull-clark", input, catmull_clark_subdivision,
+                                                                                  cgal_catmull_clark);
   return 0;
 }

@@ -4,6 +4,8 @@
 #include <CGAL/Surface_mesh.h>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
+#include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 
 #include <vector>
 
@@ -50,6 +52,15 @@ OM to_openmesh(const Mesh& m) {
     o.add_face(face);
   }
   return o;
+}
+
+// Runs `steps` steps of an OpenMesh uniform subdivider (LoopT, CatmullClarkT) on `mesh`.
+template <template <class, class> class Subdivider, class OM>
+void openmesh_subdivide(OM& mesh, int steps) {
+  Subdivider<OM, double> subdivider;
+  subdivider.attach(mesh);
+  subdivider(static_cast<size_t>(steps));
+  subdivider.detach();
 }
 
 }  // namespace meshpro::bench

@@ -112,13 +112,8 @@ void load_file_arguments(Invocation& inv) {
     for (size_t k = 0; k < step.op->params.size(); ++k)
       if (step.op->params[k].type == ParamType::File) {
         Argument& arg = step.args[k];
-        auto soup = std::make_shared<PolygonSoup>(read_soup(arg.text));
-        try {
-          arg.mesh = std::make_shared<const Mesh>(Mesh::from_soup(*soup));
-        } catch (const InputError& e) {
-          throw InputError(arg.text + ": " + e.what());
-        }
-        arg.soup = std::move(soup);
+        arg.soup = std::make_shared<const PolygonSoup>(read_soup(arg.text));
+        arg.mesh = std::make_shared<const Mesh>(build_file_mesh(*arg.soup, arg.text));
       }
 }
 

@@ -3,10 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>  // before the subdividers, which need them
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <OpenMesh/Tools/Subdivider/Uniform/CatmullClarkT.hh>
-#include <OpenMesh/Tools/Subdivider/Uniform/LoopT.hh>
 
 #include <algorithm>
 #include <map>
@@ -61,41 +57,36 @@ std::vector<Vec3> points_of(const OM& o) {
   return out;
 }
 
-TEST(SubdivisionReference, LoopMatchesCgalAndOpenMesh) {
-  for (const Mesh& input : {read_mesh(testing::mesh_path("cos426/ico.off")), geodesic_sphere(5, 2.0), torus(10, 7, 2, 0.7, true),
-                            read_mesh(testing::mesh_path("real/clean/bob_small.ply"))}) {
+// Two steps of ours, CGAL's and OpenMesh's on each input: the points agree to 1e-12.
+template <template <class, class> class Subdivider, class OM, class Ours, class Cgal>
+void expect_matches_references(const std::vector<Mesh>& inputs, Ours ours_step, Cgal cgal_steps) {
+  for (const Mesh& input : inputs) {
     Mesh ours = input;
-    loop_subdivision(ours);
-    loop_subdivision(ours);
+    ours_step(ours);
+    ours_step(ours);
     CgalMesh c = to_cgal(input);
-    CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(2));
+    cgal_steps(c);
     expect_same_points(ours.positions(), points_of(c), 1e-12);
-    OpenMeshTri o = to_openmesh<OpenMeshTri>(input);
-    OpenMesh::Subdivider::Uniform::LoopT<OpenMeshTri> loop;
-    loop.attach(o);
-    loop(2);
-    loop.detach();
-    expect_same_points(ours.positions(), points_of(o), 1e-12);
     EXPECT_EQ(ours.num_faces(), c.number_of_faces());
+    OM o = to_openmesh<OM>(input);
+    bench::openmesh_subdivide<Subdivider>(o, 2);
+    expect_same_points(ours.positions(), points_of(o), 1e-12);
   }
 }
 
+TEST(SubdivisionReference, LoopMatchesCgalAndOpenMesh) {
+  expect_matches_references<OpenMesh::Subdivider::Uniform::LoopT, OpenMeshTri>(
+      {read_mesh(testing::mesh_path("cos426/ico.off")), geodesic_sphere(5, 2.0), torus(10, 7, 2, 0.7, true),
+       read_mesh(testing::mesh_path("real/clean/bob_small.ply"))},
+      loop_subdivision, [](CgalMesh& c) { CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(2)); });
+}
+
 TEST(SubdivisionReference, CatmullClarkMatchesCgalAndOpenMesh) {
-  for (const Mesh& input : {read_mesh(testing::mesh_path("cos426/cube.off")), read_mesh(testing::mesh_path("real/polygon/fandisk_quads.off")),
-                            torus(9, 6, 2, 0.6, false), read_mesh(testing::mesh_path("cos426/dodeca.off"))}) {
-    Mesh ours = input;
-    catmull_clark_subdivision(ours);
-    catmull_clark_subdivision(ours);
-    CgalMesh c = to_cgal(input);
-    CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(2));
-    expect_same_points(ours.positions(), points_of(c), 1e-12);
-    OpenMeshPoly o = to_openmesh<OpenMeshPoly>(input);
-    OpenMesh::Subdivider::Uniform::CatmullClarkT<OpenMeshPoly> cc;
-    cc.attach(o);
-    cc(2);
-    cc.detach();
-    expect_same_points(ours.positions(), points_of(o), 1e-12);
-  }
+  expect_matches_references<OpenMesh::Subdivider::Uniform::CatmullClarkT, OpenMeshPoly>(
+      {read_mesh(testing::mesh_path("cos426/cube.off")), read_mesh(testing::mesh_path("real/polygon/fandisk_quads.off")),
+       torus(9, 6, 2, 0.6, false), read_mesh(testing::mesh_path("cos426/dodeca.off"))},
+      catmull_clark_subdivision,
+      [](CgalMesh& c) { CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(2)); });
 }
 
 }  // namespace
