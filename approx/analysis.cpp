@@ -18,13 +18,7 @@ double corner_angle(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 BoundingBox bounding_box(const Mesh& mesh) {
   BoundingBox box;
-  if (mesh.num_vertices() == 0) return box;
-  box.empty = false;
-  box.min = box.max = mesh.position(0);
-  for (const Vec3& p : mesh.positions()) {
-    box.min = {std::min(box.min.x, p.x), std::min(box.min.y, p.y), std::min(box.min.z, p.z)};
-    box.max = {std::max(box.max.x, p.x), std::max(box.max.y, p.y), std::max(box.max.z, p.z)};
-  }
+  for (const Vec3& p : mesh.positions()) box.add(p);
   return box;
 }
 

@@ -6,6 +6,7 @@
 // pi minus them on the boundary) divided by the vertex's mixed area (Meyer et al. 2003: Voronoi
 // area of non-obtuse triangles, half or quarter of obtuse ones; area / n of each n-gon with n > 3).
 // The defects sum to 2 pi chi exactly (discrete Gauss-Bonnet).
+#include <algorithm>
 #include <array>
 #include <map>
 #include <string>
@@ -21,6 +22,19 @@ struct BoundingBox {
   Vec3 center() const { return (min + max) * 0.5; }
   // Half the diagonal: the unit of every "x radius" parameter.
   double radius() const { return empty ? 0.0 : 0.5 * distance(min, max); }
+  void add(const Vec3& p) {
+    if (empty) {
+      min = max = p;
+      empty = false;
+      return;
+    }
+    min = {std::min(min.x, p.x), std::min(min.y, p.y), std::min(min.z, p.z)};
+    max = {std::max(max.x, p.x), std::max(max.y, p.y), std::max(max.z, p.z)};
+  }
+  bool intersects(const BoundingBox& o) const {
+    return !empty && !o.empty && min.x <= o.max.x && o.min.x <= max.x && min.y <= o.max.y && o.min.y <= max.y &&
+           min.z <= o.max.z && o.min.z <= max.z;
+  }
 };
 BoundingBox bounding_box(const Mesh& mesh);
 

@@ -21,6 +21,9 @@
 #include "approx/analysis.h"
 #include "approx/io.h"
 #include "approx/primitives.h"
+#include "exact/boolean.h"
+#include "exact/crop.h"
+#include "exact/exact_mesh.h"
 #include "harness.h"
 #include "peers.h"
 
@@ -31,7 +34,7 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 namespace {
 
 using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
-using ExactMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
+using CgalExactMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
 
 template <class TM>
 TM as(const Mesh& m) {
@@ -54,32 +57,60 @@ struct Pair {
 Mesh sphere_a(int k) { return geodesic_sphere(k); }
 Mesh sphere_b(int k) { return geodesic_sphere(k, 1.0, {0.6, 0.2, 0.1}); }
 
-void bench_union(const Options& options, const Pair& pair) {
-  const Mesh a = sphere_a(pair.frequency), b = sphere_b(pair.frequency);
+// meshpro's -union as the pipeline runs it: operands checked (closed, no self-intersection,
+// oriented), the exact union, and the checked rounding back to doubles.
+Mesh meshpro_union(const Mesh& a, const Mesh& b) {
+  exact::ExactMesh x(a), y(b);
+  exact::prepare_solid(x, "-union", "a", nullptr, &a);
+  exact::prepare_solid(y, "-union", "b", nullptr, &b);
+  exact::boolean(x, y, exact::BooleanOp::Union);
+  return exact::round_to_mesh(x, "union");
+}
+
+void bench_union_pair(const Options& options, const std::string& name, const Mesh& a, const Mesh& b, bool with_nef) {
   const size_t faces = a.num_faces() + b.num_faces();
-  measure(options, "union (exact kernel)", pair.name, faces, "CGAL", [&] {
-    ExactMesh x = as<ExactMesh>(a), y = as<ExactMesh>(b), out;
+  measure(options, "union", name, faces, "meshpro", [&] {
+    const double t0 = now();
+    const Mesh out = meshpro_union(a, b);
+    return Sample{seconds_since(t0), out.num_faces()};
+  });
+  // The exact union alone, without the checks before and after: what the checks cost.
+  measure(options, "union", name, faces, "meshpro boolean only", [&] {
+    exact::ExactMesh x(a, true), y(b, true);
+    x.free_of_self_intersections = y.free_of_self_intersections = true;
+    const double t0 = now();
+    exact::boolean(x, y, exact::BooleanOp::Union);
+    return Sample{seconds_since(t0), x.num_faces()};
+  });
+  measure(options, "union", name, faces, "CGAL exact kernel", [&] {
+    CgalExactMesh x = as<CgalExactMesh>(a), y = as<CgalExactMesh>(b), out;
     const double t0 = now();
     if (!PMP::corefine_and_compute_union(x, y, out)) throw std::runtime_error("union failed");
     return Sample{seconds_since(t0), out.number_of_faces()};
   });
-  measure(options, "union (inexact constructions)", pair.name, faces, "CGAL", [&] {
+  measure(options, "union", name, faces, "CGAL inexact constructions", [&] {
     CgalMesh x = as<CgalMesh>(a), y = as<CgalMesh>(b), out;
     const double t0 = now();
     if (!PMP::corefine_and_compute_union(x, y, out)) throw std::runtime_error("union failed");
     return Sample{seconds_since(t0), out.number_of_faces()};
   });
-  if (pair.frequency <= 32) {
-    measure(options, "union (Nef polyhedra)", pair.name, faces, "CGAL", [&] {
-      ExactMesh x = as<ExactMesh>(a), y = as<ExactMesh>(b);
+  if (with_nef) {
+    measure(options, "union", name, faces, "CGAL Nef", [&] {
+      CgalExactMesh x = as<CgalExactMesh>(a), y = as<CgalExactMesh>(b);
       const double t0 = now();
       CGAL::Nef_polyhedron_3<ExactKernel> nx(x), ny(y);
       const auto result = nx + ny;
-      ExactMesh out;
+      CgalExactMesh out;
       CGAL::convert_nef_polyhedron_to_polygon_mesh(result, out);
       return Sample{seconds_since(t0), out.number_of_faces()};
     });
   }
+}
+
+void bench_union(const Options& options, const Pair& pair) {
+  const Mesh a = sphere_a(pair.frequency), b = sphere_b(pair.frequency);
+  const size_t faces = a.num_faces() + b.num_faces();
+  bench_union_pair(options, pair.name, a, b, pair.frequency <= 32);
   measure(options, "union (voxel r/128)", pair.name, faces, "OpenVDB", [&] {
     openvdb::initialize();
     const double voxel = 1.0 / 128;
@@ -109,7 +140,16 @@ void bench_union(const Options& options, const Pair& pair) {
 void bench_repairs(const Options& options, const Pair& pair) {
   const Mesh sphere = sphere_a(pair.frequency);
   const size_t faces = sphere.num_faces();
-  measure(options, "crop by a plane (clip_volume)", pair.name, faces, "CGAL", [&] {
+  // The same half: CGAL keeps the negative side of its plane, meshpro the positive side of its.
+  measure(options, "crop and cap", pair.name, faces, "meshpro", [&] {
+    exact::ExactMesh m(sphere);
+    m.free_of_self_intersections = true;
+    const double t0 = now();
+    exact::crop(m, 0, -0.3, -1, 0.1, true);
+    const Mesh out = exact::round_to_mesh(m, "cropcap");
+    return Sample{seconds_since(t0), out.num_faces()};
+  });
+  measure(options, "crop and cap", pair.name, faces, "CGAL clip_volume", [&] {
     CgalMesh m = as<CgalMesh>(sphere);
     const double t0 = now();
     PMP::clip(m, CgalKernel::Plane_3(0, 0.3, 1, -0.1), CGAL::parameters::clip_volume(true));
@@ -172,5 +212,12 @@ int main(int argc, char** argv) {
     bench_union(options, pair);
     bench_repairs(options, pair);
   }
+  // Real pairs shipped with the tests (Cork's balls; EMBER case 582, Thingi10K models, full mode).
+  const std::string booleans = std::string(MESHPRO_TEST_DATA) + "/meshes/real/booleans/";
+  bench_union_pair(options, "ballA + ballB (real)", read_mesh(booleans + "ballA_ballB/ballA.off"),
+                   read_mesh(booleans + "ballA_ballB/ballB.off"), true);
+  if (!options.quick)
+    bench_union_pair(options, "EMBER 582 (real)", read_mesh(booleans + "ember582/ember582_A_thingi79741.obj"),
+                     read_mesh(booleans + "ember582/ember582_B_thingi65004.obj"), false);
   return 0;
 }

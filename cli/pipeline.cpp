@@ -11,6 +11,7 @@
 
 #include "approx/errors.h"
 #include "approx/io.h"
+#include "exact/exact_mesh.h"
 
 namespace meshpro::cli {
 
@@ -33,10 +34,13 @@ double parse_int(const std::string& op, const Param& p, const std::string& token
   return static_cast<double>(v);
 }
 
-std::string counts(const Mesh& m) {
+template <class AnyMesh>
+std::string counts(const AnyMesh& m) {
   return std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
          std::to_string(m.num_faces()) + " faces";
 }
+
+std::string counts(const Context& c) { return c.exact_mesh ? counts(*c.exact_mesh) + " (exact)" : counts(c.mesh); }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -120,15 +124,18 @@ void load_file_arguments(Invocation& inv) {
 void run_steps(Context& context, const std::vector<Step>& steps) {
   for (const Step& step : steps) {
     const auto t0 = std::chrono::steady_clock::now();
+    if (step.op->uses == Operation::Uses::Doubles) settle_exact_mesh(context);
     step.op->run(context, step.args);
+    if (step.op->uses == Operation::Uses::Exact) context.exact_producer = step.op->name;
     if (step.op->changes_mesh) {
       context.mesh_is_input = false;
-      check_finite(context.mesh, step.op->name);
+      if (!context.exact_mesh) check_finite(context.mesh, step.op->name);
     }
     if (context.verbose && context.log)
       *context.log << "meshpro: -" << step.op->name << ": " << std::fixed << std::setprecision(3) << seconds_since(t0)
-                   << " s -> " << counts(context.mesh) << std::defaultfloat << "\n";
+                   << " s -> " << counts(context) << std::defaultfloat << "\n";
   }
+  settle_exact_mesh(context);
 }
 
 int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {

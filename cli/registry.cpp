@@ -17,6 +17,11 @@
 #include "approx/transform.h"
 #include "approx/warps.h"
 #include "cli/info_report.h"
+#include "exact/boolean.h"
+#include "exact/crop.h"
+#include "exact/exact_mesh.h"
+#include "exact/self_intersection_removal.h"
+#include "exact/self_intersections.h"
 
 namespace meshpro::cli {
 
@@ -44,6 +49,39 @@ int grid_size(const Argument& a, const char* op, const char* name) {
 
 void log_repairs(Context& c, const std::string& op, const BuildReport& report) {
   if (c.verbose && c.log && report.any_repair()) *c.log << "meshpro: -" << op << ": " << report.summary() << "\n";
+}
+
+void log_line(Context& c, const std::string& op, const std::string& text) {
+  if (c.verbose && c.log && !text.empty()) *c.log << "meshpro: -" << op << ": " << text << "\n";
+}
+
+void run_crop(Context& c, const Arguments& a, bool cap) {
+  const bool from_doubles = !c.exact_mesh;
+  exact::ExactMesh& mesh = exact_working_mesh(c);
+  // Known to be free of self-intersections, rounding the cut must not create any.
+  if (from_doubles) mesh.free_of_self_intersections = exact::count_self_intersections(c.mesh) == 0;
+  exact::CropReport r;
+  exact::crop(mesh, a[0].number, a[1].number, a[2].number, a[3].number, cap, &r);
+  std::string text = std::to_string(r.clipped_faces) + " faces clipped, " + std::to_string(r.in_plane_kept) +
+                     " in-plane faces kept (facing the negative side), " + std::to_string(r.in_plane_dropped) + " dropped";
+  if (cap) text += "; cap: " + std::to_string(r.cap_loops) + " loops, " + std::to_string(r.cap_faces) + " triangles";
+  log_line(c, cap ? "cropcap" : "crop", text);
+}
+
+void run_boolean(Context& c, const Arguments& a, exact::BooleanOp kind, const std::string& op) {
+  const bool from_doubles = !c.exact_mesh;
+  exact::ExactMesh& mesh = exact_working_mesh(c);
+  exact::ExactMesh other(*a[0].mesh);
+  bool reoriented_mesh = false, reoriented_other = false;
+  exact::prepare_solid(mesh, "-" + op, "the working mesh", &reoriented_mesh, from_doubles ? &c.mesh : nullptr);
+  exact::prepare_solid(other, "-" + op, a[0].text, &reoriented_other, a[0].mesh.get());
+  if (reoriented_mesh) log_line(c, op, "the working mesh was inside-out; reoriented to bound its volume");
+  if (reoriented_other) log_line(c, op, a[0].text + " was inside-out; reoriented to bound its volume");
+  exact::BooleanReport r;
+  exact::boolean(mesh, other, kind, &r);
+  if (r.non_manifold_result)
+    log_line(c, op, "the result is non-manifold (the solids touch along edges or at vertices): " +
+                        std::to_string(r.split_elements) + " vertex copies keep the mesh valid");
 }
 
 std::vector<Operation> make_registry() {
@@ -161,10 +199,45 @@ std::vector<Operation> make_registry() {
                  },
                  false});
   ops.push_back({"seed", {{"n", I}}, "seed the random generator for the operations that follow (default 426)",
-                 [](Context& c, const Arguments& a) { c.rng.seed(static_cast<uint64_t>(a[0].number)); }, false});
+                 [](Context& c, const Arguments& a) { c.rng.seed(static_cast<uint64_t>(a[0].number)); }, false,
+                 Operation::Uses::Nothing});
+  const Operation::Uses exact = Operation::Uses::Exact;
+  ops.push_back({"fixintersections", {},
+                 "cut faces along their mutual intersections (exactly) and discard the smaller parts pinched off inside",
+                 [](Context& c, const Arguments&) {
+                   exact::ExactMesh& mesh = exact_working_mesh(c);
+                   exact::fix_self_intersections(mesh);
+                 },
+                 true, exact});
+  ops.push_back({"intersect", {{"file", F}}, "boolean intersection with the solid in file (exact corefinement)",
+                 [](Context& c, const Arguments& a) { run_boolean(c, a, exact::BooleanOp::Intersection, "intersect"); }, true, exact});
+  ops.push_back({"subtract", {{"file", F}}, "boolean difference: the working solid minus the solid in file (exact corefinement)",
+                 [](Context& c, const Arguments& a) { run_boolean(c, a, exact::BooleanOp::Difference, "subtract"); }, true, exact});
+  ops.push_back({"union", {{"file", F}}, "boolean union with the solid in file (exact corefinement)",
+                 [](Context& c, const Arguments& a) { run_boolean(c, a, exact::BooleanOp::Union, "union"); }, true, exact});
+  ops.push_back({"crop", {{"a", R}, {"b", R}, {"c", R}, {"d", R}},
+                 "keep the part on the positive side of the plane ax + by + cz + d = 0, clipping exactly (a face in "
+                 "the plane is kept when it faces the negative side)",
+                 [](Context& c, const Arguments& a) { run_crop(c, a, false); }, true, exact});
+  ops.push_back({"cropcap", {{"a", R}, {"b", R}, {"c", R}, {"d", R}},
+                 "-crop, then close a closed input with the planar cap: the result is a closed solid",
+                 [](Context& c, const Arguments& a) { run_crop(c, a, true); }, true, exact});
   return ops;
 }
 }  // namespace
+
+void settle_exact_mesh(Context& c) {
+  if (!c.exact_mesh) return;
+  exact::RoundingReport report;
+  c.mesh = exact::round_to_mesh(*c.exact_mesh, c.exact_producer, &report);
+  c.exact_mesh.reset();
+  log_line(c, c.exact_producer, report.summary().empty() ? "" : "rounding to double: " + report.summary());
+}
+
+exact::ExactMesh& exact_working_mesh(Context& c) {
+  if (!c.exact_mesh) c.exact_mesh = std::make_shared<exact::ExactMesh>(c.mesh);
+  return *c.exact_mesh;
+}
 
 const std::vector<Operation>& operations() {
   static const std::vector<Operation> registry = make_registry();

@@ -12,6 +12,10 @@
 
 #include "approx/mesh.h"
 
+namespace meshpro::exact {
+class ExactMesh;
+}
+
 namespace meshpro::cli {
 
 enum class ParamType { Real, Int, File };
@@ -40,6 +44,11 @@ struct Context {
   // What reading the input repaired, while the working mesh is still the input.
   BuildReport input_repairs;
   bool mesh_is_input = true;
+  // Set while the working mesh is the result of exact operations; `mesh` is stale then.
+  // Consecutive exact operations hand it on, and it is rounded to doubles once, checked, when a
+  // double-precision operation or the output needs them.
+  std::shared_ptr<exact::ExactMesh> exact_mesh;
+  std::string exact_producer;  // the exact operation that made it, named if rounding fails
 };
 
 using Arguments = std::vector<Argument>;
@@ -50,9 +59,19 @@ struct Operation {
   std::string help;  // one line
   std::function<void(Context&, const Arguments&)> run;
   bool changes_mesh = true;  // false for reports and settings (-info, -seed)
+  // Which form of the working mesh the operation reads: the double one (an exact working mesh
+  // is rounded first), the exact one (converted from doubles if need be), or neither (-seed).
+  enum class Uses { Doubles, Exact, Nothing };
+  Uses uses = Uses::Doubles;
 };
 
 const std::vector<Operation>& operations();
+
+// Rounds the exact working mesh into Context::mesh (checked; see exact::round_to_mesh) and drops
+// it. Nothing to do when there is none.
+void settle_exact_mesh(Context& context);
+// The working mesh as an exact mesh, converted from the double one if it is not exact yet.
+exact::ExactMesh& exact_working_mesh(Context& context);
 const Operation* find_operation(std::string_view name);  // name without '-'; nullptr if unknown
 
 // "-rotate angle px py pz vx vy vz   rotate by ..." for every operation.

@@ -1,8 +1,13 @@
 # Exact-kernel operations (CGAL on GMP/MPFR). Headers mention only our mesh and option types;
 # CGAL's templates stay in these few translation units so the build stays fast on two cores.
 add_library(meshpro_exact STATIC
+  boolean.cpp
+  crop.cpp
+  exact_mesh.cpp
+  self_intersection_removal.cpp
   self_intersections.cpp
   volume.cpp
 )
-target_compile_options(meshpro_exact PRIVATE ${MESHPRO_WARNINGS})
+# CGAL's own headers trip GCC 12's maybe-uninitialized analysis.
+target_compile_options(meshpro_exact PRIVATE ${MESHPRO_WARNINGS} -Wno-maybe-uninitialized)
 target_link_libraries(meshpro_exact PUBLIC meshpro_approx PRIVATE CGAL::CGAL)

@@ -57,7 +57,9 @@ bool triangles_intersect(const std::vector<Point>& points, const SoupTriangle& a
 }
 }  // namespace
 
-size_t count_self_intersections(const Mesh& mesh) {
+size_t count_self_intersections(const Mesh& mesh) { return self_intersecting_face_pairs(mesh).size(); }
+
+std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh) {
   // Weld exactly equal positions, so that faces meeting at a split non-manifold vertex count as
   // sharing it, as they did in the file.
   std::vector<Point> points;
@@ -94,9 +96,12 @@ size_t count_self_intersections(const Mesh& mesh) {
     if (a.face == b.face) return;  // the fan of one polygon
     if (triangles_intersect(points, a, b)) face_pairs.emplace_back(std::min(a.face, b.face), std::max(a.face, b.face));
   };
-  CGAL::box_self_intersection_d<CGAL::Parallel_if_available_tag>(boxes.begin(), boxes.end(), on_overlap);
+  // Sequential: on two cores the parallel version was slower, and starting its threads costs more
+  // than small meshes take.
+  CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), on_overlap);
   std::sort(face_pairs.begin(), face_pairs.end());
-  return static_cast<size_t>(std::unique(face_pairs.begin(), face_pairs.end()) - face_pairs.begin());
+  face_pairs.erase(std::unique(face_pairs.begin(), face_pairs.end()), face_pairs.end());
+  return face_pairs;
 }
 
 }  // namespace meshpro::exact

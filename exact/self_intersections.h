@@ -2,6 +2,8 @@
 // Self-intersection test with exact predicates on the mesh's double coordinates (CGAL's
 // Exact_predicates_inexact_constructions_kernel): no rounding decides whether two faces meet.
 #include <cstddef>
+#include <utility>
+#include <vector>
 
 #include "approx/mesh.h"
 
@@ -10,5 +12,7 @@ namespace meshpro::exact {
 // The number of pairs of faces that intersect other than through the vertices and edges they
 // share. Polygons are fan-triangulated for the test; pairs within one polygon are not counted.
 size_t count_self_intersections(const Mesh& mesh);
+// The pairs themselves (face indices, smaller first, sorted).
+std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh);
 
 }  // namespace meshpro::exact

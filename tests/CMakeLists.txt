@@ -25,7 +25,7 @@ meshpro_test(reference_tests
   SOURCES approx/subdivision_reference_test.cpp
   LIBS meshpro_approx CGAL::CGAL OpenMeshCore OpenMeshTools)
 meshpro_test(exact_tests
-  SOURCES exact/self_intersections_test.cpp exact/volume_test.cpp
+  SOURCES exact/boolean_test.cpp exact/crop_test.cpp exact/self_intersection_removal_test.cpp exact/self_intersections_test.cpp exact/volume_test.cpp
   LIBS meshpro_exact)
 meshpro_test(voxel_tests
   SOURCES voxel/level_set_test.cpp

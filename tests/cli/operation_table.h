@@ -52,6 +52,12 @@ inline const std::map<std::string, Row>& table() {
       {"analyze", {{}, Input::Triangles, Closed::Kept}},
       {"info", {{}, Input::Triangles, Closed::Kept}},
       {"seed", {{"7"}, Input::Triangles, Closed::Kept}},
+      {"fixintersections", {{}, Input::Triangles, Closed::Kept}},
+      {"intersect", {{shapes + "offset_cube.off"}, Input::Triangles, Closed::Kept}},
+      {"subtract", {{shapes + "offset_cube.off"}, Input::Quads, Closed::Kept}},
+      {"union", {{shapes + "offset_cube.off"}, Input::Triangles, Closed::Kept}},
+      {"crop", {{"0.2", "0.3", "1", "0.1"}, Input::Quads, Closed::MayOpen}},
+      {"cropcap", {{"0.2", "0.3", "1", "0.1"}, Input::Triangles, Closed::Kept}},
   };
   return rows;
 }

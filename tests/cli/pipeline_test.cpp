@@ -231,3 +231,40 @@ TEST(SurfaceOperations, AnImageInputIsAHeightField) {
 
 }  // namespace
 }  // namespace meshpro::cli
+
+namespace meshpro::cli {
+namespace {
+TEST(ExactPipeline, ConsecutiveExactOperationsRoundOnceAtTheEnd) {
+  const std::string operand = meshpro::testing::data_path("shapes/offset_cube.off");
+  const Outcome r = run({mesh_path("cos426/cube.off"), temp("exact.off"), "-v", "-union", operand, "-subtract",
+                         mesh_path("cos426/octa.off"), "-cropcap", "0.1", "0.2", "1", "0.05", "-info"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  // Each exact step hands its exact result on; -info is the first to need doubles.
+  for (const char* op : {"-union: ", "-subtract: ", "-cropcap: "}) {
+    const size_t at = r.err.find(std::string("meshpro: ") + op + "0");
+    ASSERT_NE(at, std::string::npos) << op << r.err;
+    EXPECT_NE(r.err.substr(at, r.err.find('\n', at) - at).find("(exact)"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(r.err.find("-info: 0.000 s -> 0 vertices"), std::string::npos);
+  EXPECT_NE(r.out.find("closed: yes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("self-intersections: 0 face pairs"), std::string::npos) << r.out;
+  const Mesh written = read_mesh(temp("exact.off"));
+  EXPECT_TRUE(written.is_closed());
+}
+
+TEST(ExactPipeline, PreconditionFailuresNameTheOperandAndExitThree) {
+  const Outcome open = run({mesh_path("real/holes/hole_capsule.off"), temp("open.off"), "-union", mesh_path("cos426/cube.off")});
+  EXPECT_EQ(open.code, 3);
+  EXPECT_NE(open.err.find("meshpro: error: -union: the working mesh is not closed"), std::string::npos) << open.err;
+  const Outcome crossing = run({mesh_path("cos426/cube.off"), temp("si.off"), "-intersect",
+                                mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj")});
+  EXPECT_EQ(crossing.code, 3);
+  EXPECT_NE(crossing.err.find("self_intersectA.obj intersects itself"), std::string::npos) << crossing.err;
+  EXPECT_EQ(std::count(crossing.err.begin(), crossing.err.end(), '\n'), 1);
+  const Outcome cap = run({mesh_path("real/holes/hole_capsule.off"), temp("cap.off"), "-cropcap", "0", "0", "1", "0"});
+  EXPECT_EQ(cap.code, 3);
+  struct stat st;
+  EXPECT_NE(::stat(temp("cap.off").c_str(), &st), 0);  // nothing written
+}
+}  // namespace
+}  // namespace meshpro::cli

@@ -1,0 +1,248 @@
+#include "exact/boolean.h"
+
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/box_intersection_d.h>
+
+#include <cmath>
+#include <map>
+
+#include "approx/errors.h"
+#include "exact/exact_mesh_impl.h"
+#include "exact/self_intersections.h"
+
+namespace meshpro::exact {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+using FaceIndex = SurfaceMesh::Face_index;
+using EdgeIndex = SurfaceMesh::Edge_index;
+using Vector = Kernel::Vector_3;
+
+const char* op_name(BooleanOp op) {
+  switch (op) {
+    case BooleanOp::Union: return "-union";
+    case BooleanOp::Intersection: return "-intersect";
+    case BooleanOp::Difference: return "-subtract";
+  }
+  return "";
+}
+
+std::array<const Point*, 3> triangle(const SurfaceMesh& mesh, FaceIndex f) {
+  const auto h = mesh.halfedge(f);
+  return {&mesh.point(mesh.source(h)), &mesh.point(mesh.target(h)), &mesh.point(mesh.target(mesh.next(h)))};
+}
+
+Vector normal(const std::array<const Point*, 3>& t) { return CGAL::cross_product(*t[1] - *t[0], *t[2] - *t[0]); }
+
+// Where the faces of one corefined mesh lie with respect to the other solid.
+enum class Location { Inside, Outside, SameSide, OppositeSide };
+
+// Classifies every face of `mesh` (corefined with `other`) patch by patch: patches are bounded by
+// the intersection edges, so each lies entirely inside, outside, or on the other surface.
+std::vector<Location> classify_faces(const SurfaceMesh& mesh, const SurfaceMesh& other,
+                                     SurfaceMesh::Property_map<EdgeIndex, bool> constrained) {
+  std::vector<size_t> patch(mesh.number_of_faces());
+  auto patch_map = CGAL::make_property_map(patch);
+  const size_t num_patches = PMP::connected_components(mesh, patch_map, PMP::parameters::edge_is_constrained_map(constrained));
+  std::vector<FaceIndex> representative(num_patches, SurfaceMesh::null_face());
+  for (auto f : mesh.faces())
+    if (representative[patch[f]] == SurfaceMesh::null_face()) representative[patch[f]] = f;
+
+  std::vector<Location> patch_location(num_patches, Location::Outside);
+  std::vector<Point> probe(num_patches);
+  std::vector<size_t> on_surface;  // patches whose probe lies on the other surface
+  const CGAL::Side_of_triangle_mesh<SurfaceMesh, Kernel> side_of_other(other);
+  for (size_t p = 0; p < num_patches; ++p) {
+    const auto t = triangle(mesh, representative[p]);
+    probe[p] = CGAL::centroid(*t[0], *t[1], *t[2]);
+    switch (side_of_other(probe[p])) {
+      case CGAL::ON_BOUNDED_SIDE: patch_location[p] = Location::Inside; break;
+      case CGAL::ON_UNBOUNDED_SIDE: patch_location[p] = Location::Outside; break;
+      case CGAL::ON_BOUNDARY: on_surface.push_back(p); break;
+    }
+  }
+  // A patch on the other surface: compare its orientation with the other face containing its
+  // probe (found through bounding boxes, then decided exactly).
+  if (!on_surface.empty()) {
+    using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
+    std::vector<Box> probes, faces;
+    for (size_t p : on_surface) probes.emplace_back(probe[p].bbox(), p);
+    for (auto f : other.faces()) {
+      const auto t = triangle(other, f);
+      faces.emplace_back(t[0]->bbox() + t[1]->bbox() + t[2]->bbox(), size_t(f));
+    }
+    std::vector<bool> decided(num_patches, false);
+    CGAL::box_intersection_d(probes.begin(), probes.end(), faces.begin(), faces.end(), [&](const Box& pb, const Box& fb) {
+      const size_t p = pb.info();
+      if (decided[p]) return;
+      const auto t = triangle(other, FaceIndex(static_cast<SurfaceMesh::size_type>(fb.info())));
+      if (!Kernel::Triangle_3(*t[0], *t[1], *t[2]).has_on(probe[p])) return;
+      const bool same = CGAL::sign(normal(t) * normal(triangle(mesh, representative[p]))) == CGAL::POSITIVE;
+      patch_location[p] = same ? Location::SameSide : Location::OppositeSide;
+      decided[p] = true;
+    });
+  }
+  std::vector<Location> location(mesh.number_of_faces());
+  for (auto f : mesh.faces()) location[f] = patch_location[patch[f]];
+  return location;
+}
+
+// The general path: corefine, classify, select, and build the result from a soup, duplicating
+// the edges and vertices where the result touches itself.
+bool general_boolean(const SurfaceMesh& a_in, const SurfaceMesh& b_in, BooleanOp op, SurfaceMesh& out) {
+  SurfaceMesh a = a_in, b = b_in;
+  auto constrained_a = a.add_property_map<EdgeIndex, bool>("e:meshpro_constrained", false).first;
+  auto constrained_b = b.add_property_map<EdgeIndex, bool>("e:meshpro_constrained", false).first;
+  PMP::corefine(a, b, PMP::parameters::edge_is_constrained_map(constrained_a),
+                PMP::parameters::edge_is_constrained_map(constrained_b));
+  a.collect_garbage();
+  b.collect_garbage();
+  const std::vector<Location> in_b = classify_faces(a, b, constrained_a);
+  const std::vector<Location> in_a = classify_faces(b, a, constrained_b);
+
+  // Which faces the result keeps. Where the surfaces coincide, a's copy stands for both.
+  auto keep_from_a = [op](Location l) {
+    switch (op) {
+      case BooleanOp::Union: return l == Location::Outside || l == Location::SameSide;
+      case BooleanOp::Intersection: return l == Location::Inside || l == Location::SameSide;
+      case BooleanOp::Difference: return l == Location::Outside || l == Location::OppositeSide;
+    }
+    return false;
+  };
+  auto keep_from_b = [op](Location l) {
+    return op == BooleanOp::Union ? l == Location::Outside : l == Location::Inside;
+  };
+
+  auto less = [](const Point& p, const Point& q) { return CGAL::compare_xyz(p, q) == CGAL::SMALLER; };
+  std::map<Point, size_t, decltype(less)> index(less);  // the corefined meshes share intersection points
+  std::vector<Point> points;
+  auto point_index = [&](const Point& p) {
+    const auto [it, inserted] = index.emplace(p, points.size());
+    if (inserted) points.push_back(p);
+    return it->second;
+  };
+  std::vector<std::vector<size_t>> faces;
+  auto add = [&](const SurfaceMesh& mesh, FaceIndex f, bool reverse) {
+    const auto t = triangle(mesh, f);
+    std::vector<size_t> face{point_index(*t[0]), point_index(*t[1]), point_index(*t[2])};
+    if (reverse) std::swap(face[1], face[2]);
+    faces.push_back(std::move(face));
+  };
+  for (auto f : a.faces())
+    if (keep_from_a(in_b[f])) add(a, f, false);
+  for (auto f : b.faces())
+    if (keep_from_b(in_a[f])) add(b, f, op == BooleanOp::Difference);
+  return build_from_soup(points, faces, out);
+}
+
+// The sign of the enclosed volume: from doubles when their error bound (n eps times the sum of the
+// terms' magnitudes, with a wide margin) cannot change it, exactly otherwise.
+int volume_sign(const SurfaceMesh& mesh) {
+  double sum = 0, magnitude = 0;
+  for (auto f : mesh.faces()) {
+    const auto t = triangle(mesh, f);
+    const double ax = CGAL::to_double(t[0]->x()), ay = CGAL::to_double(t[0]->y()), az = CGAL::to_double(t[0]->z());
+    const double bx = CGAL::to_double(t[1]->x()), by = CGAL::to_double(t[1]->y()), bz = CGAL::to_double(t[1]->z());
+    const double cx = CGAL::to_double(t[2]->x()), cy = CGAL::to_double(t[2]->y()), cz = CGAL::to_double(t[2]->z());
+    const double term = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+    sum += term;
+    magnitude += std::fabs(ax) * (std::fabs(by * cz) + std::fabs(bz * cy)) + std::fabs(ay) * (std::fabs(bz * cx) + std::fabs(bx * cz)) +
+                 std::fabs(az) * (std::fabs(bx * cy) + std::fabs(by * cx));
+  }
+  const double bound = 1e-6 * magnitude + 1e-300;  // far above n eps for any mesh that fits in memory
+  if (sum > bound) return 1;
+  if (sum < -bound) return -1;
+  ExactMesh copy;
+  copy.impl().mesh = mesh;
+  return exact_volume(copy).sign();
+}
+
+size_t count_vertex_copies(const SurfaceMesh& mesh) {
+  auto less = [](const Point& p, const Point& q) { return CGAL::compare_xyz(p, q) == CGAL::SMALLER; };
+  std::map<Point, int, decltype(less)> seen(less);
+  size_t copies = 0;
+  for (auto v : mesh.vertices())
+    if (seen[mesh.point(v)]++ > 0) ++copies;
+  return copies;
+}
+}  // namespace
+
+void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::string& operand, bool* reoriented,
+                   const Mesh* doubles) {
+  SurfaceMesh& mesh = exact_mesh.impl().mesh;
+  fan_triangulate(mesh);
+  if (reoriented) *reoriented = false;
+  if (mesh.is_empty()) return;
+  const std::string what = op + ": " + operand;
+  if (!exact_mesh.is_closed())
+    throw PreconditionError(what + " is not closed (it has boundary edges), so it bounds no volume; close it with "
+                            "-fixcracks or -fixholes first");
+  if (!exact_mesh.free_of_self_intersections) {
+    // On the double coordinates when the mesh is them: the same exact predicates, without the
+    // exact kernel's lazy numbers.
+    if (doubles ? count_self_intersections(*doubles) > 0 : PMP::does_self_intersect(mesh))
+      throw PreconditionError(what + " intersects itself; remove the intersections with -fixintersections first");
+    exact_mesh.free_of_self_intersections = true;
+  }
+  if (!PMP::does_bound_a_volume(mesh)) {
+    PMP::orient_to_bound_a_volume(mesh);
+    if (!PMP::does_bound_a_volume(mesh))
+      throw PreconditionError(what + " does not bound a volume (its shells cannot be oriented consistently)");
+    if (reoriented) *reoriented = true;
+  }
+  // CGAL accepts a single inside-out shell as bounding (the outside); meshpro's solids face out.
+  if (volume_sign(mesh) < 0) {
+    PMP::reverse_face_orientations(mesh);
+    if (reoriented) *reoriented = true;
+  }
+}
+
+void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report, bool force_general_path) {
+  BooleanReport r;
+  SurfaceMesh& first = a.impl().mesh;
+  const SurfaceMesh& second = b.impl().mesh;
+  if (first.is_empty() || second.is_empty()) {
+    // An empty solid: the union is the other one, the intersection empty, a - {} = a, {} - b = {}.
+    if (op == BooleanOp::Union && first.is_empty()) first = second;
+    else if (op == BooleanOp::Intersection) first.clear();
+    if (report) *report = r;
+    return;
+  }
+  SurfaceMesh result;
+  bool manifold = false;
+  if (!force_general_path) {
+    SurfaceMesh a_copy = first, b_copy = second;
+    switch (op) {
+      case BooleanOp::Union: manifold = PMP::corefine_and_compute_union(a_copy, b_copy, result); break;
+      case BooleanOp::Intersection: manifold = PMP::corefine_and_compute_intersection(a_copy, b_copy, result); break;
+      case BooleanOp::Difference: manifold = PMP::corefine_and_compute_difference(a_copy, b_copy, result); break;
+    }
+  }
+  if (manifold) {
+    // CGAL's builder leaves a vertex where the result touches itself at a point with two fans.
+    r.split_elements = PMP::duplicate_non_manifold_vertices(result);
+    r.non_manifold_result = r.split_elements > 0;
+  } else {
+    result.clear();
+    r.non_manifold_result = general_boolean(first, second, op, result);
+    if (r.non_manifold_result) r.split_elements = count_vertex_copies(result);
+    bool closed = true;
+    for (auto h : result.halfedges()) closed &= !result.is_border(h);
+    if (!closed)
+      throw PreconditionError(std::string(op_name(op)) +
+                              ": the result is non-manifold along edges where more than two of its faces meet, and "
+                              "cannot be written as a closed mesh (the operands touch along an edge)");
+  }
+  result.collect_garbage();
+  first = std::move(result);
+  a.free_of_self_intersections = true;
+  if (report) *report = r;
+}
+
+}  // namespace meshpro::exact

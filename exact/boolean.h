@@ -1,0 +1,34 @@
+#pragma once
+// Booleans of solids by exact corefinement (CGAL's exact kernel): union, intersection, difference.
+#include <string>
+
+#include "exact/exact_mesh.h"
+
+namespace meshpro::exact {
+
+enum class BooleanOp { Union, Intersection, Difference };
+
+struct BooleanReport {
+  bool reoriented_first = false;   // an operand whose faces pointed inwards, turned outwards
+  bool reoriented_second = false;
+  bool non_manifold_result = false;  // the true result touches itself along edges or at vertices
+  size_t split_elements = 0;         // then: vertex copies made so the mesh stays valid
+};
+
+// The precondition of the exact path, checked on one operand: triangulated (fanned), closed, free
+// of self-intersections and bounding a volume; an operand that is only inside-out is reoriented.
+// `op` and `operand` name them in the PreconditionError thrown otherwise. `doubles`, when given,
+// is the double mesh `mesh` was made from, on which intersections are tested faster.
+void prepare_solid(ExactMesh& mesh, const std::string& op, const std::string& operand, bool* reoriented = nullptr,
+                   const Mesh* doubles = nullptr);
+
+// Replaces `a` by a OP b. Both must have passed prepare_solid. The result is closed, free of
+// self-intersections and outward-oriented; where the true result is non-manifold (solids touching
+// at a vertex or along an edge) the touching vertices are duplicated and the report says so. A
+// result whose edges have four faces in a configuration that cannot be paired into a closed
+// surface is refused with PreconditionError.
+// `force_general_path` runs the path used for non-manifold results on every input (for tests).
+void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report = nullptr,
+             bool force_general_path = false);
+
+}  // namespace meshpro::exact

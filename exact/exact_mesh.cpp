@@ -1,0 +1,423 @@
+#include "exact/exact_mesh.h"
+
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+
+#include <array>
+#include <cmath>
+#include <unordered_map>
+#include <limits>
+#include <sstream>
+
+#include "approx/analysis.h"
+#include "approx/edge_queue.h"
+#include "approx/errors.h"
+#include "exact/exact_mesh_impl.h"
+#include "exact/self_intersections.h"
+
+namespace meshpro::exact {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+ExactMesh::ExactMesh() : impl_(std::make_unique<Impl>()) {}
+ExactMesh::ExactMesh(const ExactMesh& other)
+    : free_of_self_intersections(other.free_of_self_intersections), impl_(std::make_unique<Impl>(*other.impl_)) {}
+ExactMesh::ExactMesh(ExactMesh&& other) noexcept = default;
+ExactMesh& ExactMesh::operator=(const ExactMesh& other) {
+  if (this != &other) {
+    *impl_ = *other.impl_;
+    free_of_self_intersections = other.free_of_self_intersections;
+  }
+  return *this;
+}
+ExactMesh& ExactMesh::operator=(ExactMesh&& other) noexcept = default;
+ExactMesh::~ExactMesh() = default;
+
+ExactMesh::ExactMesh(const Mesh& mesh, bool triangulate) : impl_(std::make_unique<Impl>()) {
+  SurfaceMesh& out = impl_->mesh;
+  std::vector<SurfaceMesh::Vertex_index> vertex(mesh.num_vertices());
+  out.reserve(mesh.num_vertices(), mesh.num_edges() + (triangulate ? mesh.num_faces() : 0), mesh.num_faces());
+  for (Index v = 0; v < mesh.num_vertices(); ++v) {
+    if (mesh.is_isolated(v)) continue;  // nothing exact operations could use
+    const Vec3& p = mesh.position(v);
+    vertex[v] = out.add_vertex(Point(p.x, p.y, p.z));
+  }
+  std::vector<SurfaceMesh::Vertex_index> polygon;
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    if (triangulate) {
+      mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) { out.add_face(vertex[a], vertex[b], vertex[c]); });
+      continue;
+    }
+    polygon.clear();
+    mesh.for_each_face_halfedge(f, [&](Index h) { polygon.push_back(vertex[mesh.to_vertex(h)]); });
+    out.add_face(polygon);
+  }
+}
+
+size_t ExactMesh::num_vertices() const { return impl_->mesh.number_of_vertices(); }
+size_t ExactMesh::num_edges() const { return impl_->mesh.number_of_edges(); }
+size_t ExactMesh::num_faces() const { return impl_->mesh.number_of_faces(); }
+
+bool ExactMesh::is_closed() const {
+  for (auto h : impl_->mesh.halfedges())
+    if (impl_->mesh.is_border(h)) return false;
+  return true;
+}
+
+bool ExactMesh::is_triangle_mesh() const {
+  for (auto f : impl_->mesh.faces())
+    if (impl_->mesh.degree(f) != 3) return false;
+  return true;
+}
+
+ExactScalar::ExactScalar() : impl_(std::make_shared<const Impl>(Impl{Rational(0)})) {}
+ExactScalar::ExactScalar(double value) : impl_(std::make_shared<const Impl>(Impl{Rational(value)})) {}
+ExactScalar ExactScalar::operator+(const ExactScalar& o) const {
+  return ExactScalar(std::make_shared<const Impl>(Impl{Rational(impl_->value + o.impl_->value)}));
+}
+ExactScalar ExactScalar::operator-(const ExactScalar& o) const {
+  return ExactScalar(std::make_shared<const Impl>(Impl{Rational(impl_->value - o.impl_->value)}));
+}
+bool ExactScalar::operator==(const ExactScalar& o) const { return impl_->value == o.impl_->value; }
+double ExactScalar::to_double() const { return CGAL::to_double(impl_->value); }
+int ExactScalar::sign() const { return static_cast<int>(CGAL::sign(impl_->value)); }
+
+ExactScalar exact_volume(const ExactMesh& exact_mesh) {
+  const SurfaceMesh& mesh = exact_mesh.impl().mesh;
+  Rational six_volume = 0;
+  for (auto f : mesh.faces()) {
+    const auto h0 = mesh.halfedge(f);
+    const Point& a = mesh.point(mesh.target(h0));
+    const Rational ax = CGAL::exact(a.x()), ay = CGAL::exact(a.y()), az = CGAL::exact(a.z());
+    for (auto h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h)) {
+      const Point& b = mesh.point(mesh.target(h));
+      const Point& c = mesh.point(mesh.target(mesh.next(h)));
+      const Rational bx = CGAL::exact(b.x()), by = CGAL::exact(b.y()), bz = CGAL::exact(b.z());
+      const Rational cx = CGAL::exact(c.x()), cy = CGAL::exact(c.y()), cz = CGAL::exact(c.z());
+      six_volume += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+    }
+  }
+  return ExactScalar(std::make_shared<const ExactScalar::Impl>(ExactScalar::Impl{Rational(six_volume / Rational(6))}));
+}
+
+bool build_from_soup(const std::vector<Point>& points, std::vector<std::vector<size_t>>& faces, SurfaceMesh& out) {
+  std::vector<Point> oriented_points = points;
+  // Duplicates points where edges are shared by more than two faces or vertices by several fans;
+  // faces already consistent keep their orientation.
+  const bool manifold = PMP::orient_polygon_soup(oriented_points, faces);
+  out.clear();
+  PMP::polygon_soup_to_polygon_mesh(oriented_points, faces, out);
+  return !manifold;
+}
+
+void fan_triangulate(SurfaceMesh& mesh) {
+  bool any_polygon = false;
+  for (auto f : mesh.faces()) any_polygon |= mesh.degree(f) > 3;
+  if (!any_polygon) return;
+  // Rebuilt rather than edited in place: removing a face would also remove vertices and edges
+  // that only it used.
+  SurfaceMesh fanned;
+  std::vector<SurfaceMesh::Vertex_index> vertex(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  for (auto v : mesh.vertices()) vertex[v] = fanned.add_vertex(mesh.point(v));
+  std::vector<SurfaceMesh::Vertex_index> corners;
+  for (auto f : mesh.faces()) {
+    corners.clear();
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corners.push_back(vertex[v]);
+    for (size_t i = 1; i + 1 < corners.size(); ++i) fanned.add_face(corners[0], corners[i], corners[i + 1]);
+  }
+  mesh = std::move(fanned);
+}
+
+double round_coordinate(const Kernel::FT& x) {
+  const auto interval = x.approx();
+  if (interval.inf() == interval.sup()) return interval.inf();
+  const Rational& e = CGAL::exact(x);
+  const double d = CGAL::to_double(e);
+  // to_double may truncate; take whichever neighbour is nearest to the exact value.
+  double best = d;
+  Rational best_error = CGAL::abs(e - Rational(d));
+  for (const double candidate : {std::nextafter(d, -std::numeric_limits<double>::infinity()),
+                                 std::nextafter(d, std::numeric_limits<double>::infinity())}) {
+    if (!std::isfinite(candidate)) continue;
+    const Rational error = CGAL::abs(e - Rational(candidate));
+    if (error < best_error) best = candidate, best_error = error;
+  }
+  return best;
+}
+
+namespace {
+// The same connectivity with rounded coordinates: rounding never welds or splits anything, so
+// vertex copies made for a non-manifold result stay apart, and what rounding breaks geometrically
+// is left for the checks to see. `mesh` has no garbage.
+Mesh rounded_mesh(const SurfaceMesh& mesh) {
+  // What CGAL's repairs may leave that meshpro's mesh cannot hold (a vertex with two fans, an edge
+  // with no face) goes through the repairing soup builder instead.
+  bool representable = true;
+  for (auto e : mesh.edges())
+    representable &= !(mesh.is_border(mesh.halfedge(e, 0)) && mesh.is_border(mesh.halfedge(e, 1)));
+  for (auto v : mesh.vertices()) representable = representable && !PMP::is_non_manifold_vertex(v, mesh);
+  if (!representable) {
+    PolygonSoup soup;
+    std::vector<uint32_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+    for (auto v : mesh.vertices()) {
+      const Point& p = mesh.point(v);
+      index[v] = static_cast<uint32_t>(soup.points.size());
+      soup.points.push_back({round_coordinate(p.x()), round_coordinate(p.y()), round_coordinate(p.z())});
+    }
+    for (auto f : mesh.faces()) {
+      for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) soup.face_vertices.push_back(index[v]);
+      soup.close_face();
+    }
+    return Mesh::from_soup(soup);
+  }
+  std::vector<Vec3> positions;
+  positions.reserve(mesh.number_of_vertices());
+  for (auto v : mesh.vertices()) {
+    const Point& p = mesh.point(v);
+    positions.push_back({round_coordinate(p.x()), round_coordinate(p.y()), round_coordinate(p.z())});
+  }
+  const size_t nh = mesh.number_of_halfedges();
+  std::vector<Index> to_vertex(nh), next(nh), face(nh);
+  for (auto h : mesh.halfedges()) {
+    to_vertex[h] = static_cast<Index>(mesh.target(h));
+    next[h] = static_cast<Index>(mesh.next(h));
+    face[h] = mesh.is_border(h) ? kInvalid : static_cast<Index>(mesh.face(h));
+  }
+  return Mesh::from_halfedges(std::move(positions), std::move(to_vertex), std::move(next), std::move(face),
+                              mesh.number_of_faces());
+}
+
+size_t count_exact_degenerate_triangles(const SurfaceMesh& mesh) {
+  size_t count = 0;
+  for (auto f : mesh.faces()) {
+    const auto h0 = mesh.halfedge(f);
+    const Point& a = mesh.point(mesh.target(h0));
+    for (auto h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h))
+      if (CGAL::collinear(a, mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h))))) ++count;
+  }
+  return count;
+}
+
+// Zero-area fan triangles of the double mesh, decided exactly (the doubles are exact rationals).
+size_t count_degenerate_triangles(const Mesh& mesh) {
+  size_t count = 0;
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      const Vec3 &p = mesh.position(a), &q = mesh.position(b), &r = mesh.position(c);
+      if (CGAL::collinear(Point(p.x, p.y, p.z), Point(q.x, q.y, q.z), Point(r.x, r.y, r.z))) ++count;
+    });
+  return count;
+}
+// The doubles just below and just above an exact coordinate (equal when it is a double).
+std::array<double, 2> bracketing_doubles(const Kernel::FT& x) {
+  const double nearest = round_coordinate(x);
+  const Rational& e = CGAL::exact(x);
+  const Rational n(nearest);
+  if (e == n) return {nearest, nearest};
+  if (e < n) return {std::nextafter(nearest, -std::numeric_limits<double>::infinity()), nearest};
+  return {nearest, std::nextafter(nearest, std::numeric_limits<double>::infinity())};
+}
+
+// Re-rounds the vertices of crossing or zero-area faces: each coordinate may go to either double
+// bracketing its exact value, and of the 8 choices per vertex the one leaving the fewest defects
+// nearby wins. The connectivity is unchanged and every point stays within one ulp of the exact one.
+// `mesh` is the nearest rounding of `source`, vertex for vertex.
+size_t choose_roundings(const SurfaceMesh& source, Mesh& mesh, const std::vector<std::pair<Index, Index>>& crossing_pairs,
+                        const std::vector<Index>& degenerate_faces) {
+  std::vector<Index> bad_faces = degenerate_faces;
+  for (const auto& [f, g] : crossing_pairs) bad_faces.push_back(f), bad_faces.push_back(g);
+  std::vector<Index> vertices;
+  for (Index f : bad_faces) mesh.for_each_face_halfedge(f, [&](Index h) { vertices.push_back(mesh.to_vertex(h)); });
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  if (vertices.empty() || vertices.size() > 10000) return 0;
+  std::vector<BoundingBox> face_box(mesh.num_faces());
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    mesh.for_each_face_halfedge(f, [&](Index h) { face_box[f].add(mesh.position(mesh.to_vertex(h))); });
+  // Defects among the faces near v: those whose boxes meet the box of v's faces (grown by the
+  // few ulps a re-rounding moves it).
+  auto local_defects = [&](Index v) {
+    BoundingBox ring;
+    mesh.for_each_outgoing(v, [&](Index h) {
+      if (!mesh.is_boundary_halfedge(h)) mesh.for_each_face_halfedge(mesh.face(h), [&](Index g) { ring.add(mesh.position(mesh.to_vertex(g))); });
+    });
+    const double grow = 4 * std::numeric_limits<double>::epsilon() *
+                        std::max({std::fabs(ring.min.x), std::fabs(ring.min.y), std::fabs(ring.min.z), std::fabs(ring.max.x),
+                                  std::fabs(ring.max.y), std::fabs(ring.max.z), 1e-300});
+    ring.min = ring.min - Vec3{grow, grow, grow};
+    ring.max = ring.max + Vec3{grow, grow, grow};
+    PolygonSoup soup;
+    std::unordered_map<Index, uint32_t> index;
+    for (Index f = 0; f < mesh.num_faces(); ++f) {
+      if (!face_box[f].intersects(ring)) continue;
+      mesh.for_each_face_halfedge(f, [&](Index h) {
+        const Index w = mesh.to_vertex(h);
+        const auto [it, inserted] = index.emplace(w, static_cast<uint32_t>(soup.points.size()));
+        if (inserted) soup.points.push_back(mesh.position(w));
+        soup.face_vertices.push_back(it->second);
+      });
+      soup.close_face();
+    }
+    const Mesh local = Mesh::from_soup(soup);
+    return count_self_intersections(local) + count_degenerate_triangles(local);
+  };
+  auto move = [&](Index v, const Vec3& p) {
+    mesh.set_position(v, p);
+    mesh.for_each_outgoing(v, [&](Index h) {
+      if (mesh.is_boundary_halfedge(h)) return;
+      const Index f = mesh.face(h);
+      face_box[f] = BoundingBox();
+      mesh.for_each_face_halfedge(f, [&](Index g) { face_box[f].add(mesh.position(mesh.to_vertex(g))); });
+    });
+  };
+  size_t moved = 0;
+  for (int round = 0; round < 3; ++round) {
+    bool improved = false;
+    for (Index v : vertices) {
+      const Point& p = source.point(SurfaceMesh::Vertex_index(v));
+      const auto xs = bracketing_doubles(p.x()), ys = bracketing_doubles(p.y()), zs = bracketing_doubles(p.z());
+      const Vec3 original = mesh.position(v);
+      size_t best_total = local_defects(v);
+      if (best_total == 0) continue;
+      Vec3 best = original;
+      for (double x : xs)
+        for (double y : ys)
+          for (double z : zs) {
+            const Vec3 candidate{x, y, z};
+            if (candidate == original) continue;
+            move(v, candidate);
+            const size_t total = local_defects(v);
+            if (total < best_total) best_total = total, best = candidate;
+          }
+      move(v, best);
+      if (!(best == original)) ++moved, improved = true;
+    }
+    if (!improved) break;
+  }
+  return moved;
+}
+
+std::vector<Index> degenerate_faces_of(const Mesh& mesh) {
+  std::vector<Index> faces;
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    bool degenerate = false;
+    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      const Vec3 &p = mesh.position(a), &q = mesh.position(b), &r = mesh.position(c);
+      degenerate |= CGAL::collinear(Point(p.x, p.y, p.z), Point(q.x, q.y, q.z), Point(r.x, r.y, r.z));
+    });
+    if (degenerate) faces.push_back(f);
+  }
+  return faces;
+}
+}  // namespace
+
+size_t remove_degenerate_triangles(SurfaceMesh& mesh) {
+  if (count_exact_degenerate_triangles(mesh) == 0) return 0;
+  PMP::remove_degenerate_faces(mesh);
+  mesh.collect_garbage();
+  return count_exact_degenerate_triangles(mesh);
+}
+
+std::string RoundingReport::summary() const {
+  std::ostringstream s;
+  const char* separator = "";
+  if (rerounded_vertices) s << separator << rerounded_vertices << " vertices rounded the other way", separator = ", ";
+  if (collapsed_faces) s << separator << collapsed_faces << " zero-area faces removed", separator = ", ";
+  if (repaired_crossings) s << separator << repaired_crossings << " crossing face pairs re-refined", separator = ", ";
+  if (collapsed_edges) s << separator << collapsed_edges << " edges far below the model's size collapsed", separator = ", ";
+  if (passes > 1) s << separator << passes << " rounding passes";
+  return s.str();
+}
+
+Mesh round_to_mesh(const ExactMesh& exact_mesh, const std::string& op, RoundingReport* report) {
+  RoundingReport r;
+  const bool must_not_cross = exact_mesh.free_of_self_intersections;
+  const size_t exact_degenerate = count_exact_degenerate_triangles(exact_mesh.impl().mesh);
+  SurfaceMesh compact;
+  const SurfaceMesh* source = &exact_mesh.impl().mesh;
+  if (source->has_garbage()) compact = *source, compact.collect_garbage(), source = &compact;
+
+  // What rounding broke: faces that became zero-area, and (when the exact mesh had none) crossings.
+  struct Defects {
+    size_t degenerate = 0, crossings = 0;
+    size_t total() const { return degenerate + crossings; }
+  };
+  auto defects_of = [&](const Mesh& m) {
+    ++r.passes;
+    Defects d;
+    const size_t degenerate = count_degenerate_triangles(m);
+    d.degenerate = degenerate > exact_degenerate ? degenerate - exact_degenerate : 0;
+    d.crossings = must_not_cross ? count_self_intersections(m) : 0;
+    return d;
+  };
+  // Nearest rounding, then the other bracketing double for the vertices of broken faces.
+  auto round_well = [&](const SurfaceMesh& exact, RoundingReport& counted) {
+    Mesh m = rounded_mesh(exact);
+    const std::vector<Index> degenerate = degenerate_faces_of(m);
+    if (degenerate.size() <= count_exact_degenerate_triangles(exact) && !must_not_cross) return m;
+    const auto pairs = must_not_cross ? self_intersecting_face_pairs(m) : std::vector<std::pair<Index, Index>>{};
+    if (pairs.empty() && degenerate.size() <= count_exact_degenerate_triangles(exact)) return m;
+    counted.rerounded_vertices += choose_roundings(exact, m, pairs, degenerate);
+    return m;
+  };
+  Mesh mesh = round_well(*source, r);
+  Defects defects = defects_of(mesh);
+
+  // Repairs, mildest first; each is kept only if it leaves fewer defects.
+  auto attempt = [&](auto&& repair) {
+    if (defects.total() == 0) return;
+    Mesh candidate = mesh;
+    RoundingReport counted = r;
+    try {
+      repair(candidate, counted);
+    } catch (const std::exception&) {
+      return;  // CGAL gives up on some coincidences; the other repairs do not depend on it
+    }
+    const Defects after = defects_of(candidate);
+    if (after.total() >= defects.total()) return;
+    counted.passes = r.passes;
+    mesh = std::move(candidate), defects = after, r = counted;
+  };
+  // Zero-area faces: removed exactly by collapses and flips, which reuse existing points.
+  attempt([&](Mesh& m, RoundingReport& counted) {
+    if (defects.degenerate == 0) return;
+    SurfaceMesh exact_copy = ExactMesh(m, true).impl().mesh;
+    const size_t before = exact_copy.number_of_faces();
+    PMP::remove_degenerate_faces(exact_copy);
+    exact_copy.collect_garbage();
+    counted.collapsed_faces += before - std::min<size_t>(before, exact_copy.number_of_faces());
+    m = rounded_mesh(exact_copy);
+  });
+  // Slivers at the scale of rounding error itself: collapse edges far below the model's size,
+  // where nothing a user could see changes.
+  const double radius = bounding_box(mesh).radius();
+  for (const double fraction : {1e-13, 1e-11}) {
+    attempt([&](Mesh& m, RoundingReport& counted) { counted.collapsed_edges += collapse_short_edges(m, fraction * radius).collapsed; });
+  }
+  // Crossings between larger faces: cut them exactly where they cross, then round that.
+  attempt([&](Mesh& m, RoundingReport& counted) {
+    SurfaceMesh exact_copy = ExactMesh(m, true).impl().mesh;
+    remove_self_intersections(exact_copy);
+    counted.repaired_crossings += defects.crossings;
+    m = round_well(exact_copy, counted);
+  });
+  for (const double fraction : {1e-9, 1e-7}) {
+    attempt([&](Mesh& m, RoundingReport& counted) { counted.collapsed_edges += collapse_short_edges(m, fraction * radius).collapsed; });
+  }
+  if (defects.total() == 0) {
+    if (report) *report = r;
+    return mesh;
+  }
+  const size_t degenerate = defects.degenerate, crossings = defects.crossings;
+  std::ostringstream message;
+  message << "-" << op << ": rounding the exact result to double precision leaves ";
+  if (degenerate) message << degenerate << " zero-area faces";
+  if (degenerate && crossings) message << " and ";
+  if (crossings) message << crossings << " crossing face pairs";
+  message << " that could not be repaired";
+  throw PreconditionError(message.str());
+}
+
+}  // namespace meshpro::exact

@@ -1,0 +1,83 @@
+#pragma once
+// A polygon mesh with exact coordinates (CGAL's exact kernel on GMP rationals): the state that
+// consecutive exact operations hand to one another, so that `-union a -subtract b -crop ...` rounds
+// to double only once, at the end. Its one way back to doubles is round_to_mesh, which checks what
+// rounding did with exact predicates and repairs it or refuses.
+#include <memory>
+#include <string>
+
+#include "approx/mesh.h"
+
+namespace meshpro::exact {
+
+class ExactMesh {
+ public:
+  ExactMesh();
+  // The double coordinates taken exactly. `triangulate` fans every polygon (as the rest of meshpro
+  // triangulates), which booleans and self-intersection removal need.
+  explicit ExactMesh(const Mesh& mesh, bool triangulate = false);
+  ExactMesh(const ExactMesh& other);
+  ExactMesh(ExactMesh&& other) noexcept;
+  ExactMesh& operator=(const ExactMesh& other);
+  ExactMesh& operator=(ExactMesh&& other) noexcept;
+  ~ExactMesh();
+
+  size_t num_vertices() const;
+  size_t num_edges() const;
+  size_t num_faces() const;
+  bool empty() const { return num_faces() == 0; }
+  bool is_closed() const;
+  bool is_triangle_mesh() const;
+
+  // Whether the faces are known not to intersect one another (checked, or the result of an
+  // operation that guarantees it); rounding must then not introduce any.
+  bool free_of_self_intersections = false;
+
+  struct Impl;
+  Impl& impl() { return *impl_; }
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+// An exact rational number, for checks that must not round (volume identities).
+class ExactScalar {
+ public:
+  ExactScalar();
+  explicit ExactScalar(double value);
+  ExactScalar operator+(const ExactScalar& other) const;
+  ExactScalar operator-(const ExactScalar& other) const;
+  bool operator==(const ExactScalar& other) const;
+  bool operator!=(const ExactScalar& other) const { return !(*this == other); }
+  double to_double() const;
+  int sign() const;
+
+  struct Impl;
+  explicit ExactScalar(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::shared_ptr<const Impl> impl_;
+};
+
+// The signed volume enclosed by the faces (fan-triangulated), exactly. Meaningful when closed.
+ExactScalar exact_volume(const ExactMesh& mesh);
+
+struct RoundingReport {
+  size_t rerounded_vertices = 0;    // rounded to the other double bracketing a coordinate instead
+  size_t collapsed_faces = 0;       // faces that rounding made zero-area, removed
+  size_t repaired_crossings = 0;    // face pairs that rounding made cross, re-refined exactly
+  size_t collapsed_edges = 0;       // edges below 1e-7 x radius collapsed where re-refinement failed
+  size_t passes = 0;                // round-check-repair passes (1 when rounding broke nothing)
+  std::string summary() const;      // "" when rounding changed nothing
+};
+
+// Rounds every coordinate to a double and checks the result with exact predicates: no face may
+// become zero-area and, when the exact mesh was free of self-intersections, no faces may cross.
+// What rounding broke is repaired: first exactly (degenerate faces removed, crossings re-cut) and
+// rounded again; failing that, by collapsing edges far below the model's size. What cannot be
+// repaired throws PreconditionError naming `op`.
+Mesh round_to_mesh(const ExactMesh& mesh, const std::string& op, RoundingReport* report = nullptr);
+
+}  // namespace meshpro::exact

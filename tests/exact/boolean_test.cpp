@@ -1,0 +1,313 @@
+// Exact booleans on near-degenerate inputs: every result closed, valid, free of self-intersections
+// and outward-oriented after rounding, with the volume identities exact before rounding.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "approx/errors.h"
+#include "approx/io.h"
+#include "approx/primitives.h"
+#include "approx/transform.h"
+#include "exact/boolean.h"
+#include "exact/exact_mesh.h"
+#include "exact/self_intersections.h"
+#include "exact/volume.h"
+#include "test_support.h"
+
+namespace meshpro::exact {
+namespace {
+using meshpro::testing::is_valid;
+using meshpro::testing::mesh_path;
+using meshpro::testing::soup_of;
+
+Mesh box(const Vec3& lo, const Vec3& hi) {
+  return Mesh::from_soup(soup_of({{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
+                                  {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}},
+                                 {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}));
+}
+Mesh unit_cube() { return box({0, 0, 0}, {1, 1, 1}); }
+
+Mesh rotated(Mesh m, double angle, const Vec3& center, const Vec3& axis) {
+  rotate(m, angle, center, axis);
+  return m;
+}
+
+// Moves every coordinate `ulps` representable doubles up.
+Mesh nudged(Mesh m, int ulps) {
+  for (Index v = 0; v < m.num_vertices(); ++v) {
+    Vec3 p = m.position(v);
+    for (int i = 0; i < ulps; ++i) {
+      p.x = std::nextafter(p.x, INFINITY);
+      p.y = std::nextafter(p.y, INFINITY);
+      p.z = std::nextafter(p.z, INFINITY);
+    }
+    m.set_position(v, p);
+  }
+  return m;
+}
+
+ExactMesh solid(const Mesh& m) {
+  ExactMesh e(m);
+  prepare_solid(e, "-test", "operand");
+  return e;
+}
+
+ExactMesh compute(const ExactMesh& a, const ExactMesh& b, BooleanOp op, bool general = false) {
+  ExactMesh r = a;
+  boolean(r, b, op, nullptr, general);
+  return r;
+}
+
+// The checks every rounded result must pass.
+::testing::AssertionResult is_valid_solid(const ExactMesh& result) {
+  const Mesh m = round_to_mesh(result, "test");
+  if (!is_valid(m)) return ::testing::AssertionFailure() << "invalid mesh";
+  if (!m.is_closed()) return ::testing::AssertionFailure() << "not closed";
+  const size_t crossings = count_self_intersections(m);
+  if (crossings) return ::testing::AssertionFailure() << crossings << " self-intersections";
+  if (m.num_faces() > 0 && !(exact_volume(m) > 0)) return ::testing::AssertionFailure() << "not outward (volume " << exact_volume(m) << ")";
+  return ::testing::AssertionSuccess();
+}
+
+// Union, intersection and both differences of a and b: each valid; vol(A u B) + vol(A n B) =
+// vol(A) + vol(B) and vol(A - B) + vol(A n B) = vol(A) exactly, and to 1e-9 after rounding.
+void check_pair_unguarded(const Mesh& mesh_a, const Mesh& mesh_b, bool general);
+void check_pair(const Mesh& mesh_a, const Mesh& mesh_b, bool general = false) {
+  try {
+    check_pair_unguarded(mesh_a, mesh_b, general);
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "threw: " << e.what();
+  }
+}
+void check_pair_unguarded(const Mesh& mesh_a, const Mesh& mesh_b, bool general) {
+  const ExactMesh a = solid(mesh_a), b = solid(mesh_b);
+  const ExactMesh u = compute(a, b, BooleanOp::Union, general);
+  const ExactMesh i = compute(a, b, BooleanOp::Intersection, general);
+  const ExactMesh d = compute(a, b, BooleanOp::Difference, general);
+  const ExactMesh e = compute(b, a, BooleanOp::Difference, general);
+  for (const ExactMesh* r : {&u, &i, &d, &e}) EXPECT_TRUE(is_valid_solid(*r));
+  const ExactScalar va = exact_volume(a), vb = exact_volume(b);
+  EXPECT_TRUE(exact_volume(u) + exact_volume(i) == va + vb) << "union + intersection != A + B";
+  EXPECT_TRUE(exact_volume(d) + exact_volume(i) == va) << "(A - B) + (A n B) != A";
+  EXPECT_TRUE(exact_volume(e) + exact_volume(i) == vb) << "(B - A) + (A n B) != B";
+  const double scale = va.to_double() + vb.to_double();
+  const double ru = exact::exact_volume(round_to_mesh(u, "test")), ri = exact::exact_volume(round_to_mesh(i, "test"));
+  const double rd = exact::exact_volume(round_to_mesh(d, "test"));
+  EXPECT_NEAR(ru + ri, scale, 1e-9 * scale);
+  EXPECT_NEAR(rd + ri, va.to_double(), 1e-9 * scale);
+}
+
+const Vec3 kAxes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+
+TEST(BooleanStress, CubeWithRotatedCopy) {
+  for (double angle : {1e-9, 1e-12, 1e-15})
+    for (const Vec3& axis : kAxes) {
+      SCOPED_TRACE("angle " + std::to_string(angle) + " axis " + std::to_string(axis.x) + std::to_string(axis.y));
+      check_pair(unit_cube(), rotated(unit_cube(), angle, {0.5, 0.5, 0.5}, axis));
+    }
+}
+
+TEST(BooleanStress, CubeWithCopyTranslatedByUlps) {
+  for (int ulps : {1, 2, 10}) {
+    SCOPED_TRACE(ulps);
+    check_pair(unit_cube(), nudged(unit_cube(), ulps));
+  }
+}
+
+TEST(BooleanStress, CubesSharingAFaceAnEdgeAVertex) {
+  for (const Vec3& offset : {Vec3{1, 0, 0}, Vec3{1, 1, 0}, Vec3{1, 1, 1}}) {
+    SCOPED_TRACE(offset.x + offset.y + offset.z);
+    Mesh b = unit_cube();
+    translate(b, offset);
+    check_pair(unit_cube(), b);
+    const ExactMesh u = compute(solid(unit_cube()), solid(b), BooleanOp::Union);
+    EXPECT_EQ(exact_volume(u).to_double(), 2.0);
+  }
+}
+
+TEST(BooleanStress, EdgeContactIsReportedNonManifold) {
+  Mesh b = unit_cube();
+  translate(b, {1, 1, 0});
+  ExactMesh r = solid(unit_cube());
+  BooleanReport report;
+  boolean(r, solid(b), BooleanOp::Union, &report);
+  EXPECT_TRUE(report.non_manifold_result);
+  EXPECT_GT(report.split_elements, 0u);
+  EXPECT_TRUE(is_valid_solid(r));
+}
+
+TEST(BooleanStress, SphereWithItselfAndRotatedCopies) {
+  const Mesh sphere = geodesic_sphere(6);
+  check_pair(sphere, sphere);
+  for (double angle : {0.1, 1e-9}) {
+    SCOPED_TRACE(angle);
+    check_pair(sphere, rotated(sphere, angle, {0, 0, 0}, {0.3, 0.5, 0.8}));
+  }
+}
+
+TEST(BooleanStress, SphereWithCopyRotatedBelowRoundingIsValidOrRefused) {
+  // Rotated by 1e-14 rad, every face nearly coincides with its copy; the exact results are right,
+  // and rounding some of them leaves crossings no repair removes. Those must be refused (exit 3),
+  // never written.
+  const Mesh sphere = geodesic_sphere(6);
+  const ExactMesh a = solid(sphere), b = solid(rotated(sphere, 1e-14, {0, 0, 0}, {0.3, 0.5, 0.8}));
+  const ExactMesh u = compute(a, b, BooleanOp::Union), i = compute(a, b, BooleanOp::Intersection);
+  EXPECT_TRUE(exact_volume(u) + exact_volume(i) == exact_volume(a) + exact_volume(b));
+  for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
+    const ExactMesh r = compute(a, b, op);
+    try {
+      EXPECT_TRUE(is_valid_solid(r));
+    } catch (const PreconditionError& e) {
+      EXPECT_NE(std::string(e.what()).find("could not be repaired"), std::string::npos);
+    }
+  }
+}
+
+TEST(BooleanStress, NestedAndTouchingFromInside) {
+  check_pair(box({-1, -1, -1}, {2, 2, 2}), unit_cube());           // strictly inside
+  check_pair(box({0, 0, 0}, {2, 2, 2}), unit_cube());              // touching three faces from inside
+  check_pair(box({-1, -1, 0}, {2, 2, 2}), box({0, 0, 0}, {1, 1, 1}));  // one face in the outer's face
+  const ExactMesh u = compute(solid(box({-1, -1, -1}, {2, 2, 2})), solid(unit_cube()), BooleanOp::Difference);
+  EXPECT_EQ(exact_volume(u).to_double(), 26.0);  // a hollow box: two shells
+}
+
+TEST(BooleanStress, ThinSlabCrossingABox) {
+  for (double thickness : {1e-10, 1e-14}) {
+    SCOPED_TRACE(thickness);
+    check_pair(unit_cube(), box({-0.5, -0.5, 0.5}, {1.5, 1.5, 0.5 + thickness}));
+    check_pair(unit_cube(), rotated(box({-0.5, -0.5, 0.5}, {1.5, 1.5, 0.5 + thickness}), 1e-7, {0.5, 0.5, 0.5}, {1, 1, 0}));
+  }
+}
+
+TEST(BooleanStress, CoplanarOverlappingFaces) {
+  check_pair(unit_cube(), box({0.5, 0, 0}, {1.5, 1, 1}));
+  check_pair(unit_cube(), box({0.25, 0.25, 0}, {0.75, 0.75, 1}));  // a column through two faces
+  check_pair(unit_cube(), box({0.5, 0.5, 0.5}, {1.5, 1.5, 1.5}));
+}
+
+TEST(BooleanStress, GeneralPathAgreesWithCorefinementBuilder) {
+  // The path that handles non-manifold results, run on inputs CGAL's builder also handles.
+  const Mesh sphere = geodesic_sphere(5);
+  const Mesh pairs[][2] = {{unit_cube(), rotated(unit_cube(), 1e-9, {0.5, 0.5, 0.5}, {1, 0, 0})},
+                           {unit_cube(), box({0.5, 0, 0}, {1.5, 1, 1})},
+                           {sphere, rotated(sphere, 0.3, {0.2, 0, 0}, {0, 0, 1})}};
+  for (const auto& pair : pairs) {
+    check_pair(pair[0], pair[1], true);
+    const ExactMesh a = solid(pair[0]), b = solid(pair[1]);
+    for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference})
+      EXPECT_TRUE(exact_volume(compute(a, b, op, true)) == exact_volume(compute(a, b, op, false)));
+  }
+}
+
+TEST(BooleanStress, ChainOfTenBooleans) {
+  ExactMesh r = solid(unit_cube());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> offset(-0.3, 0.3);
+  for (int k = 0; k < 10; ++k) {
+    Mesh b = rotated(box({0.2, 0.2, 0.2}, {0.8, 0.8, 1.3}), 0.2 * k, {0.5, 0.5, 0.5}, kAxes[k % 3]);
+    translate(b, {offset(rng), offset(rng), offset(rng)});
+    const ExactMesh before = r;
+    const ExactMesh operand = solid(b);
+    const BooleanOp op = k % 3 == 0 ? BooleanOp::Union : (k % 3 == 1 ? BooleanOp::Difference : BooleanOp::Intersection);
+    boolean(r, operand, op);
+    if (op == BooleanOp::Difference)  // (R - B) + (R n B) = R, exactly
+      EXPECT_TRUE(exact_volume(r) + exact_volume(compute(before, operand, BooleanOp::Intersection)) == exact_volume(before));
+  }
+  EXPECT_TRUE(is_valid_solid(r));
+}
+
+TEST(BooleanStress, HundredRandomTinyRotationsAndOffsets) {
+  std::mt19937_64 rng(426);
+  std::uniform_int_distribution<int> exponent(-15, -6), ulps(0, 20), shape(0, 2);
+  std::uniform_real_distribution<double> unit(-1, 1);
+  const Mesh sphere = geodesic_sphere(3);
+  for (int k = 0; k < 100; ++k) {
+    SCOPED_TRACE(k);
+    const int s = shape(rng);
+    const Mesh a = s == 0 ? unit_cube() : (s == 1 ? sphere : box({0, 0, 0}, {1, 2, 0.5}));
+    const Vec3 axis{unit(rng), unit(rng), unit(rng)};
+    const double angle = unit(rng) * std::pow(10.0, exponent(rng));
+    Mesh b = nudged(rotated(a, angle, {0.5, 0.5, 0.5}, axis), ulps(rng));
+    if (k % 4 == 1) translate(b, {std::pow(10.0, exponent(rng)), 0, 0});
+    if (k % 4 == 2) translate(b, {0.5, 0, 0});  // overlapping, nearly coplanar side faces
+    check_pair(a, b);
+  }
+}
+
+// A - A, A n A, A u A for the shipped real solids the exact path accepts.
+TEST(BooleanReal, IdentitiesOnRealMeshes) {
+  for (const char* path : {"real/clean/spot.obj", "real/clean/bob_small.ply", "real/booleans/ballA_ballB/ballA.off",
+                           "real/booleans/manifold_offset34/Offset3.obj", "real/booleans/mcut_042/src-mesh042.off",
+                           "real/booleans/cgal_coplanar_cube/coplanar_with_cube2.off"}) {
+    SCOPED_TRACE(path);
+    const ExactMesh a = solid(read_mesh(mesh_path(path)));
+    const ExactScalar va = exact_volume(a);
+    EXPECT_TRUE(exact_volume(compute(a, a, BooleanOp::Union)) == va);
+    EXPECT_TRUE(exact_volume(compute(a, a, BooleanOp::Intersection)) == va);
+    EXPECT_EQ(compute(a, a, BooleanOp::Difference).num_faces(), 0u);
+    EXPECT_TRUE(is_valid_solid(compute(a, a, BooleanOp::Union)));
+  }
+}
+
+TEST(BooleanReal, ShippedPairs) {
+  const char* pairs[][2] = {{"real/booleans/ballA_ballB/ballA.off", "real/booleans/ballA_ballB/ballB.off"},
+                            {"real/booleans/manifold_offset34/Offset3.obj", "real/booleans/manifold_offset34/Offset4.obj"},
+                            {"real/booleans/manifold_havocglass8/Havocglass8_left.obj", "real/booleans/manifold_havocglass8/Havocglass8_right.obj"},
+                            {"real/booleans/mcut_042/src-mesh042.off", "real/booleans/mcut_042/cut-mesh042.off"},
+                            {"real/booleans/mcut_052/src-mesh052.off", "real/booleans/mcut_052/cut-mesh052.off"},
+                            {"real/booleans/mcut_057/src-mesh057.off", "real/booleans/mcut_057/cut-mesh057.off"}};
+  for (const auto& pair : pairs) {
+    SCOPED_TRACE(pair[0]);
+    check_pair(read_mesh(mesh_path(pair[0])), read_mesh(mesh_path(pair[1])));
+  }
+  for (const char* other : {"coplanar_with_cube", "coplanar_with_cube2", "coplanar_with_cube4", "cube_on_cube_corner",
+                            "cube_on_cube_edge"}) {
+    SCOPED_TRACE(other);
+    check_pair(read_mesh(mesh_path("real/booleans/cgal_coplanar_cube/cube.off")),
+               read_mesh(mesh_path(std::string("real/booleans/cgal_coplanar_cube/") + other + ".off")));
+  }
+}
+
+TEST(BooleanReal, EdgeTangentDifferenceIsRefusedNotWrittenOpen) {
+  // cube - B, where an edge of B lies in a face of the cube: the true result has edges with four
+  // faces that do not pair into a closed surface; the other operations are valid.
+  const ExactMesh a = solid(read_mesh(mesh_path("real/booleans/cgal_coplanar_cube/cube.off")));
+  const ExactMesh b = solid(read_mesh(mesh_path("real/booleans/cgal_coplanar_cube/edge_tangent_to_cube.off")));
+  for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection}) EXPECT_TRUE(is_valid_solid(compute(a, b, op)));
+  EXPECT_TRUE(is_valid_solid(compute(b, a, BooleanOp::Difference)));
+  try {
+    const ExactMesh d = compute(a, b, BooleanOp::Difference);
+    EXPECT_TRUE(is_valid_solid(d));
+  } catch (const PreconditionError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot be written as a closed mesh"), std::string::npos) << e.what();
+  }
+}
+
+TEST(BooleanPreconditions, RefusesOpenAndSelfIntersectingOperands) {
+  Mesh open = read_mesh(mesh_path("real/holes/hole_capsule.off"));
+  ASSERT_FALSE(open.is_closed());
+  ExactMesh e(open);
+  try {
+    prepare_solid(e, "-union", "capsule.off");
+    FAIL() << "accepted an open operand";
+  } catch (const PreconditionError& error) {
+    EXPECT_NE(std::string(error.what()).find("-union: capsule.off is not closed"), std::string::npos) << error.what();
+  }
+  ExactMesh crossing(read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj")));
+  EXPECT_THROW(prepare_solid(crossing, "-union", "A"), PreconditionError);
+}
+
+TEST(BooleanPreconditions, InsideOutOperandIsReoriented) {
+  PolygonSoup s = unit_cube().to_soup();
+  for (size_t f = 0; f < s.num_faces(); ++f)
+    std::reverse(s.face_vertices.begin() + s.face_offsets[f], s.face_vertices.begin() + s.face_offsets[f + 1]);
+  ExactMesh e(Mesh::from_soup(s));
+  bool reoriented = false;
+  prepare_solid(e, "-union", "inverted", &reoriented);
+  EXPECT_TRUE(reoriented);
+  EXPECT_EQ(exact_volume(e).to_double(), 1.0);
+}
+
+}  // namespace
+}  // namespace meshpro::exact
