@@ -39,6 +39,8 @@ find_package(CGAL REQUIRED)
 list(APPEND CMAKE_MODULE_PATH "/usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/OpenVDB")
 find_package(OpenVDB REQUIRED)
 find_package(TBB REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # CGAL's hole fairing and Garland-Heckbert policies solve with Eigen
+include(CGAL_Eigen3_support)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
 add_subdirectory(approx)

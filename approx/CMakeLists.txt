@@ -15,6 +15,7 @@ add_library(meshpro_approx STATIC
   edge_queue.cpp
   editable_mesh.cpp
   erosion.cpp
+  crack_fixing.cpp
   filters.cpp
   primitives.cpp
   procedural.cpp

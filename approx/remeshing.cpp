@@ -6,6 +6,7 @@
 
 #include "approx/analysis.h"
 #include "approx/errors.h"
+#include "approx/grid_cells.h"
 
 namespace meshpro {
 
@@ -61,25 +62,12 @@ void cluster_vertices(Mesh& mesh, const Vec3& spacing, BuildReport* report) {
     if (!(spacing[i] > 0) || !std::isfinite(spacing[i])) throw UsageError("vertex clustering: every grid spacing must be positive and finite");
   const BoundingBox box = bounding_box(mesh);
   if (box.empty) return;
-  struct CellHash {
-    size_t operator()(const std::array<int64_t, 3>& c) const {
-      // Unsigned arithmetic: cells far from the origin would overflow a signed product.
-      const auto u = [](int64_t x) { return static_cast<uint64_t>(x); };
-      return static_cast<size_t>(u(c[0]) * 73856093u ^ u(c[1]) * 19349663u ^ u(c[2]) * 83492791u);
-    }
-  };
-  std::unordered_map<std::array<int64_t, 3>, uint32_t, CellHash> cell_vertex;
+  std::unordered_map<GridCell, uint32_t, GridCellHash> cell_vertex;
   std::vector<uint32_t> remap(mesh.num_vertices());
   std::vector<Vec3> sums;
   std::vector<uint32_t> counts;
   for (Index v = 0; v < mesh.num_vertices(); ++v) {
-    const Vec3 q = mesh.position(v) - box.min;
-    std::array<int64_t, 3> cell;
-    for (int i = 0; i < 3; ++i) {
-      const double c = std::floor(q[i] / spacing[i]);
-      // Cells beyond int64 would only arise from absurd spacings; clamp so hashing stays defined.
-      cell[i] = static_cast<int64_t>(std::max(-9e18, std::min(9e18, c)));
-    }
+    const GridCell cell = grid_cell(mesh.position(v) - box.min, spacing);
     const auto [it, inserted] = cell_vertex.emplace(cell, static_cast<uint32_t>(sums.size()));
     if (inserted) sums.push_back({}), counts.push_back(0);
     remap[v] = it->second;

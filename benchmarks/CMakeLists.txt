@@ -1,6 +1,5 @@
 # Benchmark programs: meshpro against the peers (CGAL, OpenMesh, OpenVDB), linked only here.
 find_package(OpenMesh CONFIG REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # CGAL's Garland-Heckbert policies solve with Eigen
 
 add_library(meshpro_bench_harness STATIC harness.cpp inputs.cpp)
 target_link_libraries(meshpro_bench_harness PUBLIC meshpro_approx)

@@ -1,8 +1,8 @@
-// Baselines for the operations still to come in meshpro (exact booleans, crop, crack and hole
-// repair, the voxel path), timed on the peers called directly: CGAL's corefinement with the exact
-// and the inexact-constructions kernel, Nef polyhedra, clip, stitch_borders and
-// triangulate_refine_and_fair_hole, and OpenVDB's mesh -> level set -> CSG -> mesh. Each
-// operation's meshpro rows join these when it lands, so the ratios appear in the same table.
+// meshpro's exact booleans, crop and cap, crack stitching and hole filling against the peers
+// called directly on the same inputs: CGAL's corefinement with the exact and the
+// inexact-constructions kernel, Nef polyhedra, clip, stitch_borders and
+// triangulate_refine_and_fair_hole; and OpenVDB's mesh -> level set -> CSG -> mesh, the baseline
+// for the voxel path still to come.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Nef_polyhedron_3.h>
 #include <CGAL/Polygon_mesh_processing/clip.h>
@@ -19,11 +19,13 @@
 #include <iostream>
 
 #include "approx/analysis.h"
+#include "approx/crack_fixing.h"
 #include "approx/io.h"
 #include "approx/primitives.h"
 #include "exact/boolean.h"
 #include "exact/crop.h"
 #include "exact/exact_mesh.h"
+#include "exact/hole_filling.h"
 #include "harness.h"
 #include "peers.h"
 
@@ -156,7 +158,28 @@ void bench_repairs(const Options& options, const Pair& pair) {
     return Sample{seconds_since(t0), m.number_of_faces()};
   });
   // The sphere cut along z = 0 into two halves with their own copies of the seam vertices.
-  measure(options, "stitch a seam (stitch_borders)", pair.name, faces, "CGAL", [&] {
+  // The same seam: the lower half's own copies of the seam vertices, then -fixcracks.
+  measure(options, "stitch a seam", pair.name, faces, "meshpro", [&] {
+    PolygonSoup soup;
+    soup.points = sphere.positions();
+    std::vector<uint32_t> copy(soup.points.size(), UINT32_MAX);
+    for (Index f = 0; f < sphere.num_faces(); ++f) {
+      const bool lower = face_centroid(sphere, f).z < 0;
+      sphere.for_each_face_halfedge(f, [&](Index h) {
+        const Index v = sphere.to_vertex(h);
+        if (!lower) return soup.face_vertices.push_back(v);
+        // Moved by 1e-9 so that reading does not weld the copies back.
+        if (copy[v] == UINT32_MAX) copy[v] = static_cast<uint32_t>(soup.points.size()), soup.points.push_back(soup.points[v] + Vec3{1e-9, 0, 0});
+        soup.face_vertices.push_back(copy[v]);
+      });
+      soup.close_face();
+    }
+    Mesh m = Mesh::from_soup(soup);
+    const double t0 = now();
+    fix_cracks(m, 1e-6);
+    return Sample{seconds_since(t0), m.num_faces()};
+  });
+  measure(options, "stitch a seam", pair.name, faces, "CGAL stitch_borders", [&] {
     std::vector<CgalKernel::Point_3> points;
     for (const Vec3& p : sphere.positions()) points.emplace_back(p.x, p.y, p.z);
     std::vector<size_t> copy(points.size(), size_t(-1));
@@ -178,7 +201,20 @@ void bench_repairs(const Options& options, const Pair& pair) {
     PMP::stitch_borders(m);
     return Sample{seconds_since(t0), m.number_of_faces()};
   });
-  measure(options, "fill a hole (triangulate_refine_and_fair_hole)", pair.name, faces, "CGAL", [&] {
+  measure(options, "fill a hole", pair.name, faces, "meshpro", [&] {
+    PolygonSoup soup;
+    soup.points = sphere.positions();
+    for (Index f = 0; f < sphere.num_faces(); ++f) {
+      if (face_centroid(sphere, f).z > 0.8) continue;  // the same cap-shaped hole
+      sphere.for_each_face_halfedge(f, [&](Index h) { soup.face_vertices.push_back(sphere.to_vertex(h)); });
+      soup.close_face();
+    }
+    Mesh m = Mesh::from_soup(soup);
+    const double t0 = now();
+    exact::fill_holes(m);
+    return Sample{seconds_since(t0), m.num_faces()};
+  });
+  measure(options, "fill a hole", pair.name, faces, "CGAL triangulate_refine_and_fair_hole", [&] {
     PolygonSoup soup;
     soup.points = sphere.positions();
     for (Index f = 0; f < sphere.num_faces(); ++f) {

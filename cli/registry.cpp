@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "approx/analysis.h"
+#include "approx/crack_fixing.h"
 #include "approx/edge_queue.h"
 #include "approx/erosion.h"
 #include "approx/errors.h"
@@ -20,6 +21,7 @@
 #include "exact/boolean.h"
 #include "exact/crop.h"
 #include "exact/exact_mesh.h"
+#include "exact/hole_filling.h"
 #include "exact/self_intersection_removal.h"
 #include "exact/self_intersections.h"
 
@@ -201,6 +203,27 @@ std::vector<Operation> make_registry() {
   ops.push_back({"seed", {{"n", I}}, "seed the random generator for the operations that follow (default 426)",
                  [](Context& c, const Arguments& a) { c.rng.seed(static_cast<uint64_t>(a[0].number)); }, false,
                  Operation::Uses::Nothing});
+  ops.push_back({"fixholes", {},
+                 "cover every hole with well-shaped triangles: each boundary loop triangulated, refined to its "
+                 "surroundings' density and faired (Liepa); the result is closed",
+                 [](Context& c, const Arguments&) {
+                   const exact::HoleFillingReport r = exact::fill_holes(c.mesh);
+                   log_line(c, "fixholes", std::to_string(r.holes) + " holes filled with " + std::to_string(r.faces_added) +
+                                               " triangles and " + std::to_string(r.vertices_added) + " new vertices" +
+                                               (r.not_faired ? ", " + std::to_string(r.not_faired) + " patches not faired" : ""));
+                 }});
+  ops.push_back({"fixcracks", {{"eps", R}},
+                 "merge boundary vertices within eps x radius of one another and insert those within it of a boundary "
+                 "edge into it, stitching seams and cracks",
+                 [](Context& c, const Arguments& a) {
+                   if (!(a[0].number > 0)) throw UsageError("-fixcracks: eps must be positive");
+                   const CrackReport r = fix_cracks(c.mesh, times_radius(c, a[0].number));
+                   log_line(c, "fixcracks", std::to_string(r.merged_vertices) + " boundary vertices merged, " +
+                                                std::to_string(r.t_junctions) + " T-junctions stitched; boundary loops " +
+                                                std::to_string(r.boundary_loops_before) + " -> " +
+                                                std::to_string(r.boundary_loops_after));
+                   log_repairs(c, "fixcracks", r.rebuild);
+                 }});
   const Operation::Uses exact = Operation::Uses::Exact;
   ops.push_back({"fixintersections", {},
                  "cut faces along their mutual intersections (exactly) and discard the smaller parts pinched off inside",

@@ -4,10 +4,11 @@ add_library(meshpro_exact STATIC
   boolean.cpp
   crop.cpp
   exact_mesh.cpp
+  hole_filling.cpp
   self_intersection_removal.cpp
   self_intersections.cpp
   volume.cpp
 )
 # CGAL's own headers trip GCC 12's maybe-uninitialized analysis.
 target_compile_options(meshpro_exact PRIVATE ${MESHPRO_WARNINGS} -Wno-maybe-uninitialized)
-target_link_libraries(meshpro_exact PUBLIC meshpro_approx PRIVATE CGAL::CGAL)
+target_link_libraries(meshpro_exact PUBLIC meshpro_approx PRIVATE CGAL::CGAL CGAL::Eigen3_support)

@@ -53,6 +53,8 @@ inline const std::map<std::string, Row>& table() {
       {"info", {{}, Input::Triangles, Closed::Kept}},
       {"seed", {{"7"}, Input::Triangles, Closed::Kept}},
       {"fixintersections", {{}, Input::Triangles, Closed::Kept}},
+      {"fixholes", {{}, Input::Quads, Closed::Kept}},
+      {"fixcracks", {{"0.001"}, Input::Triangles, Closed::Kept}},
       {"intersect", {{shapes + "offset_cube.off"}, Input::Triangles, Closed::Kept}},
       {"subtract", {{shapes + "offset_cube.off"}, Input::Quads, Closed::Kept}},
       {"union", {{shapes + "offset_cube.off"}, Input::Triangles, Closed::Kept}},

@@ -37,7 +37,9 @@ TEST(Operations, EachGivesAValidMeshAndKeepsClosedInputsClosed) {
     const Mesh result = run_operation(op, row.args, input);
     EXPECT_TRUE(is_valid(result));
     EXPECT_GT(result.num_faces(), 0u);
-    if (row.closed == Closed::Kept) EXPECT_TRUE(result.is_closed());
+    if (row.closed == Closed::Kept) {
+      EXPECT_TRUE(result.is_closed());
+    }
     for (const Vec3& p : result.positions()) ASSERT_TRUE(is_finite(p));
   }
 }

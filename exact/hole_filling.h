@@ -1,0 +1,25 @@
+#pragma once
+// Hole filling: every boundary loop is closed with a triangulated patch, refined to the density of
+// its surroundings and faired (Liepa 2003, CGAL's triangulate_refine_and_fair_hole), then remeshed
+// isotropically at the rim's edge length for well-shaped triangles (the rim is kept). Predicates
+// are exact (CGAL's Epick kernel); the patch's new points are constructed in double precision,
+// as fairing solves a linear system.
+#include <cstddef>
+
+#include "approx/mesh.h"
+
+namespace meshpro::exact {
+
+struct HoleFillingReport {
+  size_t holes = 0;
+  size_t faces_added = 0;
+  size_t vertices_added = 0;
+  size_t planar = 0;      // planar rims: patched in their plane, not faired
+  size_t not_faired = 0;  // non-planar patches not faired (the solve failed, or faired patches crossed)
+};
+
+// Fills every hole; the result is closed. A planar rim gets a planar patch (triangulated and
+// refined, not faired). Holes with islands fill each loop on its own.
+HoleFillingReport fill_holes(Mesh& mesh);
+
+}  // namespace meshpro::exact

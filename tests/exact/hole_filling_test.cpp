@@ -1,0 +1,126 @@
+// Hole filling: holes of 3 to 1000 boundary vertices, planar and not, with islands, on triangle
+// and quad meshes, come back closed with well-shaped patches.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "approx/analysis.h"
+#include "approx/io.h"
+#include "approx/primitives.h"
+#include "exact/hole_filling.h"
+#include "exact/self_intersections.h"
+#include "test_support.h"
+
+namespace meshpro::exact {
+namespace {
+using meshpro::testing::is_valid;
+using meshpro::testing::mesh_path;
+
+// The mesh without the faces `remove` selects (by centroid).
+template <class Predicate>
+Mesh without(const Mesh& m, Predicate remove) {
+  PolygonSoup soup;
+  soup.points = m.positions();
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    if (remove(face_centroid(m, f))) continue;
+    m.for_each_face_halfedge(f, [&](Index h) { soup.face_vertices.push_back(m.to_vertex(h)); });
+    soup.close_face();
+  }
+  return Mesh::from_soup(soup);
+}
+
+size_t boundary_vertex_count(const Mesh& m) {
+  size_t n = 0;
+  for (Index v = 0; v < m.num_vertices(); ++v) n += !m.is_isolated(v) && m.is_boundary_vertex(v);
+  return n;
+}
+
+// The smallest corner angle (degrees) among the faces using a vertex added by the filling. The
+// bound asserted is 5 degrees (the smallest measured here, on the saddle or band patches, is 5.8).
+double min_patch_angle(const Mesh& m, size_t original_vertices) {
+  double smallest = 180;
+  for (Index f = 0; f < m.num_faces(); ++f) {
+    bool patch = false;
+    m.for_each_face_halfedge(f, [&](Index h) { patch |= m.to_vertex(h) >= original_vertices; });
+    if (!patch) continue;
+    m.for_each_face_halfedge(f, [&](Index h) {
+      const Vec3& p = m.position(m.from_vertex(h));
+      const Vec3& q = m.position(m.to_vertex(h));
+      const Vec3& r = m.position(m.to_vertex(m.next(h)));
+      const Vec3 a = p - q, b = r - q;
+      smallest = std::min(smallest, std::acos(std::clamp(dot(a, b) / (norm(a) * norm(b)), -1.0, 1.0)) * 180 / M_PI);
+    });
+  }
+  return smallest;
+}
+
+// An open cylinder of n segments: bottom closed by a fan, top rim a planar hole of n vertices.
+Mesh open_cylinder(int n) {
+  PolygonSoup s;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2 * M_PI * i / n;
+    s.points.push_back({std::cos(a), std::sin(a), 0});
+    s.points.push_back({std::cos(a), std::sin(a), 1});
+  }
+  s.points.push_back({0, 0, 0});
+  for (int i = 0; i < n; ++i) {
+    const uint32_t j = (i + 1) % n;
+    s.face_vertices.insert(s.face_vertices.end(), {uint32_t(2 * i), uint32_t(2 * j), uint32_t(2 * j + 1), uint32_t(2 * i + 1)});
+    s.close_face();
+    s.face_vertices.insert(s.face_vertices.end(), {uint32_t(2 * n), uint32_t(2 * j), uint32_t(2 * i)});
+    s.close_face();
+  }
+  return Mesh::from_soup(s);
+}
+
+void expect_filled(Mesh m, size_t expected_holes, double min_angle_bound) {
+  const size_t original = m.num_vertices();
+  const HoleFillingReport r = fill_holes(m);
+  EXPECT_EQ(r.holes, expected_holes);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_TRUE(m.is_closed());
+  EXPECT_EQ(count_self_intersections(m), 0u);
+  if (r.vertices_added > 0) {
+    EXPECT_GT(min_patch_angle(m, original), min_angle_bound);
+  }
+}
+
+TEST(FillHoles, HolesOfThreeToAThousandBoundaryVertices) {
+  const Mesh sphere = geodesic_sphere(16);
+  double top = -1;
+  for (Index f = 0; f < sphere.num_faces(); ++f) top = std::max(top, face_centroid(sphere, f).z);
+  size_t at_top = 0;
+  const Mesh one_triangle = without(sphere, [&](const Vec3& c) { return c.z == top && at_top++ == 0; });
+  ASSERT_EQ(boundary_vertex_count(one_triangle), 3u);
+  expect_filled(one_triangle, 1, 0);
+  for (double z : {0.9, 0.5, 0.0}) {
+    SCOPED_TRACE(z);
+    expect_filled(without(sphere, [z](const Vec3& c) { return c.z > z; }), 1, 5);
+  }
+  const Mesh cylinder = open_cylinder(1000);
+  ASSERT_EQ(boundary_vertex_count(cylinder), 1000u);
+  expect_filled(cylinder, 1, 5);
+}
+
+TEST(FillHoles, APlanarHolesPatchIsPlanar) {
+  Mesh m = open_cylinder(200);
+  const size_t original = m.num_vertices();
+  fill_holes(m);
+  ASSERT_GT(m.num_vertices(), original);
+  for (Index v = original; v < m.num_vertices(); ++v) EXPECT_NEAR(m.position(v).z, 1.0, 1e-9);
+}
+
+TEST(FillHoles, NonPlanarRimsAndIslands) {
+  const Mesh sphere = geodesic_sphere(16);
+  // A saddle-shaped rim.
+  expect_filled(without(sphere, [](const Vec3& c) { return c.z > 0.4 + 0.4 * c.x * c.y; }), 1, 5);
+  // A band removed: the cap above it is an island inside the hole; each loop fills.
+  expect_filled(without(sphere, [](const Vec3& c) { return c.z > 0.2 && c.z < 0.5; }), 2, 5);
+}
+
+TEST(FillHoles, QuadMeshWithThreeHoles) {
+  expect_filled(read_mesh(mesh_path("real/holes/hole_capsule.off")), 3, 5);
+}
+
+}  // namespace
+}  // namespace meshpro::exact
