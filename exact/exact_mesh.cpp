@@ -1,6 +1,5 @@
 #include "exact/exact_mesh.h"
 
-#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
@@ -157,7 +156,16 @@ Mesh rounded_mesh(const SurfaceMesh& mesh) {
   bool representable = true;
   for (auto e : mesh.edges())
     representable &= !(mesh.is_border(mesh.halfedge(e, 0)) && mesh.is_border(mesh.halfedge(e, 1)));
-  for (auto v : mesh.vertices()) representable = representable && !PMP::is_non_manifold_vertex(v, mesh);
+  // A vertex with several fans has more incoming halfedges than its one recorded fan holds.
+  std::vector<uint32_t> incoming(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), 0);
+  for (auto h : mesh.halfedges()) ++incoming[mesh.target(h)];
+  for (auto v : mesh.vertices()) {
+    if (!representable) break;
+    if (mesh.halfedge(v) == SurfaceMesh::null_halfedge()) continue;
+    uint32_t fan = 0;
+    for (auto h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh)) (void)h, ++fan;
+    representable = fan == incoming[v];
+  }
   if (!representable) {
     PolygonSoup soup;
     std::vector<uint32_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices());

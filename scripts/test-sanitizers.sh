@@ -11,4 +11,7 @@ cd build-sanitize
 # halt_on_error: any report fails the test that triggered it.
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-ctest --output-on-failure -j"$(nproc)"
+# The three slowest exact-kernel tests (seconds in release, many minutes under the sanitizers) run
+# in the normal test command only; every other exact test runs here too.
+ctest --output-on-failure -j"$(nproc)" \
+  -E "BooleanStress.HundredRandomTinyRotationsAndOffsets|BooleanStress.SphereWith|FillHoles.HolesOfThreeToAThousandBoundaryVertices"
