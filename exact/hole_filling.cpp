@@ -57,7 +57,9 @@ void remesh_patch(SurfaceMesh& sm, const std::vector<SurfaceMesh::Face_index>& p
   sm.remove_property_map(constrained);
 }
 
-Mesh to_mesh(const SurfaceMesh& sm) {
+// Back to our mesh: faces that came from one original polygon (fanned for CGAL, which refines
+// only triangle meshes) are written as that polygon again; patch faces as they are.
+Mesh to_mesh(const SurfaceMesh& sm, const Mesh& original, SurfaceMesh::Property_map<SurfaceMesh::Face_index, int64_t> origin) {
   PolygonSoup soup;
   std::vector<uint32_t> index(sm.number_of_vertices() + sm.number_of_removed_vertices());
   for (auto v : sm.vertices()) {
@@ -65,8 +67,17 @@ Mesh to_mesh(const SurfaceMesh& sm) {
     index[v] = static_cast<uint32_t>(soup.points.size());
     soup.points.push_back({p.x(), p.y(), p.z()});
   }
+  std::vector<bool> written(original.num_faces(), false);
   for (auto f : sm.faces()) {
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) soup.face_vertices.push_back(index[v]);
+    const int64_t from = origin[f];
+    if (from >= 0) {
+      if (written[from]) continue;
+      written[from] = true;
+      // Original vertices keep their indices: they were added first and none is removed.
+      original.for_each_face_halfedge(static_cast<Index>(from), [&](Index h) { soup.face_vertices.push_back(index[original.to_vertex(h)]); });
+    } else {
+      for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) soup.face_vertices.push_back(index[v]);
+    }
     soup.close_face();
   }
   return Mesh::from_soup(soup);
@@ -80,12 +91,11 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
     const Vec3& p = mesh.position(v);
     vertex[v] = sm.add_vertex(Kernel::Point_3(p.x, p.y, p.z));
   }
-  std::vector<SurfaceMesh::Vertex_index> polygon;
-  for (Index f = 0; f < mesh.num_faces(); ++f) {
-    polygon.clear();
-    mesh.for_each_face_halfedge(f, [&](Index h) { polygon.push_back(vertex[mesh.to_vertex(h)]); });
-    sm.add_face(polygon);  // our mesh is manifold, so every face goes in
-  }
+  auto origin = sm.add_property_map<SurfaceMesh::Face_index, int64_t>("f:meshpro_origin", -1).first;
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      origin[sm.add_face(vertex[a], vertex[b], vertex[c])] = f;  // our mesh is manifold: every face goes in
+    });
   // One border halfedge per loop, collected first: filling changes the border.
   std::vector<SurfaceMesh::Halfedge_index> loops;
   std::vector<bool> seen(sm.number_of_halfedges(), false);
@@ -114,7 +124,7 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
   sm.collect_garbage();
   report.faces_added = sm.number_of_faces() - original_faces;
   report.vertices_added = sm.number_of_vertices() - mesh.num_vertices();
-  mesh = to_mesh(sm);
+  mesh = to_mesh(sm, mesh, origin);
   return report;
 }
 }  // namespace
