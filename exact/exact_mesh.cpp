@@ -361,17 +361,22 @@ Mesh round_to_mesh(const ExactMesh& exact_mesh, const std::string& op, RoundingR
     return d;
   };
   // Nearest rounding, then the other bracketing double for the vertices of broken faces.
-  auto round_well = [&](const SurfaceMesh& exact, RoundingReport& counted) {
+  // Nearest rounding, then the other bracketing double for the vertices of broken faces; `found`
+  // gets the defects left. The clean case tests the rounded mesh once.
+  auto round_well = [&](const SurfaceMesh& exact, RoundingReport& counted, Defects& found) {
     Mesh m = rounded_mesh(exact);
+    ++r.passes;
     const std::vector<Index> degenerate = degenerate_faces_of(m);
-    if (degenerate.size() <= count_exact_degenerate_triangles(exact) && !must_not_cross) return m;
     const auto pairs = must_not_cross ? self_intersecting_face_pairs(m) : std::vector<std::pair<Index, Index>>{};
-    if (pairs.empty() && degenerate.size() <= count_exact_degenerate_triangles(exact)) return m;
+    found.degenerate = degenerate.size() > exact_degenerate ? degenerate.size() - exact_degenerate : 0;
+    found.crossings = pairs.size();
+    if (found.total() == 0) return m;
     counted.rerounded_vertices += choose_roundings(exact, m, pairs, degenerate);
+    found = defects_of(m);
     return m;
   };
-  Mesh mesh = round_well(*source, r);
-  Defects defects = defects_of(mesh);
+  Defects defects;
+  Mesh mesh = round_well(*source, r, defects);
 
   // Repairs, mildest first; each is kept only if it leaves fewer defects.
   auto attempt = [&](auto&& repair) {
@@ -409,7 +414,8 @@ Mesh round_to_mesh(const ExactMesh& exact_mesh, const std::string& op, RoundingR
     SurfaceMesh exact_copy = ExactMesh(m, true).impl().mesh;
     remove_self_intersections(exact_copy);
     counted.repaired_crossings += defects.crossings;
-    m = round_well(exact_copy, counted);
+    Defects ignored;  // attempt() measures the candidate itself
+    m = round_well(exact_copy, counted, ignored);
   });
   for (const double fraction : {1e-9, 1e-7}) {
     attempt([&](Mesh& m, RoundingReport& counted) { counted.collapsed_edges += collapse_short_edges(m, fraction * radius).collapsed; });
