@@ -18,6 +18,7 @@ add_library(meshpro_approx STATIC
   crack_fixing.cpp
   filters.cpp
   primitives.cpp
+  progress.cpp
   procedural.cpp
   remeshing.cpp
   simplification.cpp
@@ -25,6 +26,7 @@ add_library(meshpro_approx STATIC
   text_scanner.cpp
   transform.cpp
   warps.cpp
+  winding_number.cpp
 )
 target_include_directories(meshpro_approx PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(meshpro_approx PRIVATE ${MESHPRO_WARNINGS})

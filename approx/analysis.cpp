@@ -136,9 +136,6 @@ void store_vertex_attributes(Mesh& mesh) {
   mesh.set_vertex_curvature(vertex_gaussian_curvature(mesh));
 }
 
-namespace {
-// Labels faces by connected component through shared edges (after the build, faces that share
-// a vertex share a fan, so this is vertex-connectivity too); returns the number of components.
 size_t label_components(const Mesh& mesh, std::vector<Index>& component) {
   component.assign(mesh.num_faces(), kInvalid);
   size_t count = 0;
@@ -162,7 +159,6 @@ size_t label_components(const Mesh& mesh, std::vector<Index>& component) {
   }
   return count;
 }
-}  // namespace
 
 size_t count_components(const Mesh& mesh) {
   std::vector<Index> component;

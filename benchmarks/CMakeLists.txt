@@ -16,7 +16,7 @@ target_link_libraries(bench_simplify PRIVATE meshpro_bench_harness CGAL::CGAL Ei
 
 # One translation unit holds every exact-kernel template of the benchmarks (slow to compile).
 add_executable(bench_peers bench_peers.cpp)
-target_link_libraries(bench_peers PRIVATE meshpro_bench_harness meshpro_exact CGAL::CGAL Eigen3::Eigen OpenVDB::openvdb TBB::tbb)
+target_link_libraries(bench_peers PRIVATE meshpro_bench_harness meshpro_exact meshpro_voxel CGAL::CGAL Eigen3::Eigen OpenVDB::openvdb TBB::tbb)
 target_compile_definitions(bench_peers PRIVATE MESHPRO_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 
 add_executable(bench_report bench_report.cpp)

@@ -1,8 +1,8 @@
 // meshpro's exact booleans, crop and cap, crack stitching and hole filling against the peers
 // called directly on the same inputs: CGAL's corefinement with the exact and the
 // inexact-constructions kernel, Nef polyhedra, clip, stitch_borders and
-// triangulate_refine_and_fair_hole; and OpenVDB's mesh -> level set -> CSG -> mesh, the baseline
-// for the voxel path still to come.
+// triangulate_refine_and_fair_hole; and meshpro's voxel union against OpenVDB's mesh -> level set
+// -> CSG -> mesh pipeline called directly, at two voxel sizes.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Nef_polyhedron_3.h>
 #include <CGAL/Polygon_mesh_processing/clip.h>
@@ -27,6 +27,7 @@
 #include "exact/exact_mesh.h"
 #include "exact/hole_filling.h"
 #include "harness.h"
+#include "voxel/level_set_operations.h"
 #include "peers.h"
 
 using namespace meshpro;
@@ -65,7 +66,7 @@ Mesh meshpro_union(const Mesh& a, const Mesh& b) {
   exact::ExactMesh x(a), y(b);
   exact::prepare_solid(x, "-union", "a", nullptr, &a);
   exact::prepare_solid(y, "-union", "b", nullptr, &b);
-  exact::boolean(x, y, exact::BooleanOp::Union);
+  exact::boolean(x, y, BooleanOp::Union);
   return exact::round_to_mesh(x, "union");
 }
 
@@ -81,7 +82,7 @@ void bench_union_pair(const Options& options, const std::string& name, const Mes
     exact::ExactMesh x(a, true), y(b, true);
     x.free_of_self_intersections = y.free_of_self_intersections = true;
     const double t0 = now();
-    exact::boolean(x, y, exact::BooleanOp::Union);
+    exact::boolean(x, y, BooleanOp::Union);
     return Sample{seconds_since(t0), x.num_faces()};
   });
   measure(options, "union", name, faces, "CGAL exact kernel", [&] {
@@ -113,30 +114,42 @@ void bench_union(const Options& options, const Pair& pair) {
   const Mesh a = sphere_a(pair.frequency), b = sphere_b(pair.frequency);
   const size_t faces = a.num_faces() + b.num_faces();
   bench_union_pair(options, pair.name, a, b, pair.frequency <= 32);
-  measure(options, "union (voxel r/128)", pair.name, faces, "OpenVDB", [&] {
-    openvdb::initialize();
-    const double voxel = 1.0 / 128;
-    auto transform = openvdb::math::Transform::createLinearTransform(voxel);
-    auto to_vdb = [&](const Mesh& m, std::vector<openvdb::Vec3s>& points, std::vector<openvdb::Vec3I>& triangles) {
-      for (const Vec3& p : m.positions()) points.emplace_back(float(p.x), float(p.y), float(p.z));
-      for (Index f = 0; f < m.num_faces(); ++f)
-        m.for_each_fan_triangle(f, [&](Index i, Index j, Index k) { triangles.emplace_back(i, j, k); });
-    };
-    std::vector<openvdb::Vec3s> pa, pb;
-    std::vector<openvdb::Vec3I> ta, tb;
-    std::vector<openvdb::Vec4I> no_quads;
-    to_vdb(a, pa, ta);
-    to_vdb(b, pb, tb);
-    const double t0 = now();
-    auto ga = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*transform, pa, ta, no_quads, 3.0f);
-    auto gb = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*transform, pb, tb, no_quads, 3.0f);
-    openvdb::tools::csgUnion(*ga, *gb);
-    std::vector<openvdb::Vec3s> points;
-    std::vector<openvdb::Vec3I> triangles;
-    std::vector<openvdb::Vec4I> quads;
-    openvdb::tools::volumeToMesh(*ga, points, triangles, quads, 0.0, 0.0);
-    return Sample{seconds_since(t0), triangles.size() + quads.size()};
-  });
+  for (const int per_radius : {128, 256}) {
+    const double voxel = 1.0 / per_radius;  // the spheres' radius is 1
+    const std::string operation = "union (voxel r/" + std::to_string(per_radius) + ")";
+    measure(options, operation, pair.name, faces, "meshpro", [&] {
+      voxel::VoxelSettings settings;
+      settings.voxel_size = voxel;
+      settings.operation = "-union";
+      const double t0 = now();
+      const Mesh out = voxel::voxel_boolean(a, b, BooleanOp::Union, settings);
+      return Sample{seconds_since(t0), out.num_faces()};
+    });
+    measure(options, operation, pair.name, faces, "OpenVDB", [&] {
+      openvdb::initialize();
+      auto transform = openvdb::math::Transform::createLinearTransform(voxel);
+      auto to_vdb = [&](const Mesh& m, std::vector<openvdb::Vec3s>& points, std::vector<openvdb::Vec3I>& triangles) {
+        for (const Vec3& p : m.positions()) points.emplace_back(float(p.x), float(p.y), float(p.z));
+        for (Index f = 0; f < m.num_faces(); ++f)
+          m.for_each_fan_triangle(f, [&](Index i, Index j, Index k) { triangles.emplace_back(i, j, k); });
+      };
+      std::vector<openvdb::Vec3s> pa, pb;
+      std::vector<openvdb::Vec3I> ta, tb;
+      std::vector<openvdb::Vec4I> no_quads;
+      to_vdb(a, pa, ta);
+      to_vdb(b, pb, tb);
+      const double t0 = now();
+      auto ga = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*transform, pa, ta, no_quads, 3.0f);
+      auto gb = openvdb::tools::meshToLevelSet<openvdb::FloatGrid>(*transform, pb, tb, no_quads, 3.0f);
+      openvdb::tools::csgUnion(*ga, *gb);
+      std::vector<openvdb::Vec3s> points;
+      std::vector<openvdb::Vec3I> triangles;
+      std::vector<openvdb::Vec4I> quads;
+      openvdb::tools::volumeToMesh(*ga, points, triangles, quads, 0.0, 0.0);
+      return Sample{seconds_since(t0), triangles.size() + quads.size()};
+    });
+    if (options.quick) break;  // one voxel size keeps the ctest run short
+  }
 }
 
 void bench_repairs(const Options& options, const Pair& pair) {

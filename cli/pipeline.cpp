@@ -34,6 +34,15 @@ double parse_int(const std::string& op, const Param& p, const std::string& token
   return static_cast<double>(v);
 }
 
+void check_choice(const std::string& op, const Param& p, const std::string& token) {
+  std::string words;
+  for (const std::string& choice : p.choices) {
+    if (token == choice) return;
+    words += (words.empty() ? "" : " | ") + choice;
+  }
+  throw UsageError("-" + op + ": parameter " + p.name + " must be one of " + words + ", got '" + token + "'");
+}
+
 template <class AnyMesh>
 std::string counts(const AnyMesh& m) {
   return std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
@@ -96,6 +105,7 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
         value.text = args[i++];
         if (p.type == ParamType::Real) value.number = parse_real(op->name, p, value.text);
         else if (p.type == ParamType::Int) value.number = parse_int(op->name, p, value.text);
+        else if (p.type == ParamType::Choice) check_choice(op->name, p, value.text);
         step.args.push_back(std::move(value));
       }
       inv.steps.push_back(std::move(step));

@@ -24,6 +24,7 @@
 #include "exact/hole_filling.h"
 #include "exact/self_intersection_removal.h"
 #include "exact/self_intersections.h"
+#include "voxel/level_set_operations.h"
 
 namespace meshpro::cli {
 
@@ -70,7 +71,40 @@ void run_crop(Context& c, const Arguments& a, bool cap) {
   log_line(c, cap ? "cropcap" : "crop", text);
 }
 
-void run_boolean(Context& c, const Arguments& a, exact::BooleanOp kind, const std::string& op) {
+// Runs a voxel operation on the working mesh. Adaptive extraction merges cells and can make faces
+// cross; such a result is redone with half the adaptivity, down to uniform cells, so the voxel path
+// never hands on a self-intersecting mesh.
+void run_voxel(Context& c, const std::string& op, double voxel_size_factor,
+               const std::function<Mesh(const voxel::VoxelSettings&, voxel::VoxelReport*)>& operation) {
+  settle_exact_mesh(c);
+  voxel::VoxelSettings s;
+  s.voxel_size = times_radius(c, voxel_size_factor);
+  s.adaptivity = c.voxel_adaptivity;
+  s.triangulate = c.voxel_triangles;
+  s.operation = "-" + op;
+  for (;;) {
+    voxel::VoxelReport r;
+    Mesh result = operation(s, &r);
+    size_t crossings = 0;
+    if (s.adaptivity > 0 && (crossings = exact::count_self_intersections(result)) > 0) {
+      log_line(c, op, "adaptivity " + std::to_string(s.adaptivity) + " made " + std::to_string(crossings) +
+                          " self-intersecting face pairs; extracting again with half of it");
+      s.adaptivity = s.adaptivity < 0.01 ? 0 : s.adaptivity / 2;
+      continue;
+    }
+    log_line(c, op, "voxel " + std::to_string(s.voxel_size) + ": " + r.summary());
+    c.mesh = std::move(result);
+    return;
+  }
+}
+
+void run_voxel_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
+  run_voxel(c, op, c.voxel_size, [&](const voxel::VoxelSettings& s, voxel::VoxelReport* r) {
+    return voxel::voxel_boolean(c.mesh, *a[0].mesh, kind, s, r);
+  });
+}
+
+void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
   const bool from_doubles = !c.exact_mesh;
   exact::ExactMesh& mesh = exact_working_mesh(c);
   exact::ExactMesh other(*a[0].mesh);
@@ -84,6 +118,23 @@ void run_boolean(Context& c, const Arguments& a, exact::BooleanOp kind, const st
   if (r.non_manifold_result)
     log_line(c, op, "the result is non-manifold (the solids touch along edges or at vertices): " +
                         std::to_string(r.split_elements) + " vertex copies keep the mesh valid");
+}
+
+void run_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
+  switch (c.boolean_method) {
+    case Context::BooleanMethod::Exact: run_exact_boolean(c, a, kind, op); return;
+    case Context::BooleanMethod::Voxel: run_voxel_boolean(c, a, kind, op); return;
+    case Context::BooleanMethod::Auto: break;
+  }
+  const bool from_doubles = !c.exact_mesh;
+  try {
+    run_exact_boolean(c, a, kind, op);
+  } catch (const PreconditionError& e) {
+    // The exact attempt may have fanned or reoriented a copy of doubles we still have.
+    if (from_doubles) c.exact_mesh.reset();
+    if (c.log) *c.log << "meshpro: warning: " << e.what() << "; using the voxel path (-boolean auto)\n";
+    run_voxel_boolean(c, a, kind, op);
+  }
 }
 
 std::vector<Operation> make_registry() {
@@ -232,12 +283,13 @@ std::vector<Operation> make_registry() {
                    exact::fix_self_intersections(mesh);
                  },
                  true, exact});
-  ops.push_back({"intersect", {{"file", F}}, "boolean intersection with the solid in file (exact corefinement)",
-                 [](Context& c, const Arguments& a) { run_boolean(c, a, exact::BooleanOp::Intersection, "intersect"); }, true, exact});
-  ops.push_back({"subtract", {{"file", F}}, "boolean difference: the working solid minus the solid in file (exact corefinement)",
-                 [](Context& c, const Arguments& a) { run_boolean(c, a, exact::BooleanOp::Difference, "subtract"); }, true, exact});
-  ops.push_back({"union", {{"file", F}}, "boolean union with the solid in file (exact corefinement)",
-                 [](Context& c, const Arguments& a) { run_boolean(c, a, exact::BooleanOp::Union, "union"); }, true, exact});
+  const std::string method_note = " (exact corefinement, or level sets after -boolean voxel)";
+  ops.push_back({"intersect", {{"file", F}}, "boolean intersection with the solid in file" + method_note,
+                 [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Intersection, "intersect"); }, true, exact});
+  ops.push_back({"subtract", {{"file", F}}, "boolean difference: the working solid minus the solid in file" + method_note,
+                 [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Difference, "subtract"); }, true, exact});
+  ops.push_back({"union", {{"file", F}}, "boolean union with the solid in file" + method_note,
+                 [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Union, "union"); }, true, exact});
   ops.push_back({"crop", {{"a", R}, {"b", R}, {"c", R}, {"d", R}},
                  "keep the part on the positive side of the plane ax + by + cz + d = 0, clipping exactly (a face in "
                  "the plane is kept when it faces the negative side)",
@@ -245,6 +297,52 @@ std::vector<Operation> make_registry() {
   ops.push_back({"cropcap", {{"a", R}, {"b", R}, {"c", R}, {"d", R}},
                  "-crop, then close a closed input with the planar cap: the result is a closed solid",
                  [](Context& c, const Arguments& a) { run_crop(c, a, true); }, true, exact});
+  const Operation::Uses nothing = Operation::Uses::Nothing;
+  ops.push_back({"boolean", {{"method", ParamType::Choice, {"exact", "voxel", "auto"}}},
+                 "method of the booleans that follow: exact (default; needs closed solids free of self-intersections), "
+                 "voxel (level sets: takes holes, cracks, self-intersections; rounds sharp edges), or auto (exact "
+                 "when both operands allow it, else voxel with a warning)",
+                 [](Context& c, const Arguments& a) {
+                   c.boolean_method = a[0].text == "exact"   ? Context::BooleanMethod::Exact
+                                      : a[0].text == "voxel" ? Context::BooleanMethod::Voxel
+                                                             : Context::BooleanMethod::Auto;
+                 },
+                 false, nothing});
+  ops.push_back({"voxelsize", {{"h", R}},
+                 "voxel edge of the voxel path, x radius of the working mesh when each voxel operation runs "
+                 "(default 0.01)",
+                 [](Context& c, const Arguments& a) {
+                   if (!(a[0].number > 0)) throw UsageError("-voxelsize: h must be positive");
+                   c.voxel_size = a[0].number;
+                 },
+                 false, nothing});
+  ops.push_back({"voxeladaptivity", {{"a", R}},
+                 "adaptivity of the voxel path's surface extraction, 0 (default: uniform quads) to 1 (fewer, larger "
+                 "faces in flat regions)",
+                 [](Context& c, const Arguments& a) {
+                   if (!(a[0].number >= 0 && a[0].number <= 1)) throw UsageError("-voxeladaptivity: a must be in [0, 1]");
+                   c.voxel_adaptivity = a[0].number;
+                 },
+                 false, nothing});
+  ops.push_back({"voxeltriangles", {}, "the voxel operations that follow output triangles instead of quads",
+                 [](Context& c, const Arguments&) { c.voxel_triangles = true; }, false, nothing});
+  ops.push_back({"voxelremesh", {{"h", R}},
+                 "rebuild the mesh as the isosurface of its own level set (voxel edge h x radius): a watertight, "
+                 "manifold copy of a broken mesh",
+                 [](Context& c, const Arguments& a) {
+                   if (!(a[0].number > 0)) throw UsageError("-voxelremesh: h must be positive");
+                   run_voxel(c, "voxelremesh", a[0].number, [&](const voxel::VoxelSettings& s, voxel::VoxelReport* r) {
+                     return voxel::voxel_remesh(c.mesh, s, r);
+                   });
+                 }});
+  ops.push_back({"offset", {{"d", R}},
+                 "grow (d > 0) or shrink (d < 0) the solid by d x radius through its level set (voxel edge as "
+                 "-voxelsize); sharp edges grow round",
+                 [](Context& c, const Arguments& a) {
+                   run_voxel(c, "offset", c.voxel_size, [&](const voxel::VoxelSettings& s, voxel::VoxelReport* r) {
+                     return voxel::offset_solid(c.mesh, times_radius(c, a[0].number), s, r);
+                   });
+                 }});
   return ops;
 }
 }  // namespace
@@ -277,14 +375,23 @@ std::string parameter_list(const Operation& op) {
   std::string s;
   for (const Param& p : op.params) {
     if (!s.empty()) s += ' ';
-    s += p.name;
+    if (p.type != ParamType::Choice) {
+      s += p.name;
+      continue;
+    }
+    for (size_t k = 0; k < p.choices.size(); ++k) s += (k ? "|" : "") + p.choices[k];
   }
   return s;
 }
 
 std::string markdown_table() {
   std::string s = "| operation | parameters | what it does |\n|---|---|---|\n";
-  for (const Operation& op : operations()) s += "| `-" + op.name + "` | " + parameter_list(op) + " | " + op.help + " |\n";
+  auto escape_bars = [](std::string text) {
+    for (size_t at = text.find('|'); at != std::string::npos; at = text.find('|', at + 2)) text.replace(at, 1, "\\|");
+    return text;
+  };
+  for (const Operation& op : operations())
+    s += "| `-" + op.name + "` | " + escape_bars(parameter_list(op)) + " | " + op.help + " |\n";
   return s;
 }
 

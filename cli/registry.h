@@ -18,17 +18,18 @@ class ExactMesh;
 
 namespace meshpro::cli {
 
-enum class ParamType { Real, Int, File };
+enum class ParamType { Real, Int, File, Choice };
 
 struct Param {
   std::string name;
   ParamType type;
+  std::vector<std::string> choices = {};  // the words a Choice parameter accepts
 };
 
 // One parsed parameter value: a number, or a mesh read from a file parameter.
 struct Argument {
   double number = 0;
-  std::string text;                         // the parameter as written (the path, for files)
+  std::string text;                         // the parameter as written (the path, the chosen word)
   std::shared_ptr<const PolygonSoup> soup;  // the file as read, points in file order
   std::shared_ptr<const Mesh> mesh;         // the mesh built from it; both loaded before any work
 };
@@ -49,6 +50,13 @@ struct Context {
   // double-precision operation or the output needs them.
   std::shared_ptr<exact::ExactMesh> exact_mesh;
   std::string exact_producer;  // the exact operation that made it, named if rounding fails
+  // How the booleans that follow are computed (-boolean), and the voxel path's settings.
+  enum class BooleanMethod { Exact, Voxel, Auto };
+  static constexpr double kDefaultVoxelSize = 0.01;  // x radius: sphere u sphere loses under 0.1%
+  BooleanMethod boolean_method = BooleanMethod::Exact;
+  double voxel_size = kDefaultVoxelSize;  // x radius of the working mesh
+  double voxel_adaptivity = 0;
+  bool voxel_triangles = false;
 };
 
 using Arguments = std::vector<Argument>;

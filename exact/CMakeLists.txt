@@ -13,7 +13,8 @@ add_library(meshpro_exact STATIC
 target_compile_options(meshpro_exact PRIVATE ${MESHPRO_WARNINGS} -Wno-maybe-uninitialized)
 target_link_libraries(meshpro_exact PUBLIC meshpro_approx PRIVATE CGAL::CGAL CGAL::Eigen3_support)
 if(MESHPRO_FUZZ)
-  # The fuzz targets reach exact/ only by linking the registry; instrumenting CGAL's templates for
-  # coverage would cost minutes of build and find nothing the parsers' fuzzing looks for.
-  target_compile_options(meshpro_exact PRIVATE -fno-sanitize=all -g0)
+  # The fuzz targets reach exact/ only by linking the registry and never run it; instrumenting or
+  # optimizing CGAL's templates would cost minutes of build and find nothing the parsers' fuzzing
+  # looks for.
+  target_compile_options(meshpro_exact PRIVATE -fno-sanitize=all -g0 -O0)
 endif()

@@ -182,18 +182,20 @@ void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::stri
   const std::string what = op + ": " + operand;
   if (!exact_mesh.is_closed())
     throw PreconditionError(what + " is not closed (it has boundary edges), so it bounds no volume; close it with "
-                            "-fixcracks or -fixholes first");
+                            "-fixcracks or -fixholes first, or take the voxel path (-boolean voxel or auto)");
   if (!exact_mesh.free_of_self_intersections) {
     // On the double coordinates when the mesh is them: the same exact predicates, without the
     // exact kernel's lazy numbers.
     if (doubles ? count_self_intersections(*doubles) > 0 : PMP::does_self_intersect(mesh))
-      throw PreconditionError(what + " intersects itself; remove the intersections with -fixintersections first");
+      throw PreconditionError(what + " intersects itself; remove the intersections with -fixintersections first, or take the voxel "
+                              "path (-boolean voxel or auto)");
     exact_mesh.free_of_self_intersections = true;
   }
   if (!PMP::does_bound_a_volume(mesh)) {
     PMP::orient_to_bound_a_volume(mesh);
     if (!PMP::does_bound_a_volume(mesh))
-      throw PreconditionError(what + " does not bound a volume (its shells cannot be oriented consistently)");
+      throw PreconditionError(what + " does not bound a volume (its shells cannot be oriented consistently); the voxel "
+                              "path (-boolean voxel or auto) takes it");
     if (reoriented) *reoriented = true;
   }
   // CGAL accepts a single inside-out shell as bounding (the outside); meshpro's solids face out.

@@ -2,11 +2,12 @@
 // Booleans of solids by exact corefinement (CGAL's exact kernel): union, intersection, difference.
 #include <string>
 
+#include "approx/boolean_op.h"
 #include "exact/exact_mesh.h"
 
 namespace meshpro::exact {
 
-enum class BooleanOp { Union, Intersection, Difference };
+using meshpro::BooleanOp;
 
 struct BooleanReport {
   bool reoriented_first = false;   // an operand whose faces pointed inwards, turned outwards

@@ -17,7 +17,7 @@ endfunction()
 
 meshpro_test(approx_tests
   SOURCES approx/analysis_test.cpp approx/filters_test.cpp approx/io_test.cpp approx/mesh_test.cpp
-          approx/crack_fixing_test.cpp approx/edge_queue_test.cpp approx/erosion_test.cpp approx/parametric_test.cpp approx/procedural_test.cpp approx/remeshing_test.cpp approx/subdivision_test.cpp approx/transform_test.cpp approx/warps_test.cpp
+          approx/crack_fixing_test.cpp approx/edge_queue_test.cpp approx/erosion_test.cpp approx/parametric_test.cpp approx/procedural_test.cpp approx/remeshing_test.cpp approx/subdivision_test.cpp approx/transform_test.cpp approx/warps_test.cpp approx/winding_number_test.cpp
   LIBS meshpro_approx)
 # Agreement with reference implementations (CGAL, OpenMesh), linked only here and in benchmarks/.
 find_package(OpenMesh CONFIG REQUIRED)
@@ -28,8 +28,9 @@ meshpro_test(exact_tests
   SOURCES exact/boolean_test.cpp exact/crop_test.cpp exact/hole_filling_test.cpp exact/self_intersection_removal_test.cpp exact/self_intersections_test.cpp exact/volume_test.cpp
   LIBS meshpro_exact)
 meshpro_test(voxel_tests
-  SOURCES voxel/level_set_test.cpp
-  LIBS meshpro_voxel)
+  SOURCES voxel/level_set_test.cpp voxel/level_set_operations_test.cpp
+  LIBS meshpro_voxel meshpro_exact CGAL::CGAL)
+add_dependencies(voxel_tests meshpro)  # the memory test measures meshpro's own peak
 meshpro_test(cli_tests
   SOURCES cli/bad_input_test.cpp cli/malformed_input_test.cpp cli/operations_test.cpp cli/pipeline_test.cpp
   LIBS meshpro_cli)

@@ -6,7 +6,10 @@
 #include <string>
 #include <vector>
 
+#include <cmath>
+
 #include "approx/mesh.h"
+#include "approx/primitives.h"
 
 namespace meshpro::testing {
 
@@ -54,6 +57,23 @@ inline ::testing::AssertionResult is_valid(const Mesh& m) {
   for (Index f = 0; f < m.num_faces(); ++f)
     if (m.face(m.face_halfedge(f)) != f) return fail("face halfedge in another face");
   return ::testing::AssertionSuccess();
+}
+
+// A geodesic sphere of radius 1 without the faces around its north pole: a hole about
+// `hole_width` across.
+inline Mesh sphere_with_hole(int frequency, double hole_width) {
+  const PolygonSoup soup = geodesic_sphere(frequency).to_soup();
+  PolygonSoup kept;
+  kept.points = soup.points;
+  for (size_t f = 0; f < soup.num_faces(); ++f) {
+    Vec3 c{0, 0, 0};
+    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k) c += soup.points[soup.face_vertices[k]];
+    c = c / soup.face_size(f);
+    if (std::hypot(c.x, c.y) < hole_width / 2 && c.z > 0) continue;
+    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k) kept.face_vertices.push_back(soup.face_vertices[k]);
+    kept.close_face();
+  }
+  return Mesh::from_soup(kept);
 }
 
 }  // namespace meshpro::testing

@@ -1,14 +1,25 @@
 #include "voxel/level_set.h"
 
 #include <openvdb/openvdb.h>
+#include <openvdb/tools/Composite.h>
 #include <openvdb/tools/LevelSetMeasure.h>
 #include <openvdb/tools/MeshToVolume.h>
+#include <openvdb/tools/SignedFloodFill.h>
+#include <openvdb/tools/VolumeToMesh.h>
+#include <openvdb/tree/LeafManager.h>
 
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
 #include <mutex>
 #include <vector>
 
+#include "approx/analysis.h"
 #include "approx/errors.h"
+#include "approx/progress.h"
+#include "approx/winding_number.h"
 
 namespace meshpro::voxel {
 
@@ -22,7 +33,9 @@ void initialize_openvdb() {
 // the halfedges; only polygons of five or more corners are fanned into an index list.
 class MeshAdapter {
  public:
-  MeshAdapter(const Mesh& mesh, const openvdb::math::Transform& transform) : mesh_(mesh), transform_(transform) {
+  // The transform is linear with no offset: index-space points are world points over the voxel
+  // size, one multiplication rather than OpenVDB's virtual map per corner.
+  MeshAdapter(const Mesh& mesh, double voxel_size) : mesh_(mesh), inverse_voxel_(1 / voxel_size) {
     for (Index f = 0; f < mesh.num_faces(); ++f) {
       const size_t n = mesh.face_degree(f);
       if (n <= 4) {
@@ -53,32 +66,211 @@ class MeshAdapter {
       vertex = mesh_.to_vertex(h);
     }
     const Vec3& q = mesh_.position(vertex);
-    pos = transform_.worldToIndex(openvdb::Vec3d(q.x, q.y, q.z));
+    pos = openvdb::Vec3d(q.x * inverse_voxel_, q.y * inverse_voxel_, q.z * inverse_voxel_);
   }
 
  private:
   struct Polygon { Index face; Index fan; };
   const Mesh& mesh_;
-  const openvdb::math::Transform& transform_;
+  const double inverse_voxel_;
   std::vector<Polygon> polygons_;
   std::vector<std::array<Index, 3>> fan_;
 };
+
+// Shows OpenVDB's own progress percentages; never interrupts (Ctrl-C ends the process, and
+// meshpro's signal handler removes the pending output temporary).
+class ProgressInterrupter : public openvdb::util::NullInterrupter {
+ public:
+  explicit ProgressInterrupter(const std::string& label) : progress_(label.empty() ? nullptr : new Progress(label)) {}
+  bool wasInterrupted(int percent = -1) override {
+    if (progress_ && percent >= 0) progress_->update(percent / 100.0);
+    return false;
+  }
+
+ private:
+  std::unique_ptr<Progress> progress_;
+};
+
+// Flips to negative every active voxel whose centre the winding number puts inside, then lets
+// OpenVDB propagate the signs to the inactive tiles.
+void sign_by_winding_number(openvdb::FloatGrid& grid, const Mesh& mesh) {
+  const WindingNumber winding(mesh);
+  const openvdb::math::Transform& transform = grid.transform();
+  openvdb::tree::LeafManager<openvdb::FloatTree> leaves(grid.tree());
+  leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+    for (auto it = leaf.beginValueOn(); it; ++it) {
+      const openvdb::Vec3d p = transform.indexToWorld(it.getCoord());
+      if (std::abs(winding(Vec3{p.x(), p.y(), p.z()})) >= 0.5) it.setValue(-std::abs(*it));
+    }
+  });
+  openvdb::tools::signedFloodFill(grid.tree());
+}
+
+double signed_volume(const std::vector<openvdb::Vec3s>& points, const std::vector<openvdb::Vec3I>& triangles,
+                     const std::vector<openvdb::Vec4I>& quads) {
+  auto tet = [&](unsigned a, unsigned b, unsigned c) {
+    const openvdb::Vec3d p(points[a]), q(points[b]), r(points[c]);
+    return p.dot(q.cross(r));
+  };
+  double six = 0;
+  for (const openvdb::Vec3I& t : triangles) six += tet(t[0], t[1], t[2]);
+  for (const openvdb::Vec4I& q : quads) six += tet(q[0], q[1], q[2]) + tet(q[0], q[2], q[3]);
+  return six / 6;
+}
+// Removes the components enclosing less than `min_volume`: shells of no thickness where the sign
+// flickers on an open sheet (its winding number hovers at 1/2), which a real solid never makes.
+size_t drop_slivers(Mesh& mesh, double min_volume) {
+  std::vector<Index> component;
+  const size_t count = label_components(mesh, component);
+  std::vector<double> six_volume(count, 0);
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    const Index h0 = mesh.face_halfedge(f);
+    const Vec3& p = mesh.position(mesh.to_vertex(h0));
+    for (Index h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h))
+      six_volume[component[f]] += dot(p, cross(mesh.position(mesh.to_vertex(h)), mesh.position(mesh.to_vertex(mesh.next(h)))));
+  }
+  size_t dropped = 0;
+  for (double& v : six_volume) dropped += std::abs(v) / 6 < min_volume;
+  if (dropped == 0) return 0;
+  const PolygonSoup soup = mesh.to_soup();
+  PolygonSoup kept;
+  std::vector<uint32_t> new_index(soup.points.size(), kInvalid);
+  for (size_t f = 0; f < soup.num_faces(); ++f) {
+    if (std::abs(six_volume[component[f]]) / 6 < min_volume) continue;
+    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k) {
+      uint32_t& index = new_index[soup.face_vertices[k]];
+      if (index == kInvalid) {
+        index = static_cast<uint32_t>(kept.points.size());
+        kept.points.push_back(soup.points[soup.face_vertices[k]]);
+      }
+      kept.face_vertices.push_back(index);
+    }
+    kept.close_face();
+  }
+  mesh = Mesh::from_soup(kept);
+  return dropped;
+}
 }  // namespace
 
-LevelSetMeasures measure_level_set(const Mesh& mesh, double voxel_size) {
-  if (!(voxel_size > 0) || !std::isfinite(voxel_size)) throw PreconditionError("voxel size must be positive and finite");
+const char* signing_name(Signing signing) {
+  return signing == Signing::FloodFill ? "flood fill from outside" : "winding number";
+}
+
+struct LevelSet::Impl {
+  openvdb::FloatGrid::Ptr grid;
+  Signing signing = Signing::FloodFill;
+  double voxel_size = 0;
+};
+
+LevelSet::LevelSet(const Mesh& mesh, const LevelSetOptions& options) : impl_(std::make_unique<Impl>()) {
+  const double h = options.voxel_size;
+  if (!(h > 0) || !std::isfinite(h)) throw PreconditionError("voxel size must be positive and finite");
   if (mesh.num_faces() == 0) throw PreconditionError("cannot make a level set of a mesh without faces");
+  const BoundingBox box = bounding_box(mesh);
+  // OpenVDB's coordinates are 32-bit integers; leave room for the band and the tree's root.
+  const double extent = std::max({std::abs(box.min.x), std::abs(box.min.y), std::abs(box.min.z), std::abs(box.max.x),
+                                  std::abs(box.max.y), std::abs(box.max.z)});
+  if (extent / h + options.exterior_band + 16 > 1e9)
+    throw PreconditionError("voxel size " + std::to_string(h) + " is too small for coordinates as large as " +
+                            std::to_string(extent) + " (the grid index would overflow)");
   initialize_openvdb();
-  const openvdb::math::Transform::Ptr transform = openvdb::math::Transform::createLinearTransform(voxel_size);
-  const MeshAdapter adapter(mesh, *transform);
-  const float half_width = static_cast<float>(openvdb::LEVEL_SET_HALF_WIDTH);
-  openvdb::util::NullInterrupter interrupter;
-  const openvdb::FloatGrid::Ptr grid =
-      openvdb::tools::meshToVolume<openvdb::FloatGrid>(interrupter, adapter, *transform, half_width, half_width);
-  LevelSetMeasures m;
-  m.active_voxels = static_cast<size_t>(grid->activeVoxelCount());
-  m.volume = openvdb::tools::levelSetVolume(*grid);
-  return m;
+  impl_->voxel_size = h;
+  impl_->signing = mesh.is_closed() ? Signing::FloodFill : Signing::WindingNumber;
+  const openvdb::math::Transform::Ptr transform = openvdb::math::Transform::createLinearTransform(h);
+  const MeshAdapter adapter(mesh, h);
+  ProgressInterrupter interrupter(options.progress_label);
+  if (impl_->signing == Signing::FloodFill) {
+    impl_->grid = openvdb::tools::meshToVolume<openvdb::FloatGrid>(
+        interrupter, adapter, *transform, static_cast<float>(options.exterior_band),
+        static_cast<float>(options.interior_band));
+  } else {
+    // The distance field is unsigned (one band width), the sign comes from the winding number.
+    const float band = static_cast<float>(std::max(options.exterior_band, options.interior_band));
+    impl_->grid = openvdb::tools::meshToVolume<openvdb::FloatGrid>(interrupter, adapter, *transform, band, band,
+                                                                   openvdb::tools::UNSIGNED_DISTANCE_FIELD);
+    sign_by_winding_number(*impl_->grid, mesh);
+  }
+  impl_->grid->setGridClass(openvdb::GRID_LEVEL_SET);
+}
+
+LevelSet::~LevelSet() = default;
+LevelSet::LevelSet(LevelSet&&) noexcept = default;
+LevelSet& LevelSet::operator=(LevelSet&&) noexcept = default;
+
+Signing LevelSet::signing() const { return impl_->signing; }
+double LevelSet::voxel_size() const { return impl_->voxel_size; }
+size_t LevelSet::active_voxels() const { return static_cast<size_t>(impl_->grid->activeVoxelCount()); }
+double LevelSet::volume() const {
+  return impl_->grid->activeVoxelCount() == 0 ? 0 : openvdb::tools::levelSetVolume(*impl_->grid);
+}
+
+void LevelSet::combine(LevelSet& other, BooleanOp op) {
+  if (other.impl_->voxel_size != impl_->voxel_size) throw PreconditionError("level sets of different voxel sizes");
+  openvdb::FloatGrid& a = *impl_->grid;
+  openvdb::FloatGrid& b = *other.impl_->grid;
+  switch (op) {
+    case BooleanOp::Union: openvdb::tools::csgUnion(a, b); break;
+    case BooleanOp::Intersection: openvdb::tools::csgIntersection(a, b); break;
+    case BooleanOp::Difference: openvdb::tools::csgDifference(a, b); break;
+  }
+}
+
+Mesh LevelSet::extract(const ExtractionOptions& options, ExtractionReport* report_out) const {
+  std::vector<openvdb::Vec3s> points;
+  std::vector<openvdb::Vec3I> triangles;
+  std::vector<openvdb::Vec4I> quads;
+  openvdb::tools::volumeToMesh(*impl_->grid, points, triangles, quads, options.isovalue, options.adaptivity);
+  // OpenVDB's winding depends on its conventions, not ours: orient by the enclosed volume.
+  const double enclosed = signed_volume(points, triangles, quads);
+  const bool reverse = enclosed < 0;
+  PolygonSoup soup;
+  soup.points.reserve(points.size());
+  for (const openvdb::Vec3s& p : points) soup.points.push_back({p.x(), p.y(), p.z()});
+  auto add = [&](std::initializer_list<unsigned> corners) {
+    if (reverse) soup.face_vertices.insert(soup.face_vertices.end(), std::rbegin(corners), std::rend(corners));
+    else soup.face_vertices.insert(soup.face_vertices.end(), corners.begin(), corners.end());
+    soup.close_face();
+  };
+  for (const openvdb::Vec3I& t : triangles) add({t[0], t[1], t[2]});
+  for (const openvdb::Vec4I& q : quads) {
+    if (!options.triangulate) {
+      add({q[0], q[1], q[2], q[3]});
+      continue;
+    }
+    const double d02 = (points[q[0]] - points[q[2]]).lengthSqr(), d13 = (points[q[1]] - points[q[3]]).lengthSqr();
+    if (d02 <= d13) add({q[0], q[1], q[2]}), add({q[0], q[2], q[3]});
+    else add({q[0], q[1], q[3]}), add({q[1], q[2], q[3]});
+  }
+  ExtractionReport local;
+  ExtractionReport& report = report_out ? *report_out : local;
+  Mesh mesh = Mesh::from_soup(soup, &report.build);
+  report.split_vertices = report.build.split_nonmanifold_vertices;
+  report.volume = std::abs(enclosed);
+  report.dropped_slivers = drop_slivers(mesh, 0.25 * impl_->voxel_size * impl_->voxel_size * impl_->voxel_size);
+  report.boundary_edges = 0;
+  for (Index e = 0; e < mesh.num_edges(); ++e) report.boundary_edges += mesh.is_boundary_edge(e);
+  return mesh;
+}
+
+double estimated_level_set_bytes(const Mesh& mesh, double voxel_size, double band_voxels) {
+  double area = 0;
+  for (Index f = 0; f < mesh.num_faces(); ++f) area += face_area(mesh, f);
+  // Measured: a voxel boolean of two 200k-face spheres peaks at 76-82 bytes per voxel of this
+  // estimate (rasterizing, combining, and the extracted mesh), at voxel edges r/115 and r/231.
+  constexpr double kBytesPerActiveVoxel = 100;
+  const double active = area / (voxel_size * voxel_size) * std::max(band_voxels, 1.0);
+  return active * kBytesPerActiveVoxel + 16.0 * mesh.num_faces();
+}
+
+double available_memory_bytes() {
+  double available = std::numeric_limits<double>::infinity();
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string line; std::getline(meminfo, line);)
+    if (line.rfind("MemAvailable:", 0) == 0) available = std::atof(line.c_str() + 13) * 1024;  // in kB
+  std::ifstream limit("/sys/fs/cgroup/memory.max"), usage("/sys/fs/cgroup/memory.current");
+  double max_bytes, current_bytes;
+  if (limit >> max_bytes && usage >> current_bytes) available = std::min(available, max_bytes - current_bytes);
+  return available;
 }
 
 }  // namespace meshpro::voxel

@@ -60,6 +60,12 @@ inline const std::map<std::string, Row>& table() {
       {"union", {{shapes + "offset_cube.off"}, Input::Triangles, Closed::Kept}},
       {"crop", {{"0.2", "0.3", "1", "0.1"}, Input::Quads, Closed::MayOpen}},
       {"cropcap", {{"0.2", "0.3", "1", "0.1"}, Input::Triangles, Closed::Kept}},
+      {"boolean", {{"voxel"}, Input::Triangles, Closed::Kept}},
+      {"voxelsize", {{"0.02"}, Input::Triangles, Closed::Kept}},
+      {"voxeladaptivity", {{"0.1"}, Input::Triangles, Closed::Kept}},
+      {"voxeltriangles", {{}, Input::Triangles, Closed::Kept}},
+      {"voxelremesh", {{"0.02"}, Input::Quads, Closed::Kept}},
+      {"offset", {{"0.05"}, Input::Triangles, Closed::Kept}},
   };
   return rows;
 }

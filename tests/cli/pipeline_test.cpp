@@ -1,7 +1,10 @@
 // The meshpro command line run in-process: parsing, exit codes, -help from the registry, -v.
 #include <gtest/gtest.h>
 
+#include <signal.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -10,6 +13,8 @@
 
 #include "approx/analysis.h"
 #include "approx/io.h"
+#include "approx/primitives.h"
+#include "approx/transform.h"
 #include "cli/pipeline.h"
 #include "cli/registry.h"
 #include "test_support.h"
@@ -266,5 +271,111 @@ TEST(ExactPipeline, PreconditionFailuresNameTheOperandAndExitThree) {
   struct stat st;
   EXPECT_NE(::stat(temp("cap.off").c_str(), &st), 0);  // nothing written
 }
+
+// A sphere with a hole two default voxels wide, and a box overlapping it, written to files.
+struct HoledPair {
+  std::string sphere, box;
+  double expected_union = 0;  // of the closed sphere and the box, by the exact path
+};
+HoledPair holed_pair() {
+  HoledPair p{temp("holed_sphere.off"), temp("box.off")};
+  const double h = Context::kDefaultVoxelSize * std::sqrt(3.0);  // the sphere's radius is sqrt(3)
+  write_mesh(meshpro::testing::sphere_with_hole(48, 2 * h), p.sphere);
+  Mesh box = box_grid(2, {1, 1, 1});
+  translate(box, {0.5, -0.5, -0.5});
+  write_mesh(box, p.box);
+  write_mesh(geodesic_sphere(48), temp("closed_sphere.off"));
+  const Outcome exact = run({temp("closed_sphere.off"), temp("exact_union.off"), "-union", p.box});
+  EXPECT_EQ(exact.code, 0) << exact.err;
+  p.expected_union = report_mesh(read_mesh(temp("exact_union.off"))).volume;
+  return p;
+}
+
+TEST(VoxelPipeline, ExactRefusesAHoledOperandAutoWarnsAndSucceedsVoxelSucceeds) {
+  const HoledPair p = holed_pair();
+  const Outcome exact = run({p.sphere, temp("exact.off"), "-union", p.box});
+  EXPECT_EQ(exact.code, 3);
+  EXPECT_NE(exact.err.find("is not closed"), std::string::npos) << exact.err;
+  EXPECT_NE(exact.err.find("-boolean voxel"), std::string::npos) << exact.err;
+
+  const Outcome automatic = run({p.sphere, temp("auto.off"), "-boolean", "auto", "-union", p.box});
+  ASSERT_EQ(automatic.code, 0) << automatic.err;
+  EXPECT_EQ(automatic.err.rfind("meshpro: warning: -union: the working mesh is not closed", 0), 0u) << automatic.err;
+  EXPECT_NE(automatic.err.find("using the voxel path"), std::string::npos);
+  EXPECT_EQ(std::count(automatic.err.begin(), automatic.err.end(), '\n'), 1);
+  const Mesh result = read_mesh(temp("auto.off"));
+  EXPECT_TRUE(result.is_closed());
+  EXPECT_NEAR(report_mesh(result).volume, p.expected_union, 0.01 * p.expected_union);
+
+  const Outcome voxel = run({p.sphere, temp("voxel.off"), "-v", "-boolean", "voxel", "-union", p.box});
+  ASSERT_EQ(voxel.code, 0) << voxel.err;
+  EXPECT_EQ(voxel.err.find("warning"), std::string::npos) << voxel.err;
+  for (const char* part : {"active voxels", "voxelize the working mesh", "combine", "extract", "winding number", "volume"})
+    EXPECT_NE(voxel.err.find(part), std::string::npos) << part << "\n" << voxel.err;
+}
+
+TEST(VoxelPipeline, AutoTakesTheExactPathWhenBothOperandsAllowIt) {
+  const Outcome r = run({mesh_path("cos426/cube.off"), temp("auto_exact.off"), "-v", "-boolean", "auto", "-union",
+                         meshpro::testing::data_path("shapes/offset_cube.off")});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err.find("warning"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("active voxels"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("(exact)"), std::string::npos) << r.err;
+}
+
+TEST(VoxelPipeline, SettingsAreCheckedAsUsage) {
+  const Outcome word = run({mesh_path("cos426/cube.off"), temp("w.off"), "-boolean", "fuzzy"});
+  EXPECT_EQ(word.code, 1);
+  EXPECT_NE(word.err.find("-boolean: parameter method must be one of exact | voxel | auto, got 'fuzzy'"), std::string::npos)
+      << word.err;
+  EXPECT_EQ(run({mesh_path("cos426/cube.off"), temp("w.off"), "-voxelsize", "0"}).code, 1);
+  EXPECT_EQ(run({mesh_path("cos426/cube.off"), temp("w.off"), "-voxelremesh", "-1"}).code, 1);
+  EXPECT_EQ(run({mesh_path("cos426/cube.off"), temp("w.off"), "-voxeladaptivity", "2"}).code, 1);
+}
+
+TEST(VoxelPipeline, AVoxelSizeBeyondTheMachinesMemoryIsRefusedAndNothingIsWritten) {
+  const std::string out = temp("huge.off");
+  std::remove(out.c_str());
+  const Outcome r = run({mesh_path("cos426/cube.off"), out, "-voxelsize", "1e-6", "-voxelremesh", "1e-6"});
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.err.find("more than the"), std::string::npos) << r.err;
+  struct stat st;
+  EXPECT_NE(::stat(out.c_str(), &st), 0);
+}
+
+TEST(VoxelPipeline, OffsetAndRemeshRunFromTheCommandLine) {
+  const Outcome r = run({mesh_path("cos426/cube.off"), temp("offset.off"), "-voxeltriangles", "-offset", "0.05", "-info"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const double d = 0.05 * std::sqrt(3.0) / 2, pi = 3.14159265358979323846;  // the unit cube's radius is sqrt(3)/2
+  const double expected = 1 + 6 * d + 3 * pi * d * d + 4.0 / 3.0 * pi * d * d * d;
+  const Mesh grown = read_mesh(temp("offset.off"));
+  EXPECT_NEAR(report_mesh(grown).volume, expected, 0.005 * expected);
+  EXPECT_EQ(report_mesh(grown).faces_by_degree.size(), 1u);  // triangles only
+  EXPECT_NE(r.out.find("self-intersections: 0 face pairs"), std::string::npos) << r.out;
+}
+
+// Ctrl-C during a long voxelization ends the run with 128 + SIGINT and leaves no file behind.
+TEST(VoxelPipeline, InterruptingALongVoxelizationLeavesNoOutput) {
+  const std::string folder = ::testing::TempDir() + "meshpro_interrupt_" + std::to_string(::getpid());
+  ::mkdir(folder.c_str(), 0755);
+  const std::string out = folder + "/out.off";
+  const pid_t child = ::fork();
+  if (child == 0) {
+    const std::string input = mesh_path("cos426/cube.off");
+    ::execl(MESHPRO_BINARY, "meshpro", input.c_str(), out.c_str(), "-voxelremesh", "0.0015", "-loop", nullptr);
+    ::_exit(127);
+  }
+  ASSERT_GT(child, 0);
+  ::usleep(700 * 1000);
+  ::kill(child, SIGINT);
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
+  struct stat st;
+  EXPECT_NE(::stat(out.c_str(), &st), 0);
+  EXPECT_EQ(::rmdir(folder.c_str()), 0) << "files were left in " << folder;
+}
+
 }  // namespace
 }  // namespace meshpro::cli

@@ -14,17 +14,26 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
+double level_set_volume(const Mesh& mesh, double voxel_size) {
+  voxel::LevelSetOptions options;
+  options.voxel_size = voxel_size;
+  return voxel::LevelSet(mesh, options).volume();
+}
+
 TEST(LevelSet, UnitCubeVolumeWithinOnePercent) {
-  const voxel::LevelSetMeasures m = voxel::measure_level_set(read_mesh(testing::mesh_path("cos426/cube.off")), 0.02);
-  EXPECT_NEAR(m.volume, 1.0, 0.01);
-  EXPECT_GT(m.active_voxels, 0u);
+  voxel::LevelSetOptions options;
+  options.voxel_size = 0.02;
+  const voxel::LevelSet cube(read_mesh(testing::mesh_path("cos426/cube.off")), options);
+  EXPECT_NEAR(cube.volume(), 1.0, 0.01);
+  EXPECT_GT(cube.active_voxels(), 0u);
+  EXPECT_EQ(cube.signing(), voxel::Signing::FloodFill);
 }
 
 TEST(LevelSet, SphereVolumeConvergesAsVoxelsShrink) {
   const Mesh sphere = geodesic_sphere(32);
   const double exact = 4.0 / 3.0 * kPi;
-  const double coarse = std::abs(voxel::measure_level_set(sphere, 0.1).volume - exact);
-  const double fine = std::abs(voxel::measure_level_set(sphere, 0.025).volume - exact);
+  const double coarse = std::abs(level_set_volume(sphere, 0.1) - exact);
+  const double fine = std::abs(level_set_volume(sphere, 0.025) - exact);
   EXPECT_LT(fine, 0.01 * exact);
   EXPECT_LT(fine, coarse);
 }
@@ -35,13 +44,13 @@ TEST(LevelSet, PolygonFacesAreRasterizedToo) {
   const Mesh dodeca = read_mesh(testing::mesh_path("cos426/dodeca.off"));
   const double volume = report_mesh(dodeca).volume;
   const double h = 0.01 * bounding_box(dodeca).radius();
-  EXPECT_NEAR(voxel::measure_level_set(dodeca, h).volume, volume, 0.02 * volume);
+  EXPECT_NEAR(level_set_volume(dodeca, h), volume, 0.02 * volume);
 }
 
 TEST(LevelSet, RefusesANonPositiveVoxelSize) {
   const Mesh cube = read_mesh(testing::mesh_path("cos426/cube.off"));
-  EXPECT_THROW(voxel::measure_level_set(cube, 0.0), PreconditionError);
-  EXPECT_THROW(voxel::measure_level_set(cube, -1.0), PreconditionError);
+  EXPECT_THROW(level_set_volume(cube, 0.0), PreconditionError);
+  EXPECT_THROW(level_set_volume(cube, -1.0), PreconditionError);
 }
 
 }  // namespace

@@ -1,0 +1,30 @@
+#pragma once
+// Progress of a long operation, shown on standard error only when it is a terminal: one line
+// rewritten in place at most five times a second, and erased when the operation ends, so logs and
+// pipes never see it.
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <string>
+
+namespace meshpro {
+
+class Progress {
+ public:
+  explicit Progress(std::string label);  // e.g. "-union: voxelizing the working mesh"
+  ~Progress();
+  Progress(const Progress&) = delete;
+  Progress& operator=(const Progress&) = delete;
+
+  // fraction in [0, 1]; safe to call from several threads at once.
+  void update(double fraction);
+
+ private:
+  std::string label_;
+  bool shown_ = false;  // whether standard error is a terminal
+  bool drawn_ = false;
+  std::mutex mutex_;
+  std::chrono::steady_clock::time_point last_;
+};
+
+}  // namespace meshpro

@@ -1,0 +1,330 @@
+// The voxel path: volumes against the lens formula and the exact path, Hausdorff distance to the
+// exact result, broken operands, offsets, and the memory ceiling.
+#include <gtest/gtest.h>
+
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "approx/analysis.h"
+#include "approx/errors.h"
+#include "approx/io.h"
+#include "approx/primitives.h"
+#include "approx/transform.h"
+#include "exact/boolean.h"
+#include "exact/exact_mesh.h"
+#include "exact/self_intersections.h"
+#include "test_support.h"
+#include "voxel/level_set_operations.h"
+
+namespace meshpro {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+double volume(const Mesh& m) { return report_mesh(m).volume; }
+
+// Closed, manifold (the mesh's invariants, checked), outward and free of self-intersections by
+// exact predicates: what every voxel output promises.
+::testing::AssertionResult is_valid_solid(const Mesh& m) {
+  if (::testing::AssertionResult valid = testing::is_valid(m); !valid) return valid;
+  if (!m.is_closed()) return ::testing::AssertionFailure() << "not closed";
+  if (m.num_faces() > 0 && !(volume(m) > 0)) return ::testing::AssertionFailure() << "not outward";
+  if (const size_t n = exact::count_self_intersections(m)) return ::testing::AssertionFailure() << n << " self-intersections";
+  return ::testing::AssertionSuccess();
+}
+
+voxel::VoxelSettings settings(double voxel_size) {
+  voxel::VoxelSettings s;
+  s.voxel_size = voxel_size;
+  s.operation = "-test";
+  return s;
+}
+
+// Two unit balls whose centres are d apart: union, intersection (the lens) and difference.
+struct BallPair { double union_volume, lens, difference; };
+BallPair balls_at(double d) {
+  const double ball = 4.0 / 3.0 * kPi, lens = kPi / 12 * (4 + d) * (2 - d) * (2 - d);
+  return {2 * ball - lens, lens, ball - lens};
+}
+
+double exact_boolean_volume(const Mesh& a, const Mesh& b, BooleanOp op) {
+  exact::ExactMesh x(a), y(b);
+  exact::prepare_solid(x, "-test", "a");
+  exact::prepare_solid(y, "-test", "b");
+  exact::boolean(x, y, op);
+  return exact::exact_volume(x).to_double();
+}
+
+// The default voxel edge for a working mesh: Context::kDefaultVoxelSize x its radius.
+double default_voxel(const Mesh& working) { return 0.01 * bounding_box(working).radius(); }
+
+TEST(VoxelBoolean, SphereBooleansMatchTheLensFormulaAtTheDefaultVoxelSize) {
+  const Mesh a = geodesic_sphere(64), b = geodesic_sphere(64, 1.0, {1, 0, 0});
+  const BallPair expected = balls_at(1);
+  const double h = default_voxel(a);
+  const double expected_volume[] = {expected.union_volume, expected.lens, expected.difference};
+  int k = 0;
+  for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
+    const Mesh r = voxel::voxel_boolean(a, b, op, settings(h));
+    EXPECT_TRUE(is_valid_solid(r));
+    EXPECT_LT(std::abs(volume(r) - expected_volume[k]) / expected_volume[k], 0.005) << "operation " << k;
+    ++k;
+  }
+}
+
+TEST(VoxelBoolean, VolumeErrorDecreasesAsTheVoxelSizeHalves) {
+  const Mesh a = geodesic_sphere(64), b = geodesic_sphere(64, 1.0, {1, 0, 0});
+  const BallPair expected = balls_at(1);
+  double previous_union = INFINITY, previous_lens = INFINITY;
+  for (double h : {0.16, 0.08, 0.04}) {
+    const double union_error = std::abs(volume(voxel::voxel_boolean(a, b, BooleanOp::Union, settings(h))) - expected.union_volume);
+    const double lens_error = std::abs(volume(voxel::voxel_boolean(a, b, BooleanOp::Intersection, settings(h))) - expected.lens);
+    EXPECT_LT(union_error, previous_union) << "h = " << h;
+    EXPECT_LT(lens_error, previous_lens) << "h = " << h;
+    previous_union = union_error;
+    previous_lens = lens_error;
+  }
+}
+
+// One-sided distances from samples (vertices and face centroids) of `from` to the surface of `to`,
+// with CGAL's exact closest-point queries on a triangle tree.
+double max_distance(const Mesh& from, const Mesh& to) {
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using SM = CGAL::Surface_mesh<K::Point_3>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_face_graph_triangle_primitive<SM>>>;
+  SM target;
+  std::vector<SM::Vertex_index> v;
+  for (Index i = 0; i < to.num_vertices(); ++i) v.push_back(target.add_vertex({to.position(i).x, to.position(i).y, to.position(i).z}));
+  for (Index f = 0; f < to.num_faces(); ++f) {
+    std::vector<Index> c;
+    to.for_each_face_halfedge(f, [&](Index h) { c.push_back(to.to_vertex(h)); });
+    for (size_t k = 1; k + 1 < c.size(); ++k) target.add_face(v[c[0]], v[c[k]], v[c[k + 1]]);
+  }
+  Tree tree(faces(target).first, faces(target).second, target);
+  tree.accelerate_distance_queries();
+  double worst = 0;
+  auto probe = [&](const Vec3& p) { worst = std::max(worst, std::sqrt(tree.squared_distance({p.x, p.y, p.z}))); };
+  for (Index i = 0; i < from.num_vertices(); ++i) probe(from.position(i));
+  for (Index f = 0; f < from.num_faces(); ++f) probe(face_centroid(from, f));
+  return worst;
+}
+
+struct ShippedPair {
+  const char* first;
+  const char* second;
+  double voxel_size;  // x radius
+};
+
+TEST(VoxelBoolean, AgreesWithTheExactPathOnShippedPairs) {
+  // Pairs of ../shared/meshes the exact path accepts. Not mcut_042: its operands coincide to within
+  // 1e-7, and the exact results' slivers of that width are below any voxel. Not Havocglass8: its
+  // walls are thinner than two voxels at 0.0025 x radius, and the voxel path loses such walls.
+  const ShippedPair pairs[] = {
+      {"real/booleans/ballA_ballB/ballA.off", "real/booleans/ballA_ballB/ballB.off", 0.01},
+      {"real/booleans/manifold_offset34/Offset3.obj", "real/booleans/manifold_offset34/Offset4.obj", 0.01},
+      {"real/booleans/cgal_coplanar_cube/cube.off", "real/booleans/cgal_coplanar_cube/coplanar_with_cube.off", 0.01},
+  };
+  for (const ShippedPair& pair : pairs) {
+    const Mesh a = read_mesh(testing::mesh_path(pair.first)), b = read_mesh(testing::mesh_path(pair.second));
+    const double h = pair.voxel_size * bounding_box(a).radius();
+    for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
+      exact::ExactMesh x(a), y(b);
+      exact::prepare_solid(x, "-test", pair.first);
+      exact::prepare_solid(y, "-test", pair.second);
+      exact::boolean(x, y, op);
+      const Mesh exact_result = exact::round_to_mesh(x, "test");
+      const Mesh voxel_result = voxel::voxel_boolean(a, b, op, settings(h));
+      const std::string what = std::string(pair.first) + " op " + std::to_string(static_cast<int>(op));
+      EXPECT_TRUE(is_valid_solid(voxel_result)) << what;
+      const double expected = volume(exact_result);
+      EXPECT_LT(std::abs(volume(voxel_result) - expected), 0.01 * expected) << what;
+      EXPECT_LT(max_distance(voxel_result, exact_result), 2 * h) << what;
+      EXPECT_LT(max_distance(exact_result, voxel_result), 2 * h) << what;
+    }
+  }
+}
+
+using testing::sphere_with_hole;
+
+TEST(VoxelBoolean, SphereWithATwoVoxelHoleUnitesWithABox) {
+  const Mesh sphere = geodesic_sphere(48);
+  const double h = default_voxel(sphere);
+  const Mesh holed = sphere_with_hole(48, 2 * h);
+  ASSERT_FALSE(holed.is_closed());
+  Mesh box = box_grid(2, {1, 1, 1});
+  translate(box, {0.5, -0.5, -0.5});
+  const Mesh r = voxel::voxel_boolean(holed, box, BooleanOp::Union, settings(h));
+  EXPECT_TRUE(is_valid_solid(r));
+  const double expected = exact_boolean_volume(sphere, box, BooleanOp::Union);
+  EXPECT_LT(std::abs(volume(r) - expected), 0.01 * expected);
+}
+
+// The six faces of the unit cube as separate quads, each shrunk towards its centre by `gap`, so no
+// two share an edge and narrow slits run along every edge of the cube.
+Mesh unstitched_cube(double gap) {
+  PolygonSoup soup;
+  const Vec3 c{0.5, 0.5, 0.5};
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const double lo = gap, hi = 1 - gap;
+      const double uv[4][2] = {{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}};
+      const uint32_t base = static_cast<uint32_t>(soup.points.size());
+      for (const auto& q : uv) {
+        Vec3 p;
+        p[axis] = side;
+        p[u] = q[0];
+        p[v] = q[1];
+        soup.points.push_back(p);
+      }
+      // Outward: counter-clockwise seen from outside.
+      const bool flip = side == 0;
+      for (int k = 0; k < 4; ++k) soup.face_vertices.push_back(base + (flip ? 3 - k : k));
+      soup.close_face();
+    }
+  (void)c;
+  return Mesh::from_soup(soup);
+}
+
+TEST(VoxelBoolean, CubeOfSixUnstitchedFacesWithGapsUnitesWithABox) {
+  const Mesh cube = unstitched_cube(0.003);
+  ASSERT_EQ(count_components(cube), 6u);
+  Mesh box = box_grid(2, {1, 1, 1});
+  translate(box, {0.5, 0.25, 0.25});
+  const double h = default_voxel(cube);
+  const Mesh r = voxel::voxel_boolean(cube, box, BooleanOp::Union, settings(h));
+  EXPECT_TRUE(is_valid_solid(r));
+  const double expected = exact_boolean_volume(box_grid(2, {1, 1, 1}), box, BooleanOp::Union);
+  EXPECT_LT(std::abs(volume(r) - expected), 0.01 * expected);
+}
+
+TEST(VoxelBoolean, SelfIntersectingAndOverlappingShellsCountOnce) {
+  // Two overlapping spheres in one mesh, not united: closed, two shells, crossing each other.
+  PolygonSoup soup = geodesic_sphere(48).to_soup();
+  const PolygonSoup second = geodesic_sphere(48, 1.0, {1, 0, 0}).to_soup();
+  const uint32_t offset = static_cast<uint32_t>(soup.points.size());
+  soup.points.insert(soup.points.end(), second.points.begin(), second.points.end());
+  for (size_t f = 0; f < second.num_faces(); ++f) {
+    for (uint32_t k = second.face_offsets[f]; k < second.face_offsets[f + 1]; ++k)
+      soup.face_vertices.push_back(second.face_vertices[k] + offset);
+    soup.close_face();
+  }
+  const Mesh shells = Mesh::from_soup(soup);
+  ASSERT_GT(exact::count_self_intersections(shells), 0u);
+  const Mesh remeshed = voxel::voxel_remesh(shells, settings(default_voxel(shells)));
+  EXPECT_TRUE(is_valid_solid(remeshed));
+  EXPECT_EQ(count_components(remeshed), 1u);
+  EXPECT_LT(std::abs(volume(remeshed) - balls_at(1).union_volume), 0.005 * balls_at(1).union_volume);
+}
+
+TEST(VoxelRemesh, ClosesABrokenScanIntoAWatertightCopy) {
+  const Mesh holed = sphere_with_hole(48, 0.03);
+  const Mesh r = voxel::voxel_remesh(holed, settings(0.02));
+  EXPECT_TRUE(is_valid_solid(r));
+  EXPECT_EQ(count_components(r), 1u);
+  EXPECT_NEAR(volume(r), 4.0 / 3.0 * kPi, 0.005 * 4.0 / 3.0 * kPi);
+}
+
+TEST(VoxelRemesh, TrianglesOnRequestAndAdaptivityKeepTheSolid) {
+  const Mesh sphere = geodesic_sphere(32);
+  voxel::VoxelSettings s = settings(0.02);
+  const Mesh quads = voxel::voxel_remesh(sphere, s);
+  s.triangulate = true;
+  const Mesh triangles = voxel::voxel_remesh(sphere, s);
+  EXPECT_EQ(report_mesh(quads).faces_by_degree.count(3), 0u);
+  EXPECT_EQ(report_mesh(triangles).faces_by_degree.size(), 1u);
+  EXPECT_EQ(triangles.num_faces(), 2 * quads.num_faces());
+  EXPECT_NEAR(volume(triangles), volume(quads), 1e-3 * volume(quads));
+  s.triangulate = false;
+  s.adaptivity = 0.1;
+  const Mesh adaptive = voxel::voxel_remesh(sphere, s);
+  EXPECT_LT(adaptive.num_faces(), quads.num_faces() / 2);
+  EXPECT_TRUE(testing::is_valid(adaptive));
+  EXPECT_TRUE(adaptive.is_closed());
+  EXPECT_NEAR(volume(adaptive), volume(quads), 0.02 * volume(quads));
+}
+
+TEST(VoxelOffset, GrownCubeHasTheMinkowskiVolume) {
+  const Mesh cube = box_grid(4, {1, 1, 1});
+  for (double d : {0.05, 0.1}) {
+    const Mesh grown = voxel::offset_solid(cube, d, settings(0.01));
+    EXPECT_TRUE(is_valid_solid(grown)) << d;
+    // Cube + ball of radius d: the cube, six slabs, twelve quarter cylinders, eight ball octants.
+    const double expected = 1 + 6 * d + 3 * kPi * d * d + 4.0 / 3.0 * kPi * d * d * d;
+    EXPECT_LT(std::abs(volume(grown) - expected), 0.005 * expected) << d;
+  }
+}
+
+TEST(VoxelOffset, ShrunkSphereHasTheSmallerRadius) {
+  const Mesh sphere = geodesic_sphere(48);
+  const Mesh shrunk = voxel::offset_solid(sphere, -0.2, settings(0.02));
+  EXPECT_TRUE(is_valid_solid(shrunk));
+  const double expected = 4.0 / 3.0 * kPi * 0.8 * 0.8 * 0.8;
+  EXPECT_LT(std::abs(volume(shrunk) - expected), 0.005 * expected);
+  EXPECT_EQ(voxel::offset_solid(sphere, -1.5, settings(0.05)).num_faces(), 0u);  // shrunk away
+}
+
+TEST(VoxelBoolean, RefusesAVoxelSizeThatWouldExhaustMemoryBeforeAnyWork) {
+  const Mesh a = geodesic_sphere(8), b = geodesic_sphere(8, 1.0, {1, 0, 0});
+  try {
+    voxel::voxel_boolean(a, b, BooleanOp::Union, settings(1e-5));
+    FAIL() << "expected a refusal";
+  } catch (const PreconditionError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than the"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("-voxelsize"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(voxel::voxel_remesh(a, settings(0)), PreconditionError);
+  EXPECT_THROW(voxel::voxel_remesh(a, settings(-1)), PreconditionError);
+}
+
+// Peak resident memory, in bytes, of meshpro run on these arguments in a child process.
+double meshpro_peak_bytes(const std::vector<std::string>& args) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    std::vector<char*> argv{const_cast<char*>("meshpro")};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(MESHPRO_BINARY, argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  struct rusage usage {};
+  if (child <= 0 || ::wait4(child, &status, 0, &usage) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return -1;
+  return static_cast<double>(usage.ru_maxrss) * 1024;
+}
+
+// The memory ceiling refuses what its estimate says will not fit, so the estimate must bound the
+// real peak (or a run it let through could be killed) without being so loose that it refuses runs
+// that fit. Measured on the largest default case the tests afford, two 200k-face spheres at the
+// default voxel size, against the same run at a voxel size too coarse to cost anything.
+TEST(VoxelBoolean, MemoryEstimateBoundsThePeakOfALargeDefaultCase) {
+  const Mesh a = geodesic_sphere(100), b = geodesic_sphere(100, 1.0, {0.6, 0.2, 0.1});
+  const std::string path_a = ::testing::TempDir() + "meshpro_peak_a.ply", path_b = ::testing::TempDir() + "meshpro_peak_b.ply";
+  write_mesh(a, path_a);
+  write_mesh(b, path_b);
+  const double h = default_voxel(a);
+  const double estimate = voxel::estimated_level_set_bytes(a, h, 6) + voxel::estimated_level_set_bytes(b, h, 6);
+  const double coarse = meshpro_peak_bytes({path_a, "/dev/null", "-boolean", "voxel", "-voxelsize", "0.5", "-union", path_b});
+  const double fine = meshpro_peak_bytes({path_a, "/dev/null", "-boolean", "voxel", "-union", path_b});
+  ASSERT_GT(coarse, 0);
+  ASSERT_GT(fine, 0);
+  const double peak = fine - coarse;
+  std::printf("voxel union of 2 x 200k faces at the default voxel size: peak %.0f MB above reading, estimate %.0f MB\n",
+              peak / 1e6, estimate / 1e6);
+  EXPECT_LT(peak, estimate);
+  EXPECT_LT(estimate, 3 * peak);
+}
+
+}  // namespace
+}  // namespace meshpro
