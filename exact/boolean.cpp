@@ -119,8 +119,7 @@ bool general_boolean(const SurfaceMesh& a_in, const SurfaceMesh& b_in, BooleanOp
     return op == BooleanOp::Union ? l == Location::Outside : l == Location::Inside;
   };
 
-  auto less = [](const Point& p, const Point& q) { return CGAL::compare_xyz(p, q) == CGAL::SMALLER; };
-  std::map<Point, size_t, decltype(less)> index(less);  // the corefined meshes share intersection points
+  PointMap<size_t> index;  // the corefined meshes share intersection points
   std::vector<Point> points;
   auto point_index = [&](const Point& p) {
     const auto [it, inserted] = index.emplace(p, points.size());
@@ -164,8 +163,7 @@ int volume_sign(const SurfaceMesh& mesh) {
 }
 
 size_t count_vertex_copies(const SurfaceMesh& mesh) {
-  auto less = [](const Point& p, const Point& q) { return CGAL::compare_xyz(p, q) == CGAL::SMALLER; };
-  std::map<Point, int, decltype(less)> seen(less);
+  PointMap<int> seen;
   size_t copies = 0;
   for (auto v : mesh.vertices())
     if (seen[mesh.point(v)]++ > 0) ++copies;
@@ -182,20 +180,18 @@ void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::stri
   const std::string what = op + ": " + operand;
   if (!exact_mesh.is_closed())
     throw PreconditionError(what + " is not closed (it has boundary edges), so it bounds no volume; close it with "
-                            "-fixcracks or -fixholes first, or take the voxel path (-boolean voxel or auto)");
+                            "-fixcracks or -fixholes first");
   if (!exact_mesh.free_of_self_intersections) {
     // On the double coordinates when the mesh is them: the same exact predicates, without the
     // exact kernel's lazy numbers.
     if (doubles ? count_self_intersections(*doubles) > 0 : PMP::does_self_intersect(mesh))
-      throw PreconditionError(what + " intersects itself; remove the intersections with -fixintersections first, or take the voxel "
-                              "path (-boolean voxel or auto)");
+      throw PreconditionError(what + " intersects itself; remove the intersections with -fixintersections first");
     exact_mesh.free_of_self_intersections = true;
   }
   if (!PMP::does_bound_a_volume(mesh)) {
     PMP::orient_to_bound_a_volume(mesh);
     if (!PMP::does_bound_a_volume(mesh))
-      throw PreconditionError(what + " does not bound a volume (its shells cannot be oriented consistently); the voxel "
-                              "path (-boolean voxel or auto) takes it");
+      throw PreconditionError(what + " does not bound a volume (its shells cannot be oriented consistently)");
     if (reoriented) *reoriented = true;
   }
   // CGAL accepts a single inside-out shell as bounding (the outside); meshpro's solids face out.

@@ -238,8 +238,7 @@ void add_cap(const SurfaceMesh& mesh, const std::vector<Point>& points, std::vec
 
 // Merges exactly equal points (the cap refers to the first of equal copies).
 void weld_equal_points(std::vector<Point>& points, std::vector<std::vector<size_t>>& faces) {
-  auto less = [](const Point& p, const Point& q) { return CGAL::compare_xyz(p, q) == CGAL::SMALLER; };
-  std::map<Point, size_t, decltype(less)> first(less);
+  PointMap<size_t> first;
   std::vector<size_t> remap(points.size());
   std::vector<Point> unique;
   for (size_t i = 0; i < points.size(); ++i) {

@@ -2,6 +2,8 @@
 // The CGAL types behind ExactMesh, for the translation units of exact/ only: nothing outside
 // exact/ includes CGAL's exact kernel.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <map>
 #include <CGAL/Surface_mesh.h>
 
 #include <type_traits>
@@ -15,6 +17,14 @@ using Kernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using Point = Kernel::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
 using Rational = std::decay_t<decltype(CGAL::exact(Kernel::FT()))>;  // GMP rational
+
+// Exact points in lexicographic order (x, then y, then z): the key order of maps that merge
+// exactly equal points.
+struct PointLess {
+  bool operator()(const Point& p, const Point& q) const { return CGAL::compare_xyz(p, q) == CGAL::SMALLER; }
+};
+template <class Value>
+using PointMap = std::map<Point, Value, PointLess>;
 
 struct ExactMesh::Impl {
   SurfaceMesh mesh;
