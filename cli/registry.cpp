@@ -122,7 +122,13 @@ void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
 
 void run_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
   switch (c.boolean_method) {
-    case Context::BooleanMethod::Exact: run_exact_boolean(c, a, kind, op); return;
+    case Context::BooleanMethod::Exact:
+      try {
+        run_exact_boolean(c, a, kind, op);
+      } catch (const PreconditionError& e) {
+        throw PreconditionError(std::string(e.what()) + "; or take the voxel path with -boolean voxel (or auto)");
+      }
+      return;
     case Context::BooleanMethod::Voxel: run_voxel_boolean(c, a, kind, op); return;
     case Context::BooleanMethod::Auto: break;
   }
