@@ -11,7 +11,8 @@ cd build-sanitize
 # halt_on_error: any report fails the test that triggered it.
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-# The three slowest exact-kernel tests (seconds in release, many minutes under the sanitizers) run
-# in the normal test command only; every other exact test runs here too.
+# The three slowest exact-kernel tests (seconds in release, many minutes under the sanitizers) and
+# the three voxel tests that spend their time inside OpenVDB's rasterizer on large spheres run in the
+# normal test command only; every other test runs here too, the voxel path's included.
 ctest --output-on-failure -j"$(nproc)" \
-  -E "BooleanStress.HundredRandomTinyRotationsAndOffsets|BooleanStress.SphereWith|FillHoles.HolesOfThreeToAThousandBoundaryVertices"
+  -E "BooleanStress.HundredRandomTinyRotationsAndOffsets|BooleanStress.SphereWith|FillHoles.HolesOfThreeToAThousandBoundaryVertices|VoxelBoolean.AgreesWithTheExactPathOnShippedPairs|VoxelBoolean.SphereBooleansMatchTheLensFormula|VoxelBoolean.VolumeErrorDecreases"

@@ -2,6 +2,9 @@
 // Helpers shared by the tests: paths to shipped data, a full structural check of a mesh, and
 // small meshes built in code.
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <string>
 #include <vector>
@@ -74,6 +77,24 @@ inline Mesh sphere_with_hole(int frequency, double hole_width) {
     kept.close_face();
   }
   return Mesh::from_soup(kept);
+}
+
+// Peak resident memory, in bytes, of meshpro run on these arguments in a child process; -1 when
+// it fails. (Test programs that use it must depend on the meshpro target.)
+inline double meshpro_peak_bytes(const std::vector<std::string>& args) {
+  const pid_t child = ::fork();
+  if (child == 0) {
+    std::vector<char*> argv{const_cast<char*>("meshpro")};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    ::execv(MESHPRO_BINARY, argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  struct rusage usage {};
+  if (child <= 0 || ::wait4(child, &status, 0, &usage) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return -1;
+  return static_cast<double>(usage.ru_maxrss) * 1024;
 }
 
 }  // namespace meshpro::testing

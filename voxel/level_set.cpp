@@ -264,9 +264,13 @@ double estimated_level_set_bytes(const Mesh& mesh, double voxel_size, double ban
 
 double available_memory_bytes() {
   double available = std::numeric_limits<double>::infinity();
+  if (const char* limit = std::getenv("MESHPRO_MEMORY_LIMIT_MB")) {
+    const double megabytes = std::atof(limit);
+    if (megabytes > 0) available = megabytes * 1e6;
+  }
   std::ifstream meminfo("/proc/meminfo");
   for (std::string line; std::getline(meminfo, line);)
-    if (line.rfind("MemAvailable:", 0) == 0) available = std::atof(line.c_str() + 13) * 1024;  // in kB
+    if (line.rfind("MemAvailable:", 0) == 0) available = std::min(available, std::atof(line.c_str() + 13) * 1024);  // kB
   std::ifstream limit("/sys/fs/cgroup/memory.max"), usage("/sys/fs/cgroup/memory.current");
   double max_bytes, current_bytes;
   if (limit >> max_bytes && usage >> current_bytes) available = std::min(available, max_bytes - current_bytes);

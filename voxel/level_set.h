@@ -71,8 +71,8 @@ class LevelSet {
 // The peak memory, in bytes, of rasterizing `mesh` at this voxel size with this total band width
 // (exterior + interior, in voxels), estimated from the mesh's area.
 double estimated_level_set_bytes(const Mesh& mesh, double voxel_size, double band_voxels);
-// Memory this process may still use: the smaller of the machine's available memory and the
-// cgroup's limit, in bytes.
+// Memory this process may still use, in bytes: the smallest of the machine's available memory,
+// the cgroup's limit, and MESHPRO_MEMORY_LIMIT_MB (megabytes) when that is set.
 double available_memory_bytes();
 
 }  // namespace meshpro::voxel

@@ -25,9 +25,10 @@ class StageTimer {
   std::chrono::steady_clock::time_point t0_;
 };
 
-std::string gigabytes(double bytes) {
+std::string memory_size(double bytes) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
+  if (bytes < 1e9) std::snprintf(text, sizeof text, "%.0f MB", bytes / 1e6);
+  else std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
   return text;
 }
 
@@ -39,7 +40,7 @@ void check_memory(const std::vector<std::pair<const Mesh*, double>>& meshes_and_
   const double available = available_memory_bytes();
   if (need > available)
     throw PreconditionError(s.operation + ": voxel size " + std::to_string(s.voxel_size) + " needs about " +
-                            gigabytes(need) + " for the level sets, more than the " + gigabytes(available) +
+                            memory_size(need) + " for the level sets, more than the " + memory_size(available) +
                             " available; use a larger -voxelsize");
 }
 

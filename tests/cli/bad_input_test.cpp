@@ -86,6 +86,12 @@ TEST(BadInput, ParametersOutOfRangeAreRefusedWithTheirExitCode) {
       {"bezier", {shapes + "bump_grid_4x4.off", "5", "5"}, &sphere, "exit 3"},
       {"bspline", {shapes + "bump_grid_4x4.off", "2", "8"}, &sphere, "exit 3"},
       {"scale", {"1e308", "1e308", "1e308"}, &sphere, ""},  // finite: allowed
+      {"voxelsize", {"0"}, &sphere, "exit 1"},
+      {"voxelsize", {"-0.01"}, &sphere, "exit 1"},
+      {"voxelremesh", {"0"}, &sphere, "exit 1"},
+      {"voxeladaptivity", {"1.5"}, &sphere, "exit 1"},
+      {"offset", {"-2"}, &sphere, ""},  // shrunk away: the empty mesh, not an error
+      {"fixcracks", {"0"}, &sphere, "exit 1"},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(std::string("-") + c.op);
@@ -93,7 +99,8 @@ TEST(BadInput, ParametersOutOfRangeAreRefusedWithTheirExitCode) {
   }
   // Not numbers at all: refused by the parser before any work.
   for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"in.off", "out.off", "-starfaces", "nan"}, {"in.off", "out.off", "-truncate", "inf"}, {"in.off", "out.off", "-bezier", "x.off", "4"}}) {
+           {"in.off", "out.off", "-starfaces", "nan"}, {"in.off", "out.off", "-truncate", "inf"}, {"in.off", "out.off", "-bezier", "x.off", "4"},
+           {"in.off", "out.off", "-boolean", "fast"}, {"in.off", "out.off", "-offset", "nan"}}) {
     EXPECT_THROW(parse_arguments(args), UsageError);
   }
 }

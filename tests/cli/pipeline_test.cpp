@@ -17,6 +17,7 @@
 #include "approx/transform.h"
 #include "cli/pipeline.h"
 #include "cli/registry.h"
+#include "exact/self_intersections.h"
 #include "test_support.h"
 
 namespace meshpro::cli {
@@ -305,6 +306,7 @@ TEST(VoxelPipeline, ExactRefusesAHoledOperandAutoWarnsAndSucceedsVoxelSucceeds) 
   EXPECT_EQ(std::count(automatic.err.begin(), automatic.err.end(), '\n'), 1);
   const Mesh result = read_mesh(temp("auto.off"));
   EXPECT_TRUE(result.is_closed());
+  EXPECT_EQ(exact::count_self_intersections(result), 0u);
   EXPECT_NEAR(report_mesh(result).volume, p.expected_union, 0.01 * p.expected_union);
 
   const Outcome voxel = run({p.sphere, temp("voxel.off"), "-v", "-boolean", "voxel", "-union", p.box});
@@ -343,6 +345,16 @@ TEST(VoxelPipeline, AVoxelSizeBeyondTheMachinesMemoryIsRefusedAndNothingIsWritte
   EXPECT_NE(::stat(out.c_str(), &st), 0);
 }
 
+TEST(VoxelPipeline, TheMemoryCeilingIsConfigurable) {
+  // The unit cube at the default voxel size needs about 50 MB: refused under a 10 MB ceiling.
+  ::setenv("MESHPRO_MEMORY_LIMIT_MB", "10", 1);
+  const Outcome limited = run({mesh_path("cos426/cube.off"), temp("limited.off"), "-voxelremesh", "0.01"});
+  ::unsetenv("MESHPRO_MEMORY_LIMIT_MB");
+  EXPECT_EQ(limited.code, 3);
+  EXPECT_NE(limited.err.find("more than the 10 MB available"), std::string::npos) << limited.err;
+  EXPECT_EQ(run({mesh_path("cos426/cube.off"), temp("limited.off"), "-voxelremesh", "0.01"}).code, 0);
+}
+
 TEST(VoxelPipeline, OffsetAndRemeshRunFromTheCommandLine) {
   const Outcome r = run({mesh_path("cos426/cube.off"), temp("offset.off"), "-voxeltriangles", "-offset", "0.05", "-info"});
   ASSERT_EQ(r.code, 0) << r.err;
@@ -354,27 +366,32 @@ TEST(VoxelPipeline, OffsetAndRemeshRunFromTheCommandLine) {
   EXPECT_NE(r.out.find("self-intersections: 0 face pairs"), std::string::npos) << r.out;
 }
 
-// Ctrl-C during a long voxelization ends the run with 128 + SIGINT and leaves no file behind.
+// Ctrl-C (SIGINT) or SIGTERM during a long voxelization ends the run with 128 + the signal and
+// leaves no file behind.
 TEST(VoxelPipeline, InterruptingALongVoxelizationLeavesNoOutput) {
-  const std::string folder = ::testing::TempDir() + "meshpro_interrupt_" + std::to_string(::getpid());
-  ::mkdir(folder.c_str(), 0755);
-  const std::string out = folder + "/out.off";
-  const pid_t child = ::fork();
-  if (child == 0) {
-    const std::string input = mesh_path("cos426/cube.off");
-    ::execl(MESHPRO_BINARY, "meshpro", input.c_str(), out.c_str(), "-voxelremesh", "0.0015", "-loop", nullptr);
-    ::_exit(127);
+  for (const int signal_number : {SIGINT, SIGTERM}) {
+    SCOPED_TRACE(signal_number);
+    const std::string folder = ::testing::TempDir() + "meshpro_interrupt_" + std::to_string(::getpid());
+    ::mkdir(folder.c_str(), 0755);
+    const std::string out = folder + "/out.off";
+    const pid_t child = ::fork();
+    if (child == 0) {
+      const std::string input = mesh_path("cos426/cube.off");
+      // About 13 s uninterrupted; the signal comes while it voxelizes.
+      ::execl(MESHPRO_BINARY, "meshpro", input.c_str(), out.c_str(), "-voxelremesh", "0.0015", "-loop", nullptr);
+      ::_exit(127);
+    }
+    ASSERT_GT(child, 0);
+    ::usleep(700 * 1000);
+    ::kill(child, signal_number);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 128 + signal_number);
+    struct stat st;
+    EXPECT_NE(::stat(out.c_str(), &st), 0);
+    EXPECT_EQ(::rmdir(folder.c_str()), 0) << "files were left in " << folder;
   }
-  ASSERT_GT(child, 0);
-  ::usleep(700 * 1000);
-  ::kill(child, SIGINT);
-  int status = 0;
-  ASSERT_EQ(::waitpid(child, &status, 0), child);
-  ASSERT_TRUE(WIFEXITED(status));
-  EXPECT_EQ(WEXITSTATUS(status), 128 + SIGINT);
-  struct stat st;
-  EXPECT_NE(::stat(out.c_str(), &st), 0);
-  EXPECT_EQ(::rmdir(folder.c_str()), 0) << "files were left in " << folder;
 }
 
 }  // namespace

@@ -8,10 +8,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 
@@ -287,28 +283,16 @@ TEST(VoxelBoolean, RefusesAVoxelSizeThatWouldExhaustMemoryBeforeAnyWork) {
   EXPECT_THROW(voxel::voxel_remesh(a, settings(-1)), PreconditionError);
 }
 
-// Peak resident memory, in bytes, of meshpro run on these arguments in a child process.
-double meshpro_peak_bytes(const std::vector<std::string>& args) {
-  const pid_t child = ::fork();
-  if (child == 0) {
-    std::vector<char*> argv{const_cast<char*>("meshpro")};
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    ::execv(MESHPRO_BINARY, argv.data());
-    ::_exit(127);
-  }
-  int status = 0;
-  struct rusage usage {};
-  if (child <= 0 || ::wait4(child, &status, 0, &usage) != child || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return -1;
-  return static_cast<double>(usage.ru_maxrss) * 1024;
-}
+using testing::meshpro_peak_bytes;
 
 // The memory ceiling refuses what its estimate says will not fit, so the estimate must bound the
 // real peak (or a run it let through could be killed) without being so loose that it refuses runs
 // that fit. Measured on the largest default case the tests afford, two 200k-face spheres at the
 // default voxel size, against the same run at a voxel size too coarse to cost anything.
 TEST(VoxelBoolean, MemoryEstimateBoundsThePeakOfALargeDefaultCase) {
+#ifdef MESHPRO_SANITIZED
+  GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine inflate the peak being measured";
+#endif
   const Mesh a = geodesic_sphere(100), b = geodesic_sphere(100, 1.0, {0.6, 0.2, 0.1});
   const std::string path_a = ::testing::TempDir() + "meshpro_peak_a.ply", path_b = ::testing::TempDir() + "meshpro_peak_b.ply";
   write_mesh(a, path_a);
