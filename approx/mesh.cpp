@@ -182,7 +182,7 @@ std::vector<Index> pair_corners(const Corners& corners, size_t num_vertices, OnG
 
 }  // namespace
 
-Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out) {
+Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out, bool points_distinct) {
   BuildReport report;
   const size_t np = soup.points.size();
   for (size_t i = 0; i < np; ++i)
@@ -192,7 +192,10 @@ Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out) {
   // 1. Merge exact-duplicate points (first occurrence wins, so order is kept).
   std::vector<Index> remap(np);
   Mesh mesh;
-  {
+  if (points_distinct) {
+    for (size_t i = 0; i < np; ++i) remap[i] = static_cast<Index>(i);
+    mesh.positions_ = soup.points;
+  } else {
     PointWelder welder(np);
     for (size_t i = 0; i < np; ++i) {
       const Index j = welder.find_or_insert(soup.points, soup.points[i], static_cast<Index>(i));

@@ -43,7 +43,9 @@ class Mesh {
 
   // Builds a valid mesh from a soup, repairing what it can (see BuildReport).
   // Throws InputError for an index out of range or a non-finite coordinate.
-  static Mesh from_soup(const PolygonSoup& soup, BuildReport* report = nullptr);
+  // `points_distinct`: the caller knows no two points are equal (an isosurface extractor's output),
+  // so the duplicate merge, a hash of every point, is skipped.
+  static Mesh from_soup(const PolygonSoup& soup, BuildReport* report = nullptr, bool points_distinct = false);
   // The faces and points of the mesh, in mesh order.
   PolygonSoup to_soup() const;
 

@@ -11,8 +11,9 @@ cd build-sanitize
 # halt_on_error: any report fails the test that triggered it.
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-# The three slowest exact-kernel tests (seconds in release, many minutes under the sanitizers) and
-# the three voxel tests that spend their time inside OpenVDB's rasterizer on large spheres run in the
-# normal test command only; every other test runs here too, the voxel path's included.
+# Run in the normal test command only, to keep CI within its time: the three slowest exact-kernel
+# tests (seconds in release, many minutes under the sanitizers), and the voxel tests that spend
+# their time inside OpenVDB's rasterizer on large grids. The voxel path's own code (adapter, winding
+# number, extraction, CLI) is still covered here by the level-set, remesh and command-line tests.
 ctest --output-on-failure -j"$(nproc)" \
-  -E "BooleanStress.HundredRandomTinyRotationsAndOffsets|BooleanStress.SphereWith|FillHoles.HolesOfThreeToAThousandBoundaryVertices|VoxelBoolean.AgreesWithTheExactPathOnShippedPairs|VoxelBoolean.SphereBooleansMatchTheLensFormula|VoxelBoolean.VolumeErrorDecreases"
+  -E "BooleanStress.HundredRandomTinyRotationsAndOffsets|BooleanStress.SphereWith|FillHoles.HolesOfThreeToAThousandBoundaryVertices|VoxelBoolean\.|VoxelOffset\.|VoxelRemesh.ClosesABrokenScan|VoxelPipeline.OffsetAndRemesh"

@@ -79,6 +79,31 @@ inline Mesh sphere_with_hole(int frequency, double hole_width) {
   return Mesh::from_soup(kept);
 }
 
+// The six faces of the unit cube as separate quads, each shrunk towards its centre by `gap`, so no
+// two share an edge and narrow slits run along every edge of the cube.
+inline Mesh unstitched_cube(double gap) {
+  PolygonSoup soup;
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side = 0; side < 2; ++side) {
+      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+      const double lo = gap, hi = 1 - gap;
+      const double uv[4][2] = {{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}};
+      const uint32_t base = static_cast<uint32_t>(soup.points.size());
+      for (const auto& q : uv) {
+        Vec3 p;
+        p[axis] = side;
+        p[u] = q[0];
+        p[v] = q[1];
+        soup.points.push_back(p);
+      }
+      // Outward: counter-clockwise seen from outside.
+      const bool flip = side == 0;
+      for (int k = 0; k < 4; ++k) soup.face_vertices.push_back(base + (flip ? 3 - k : k));
+      soup.close_face();
+    }
+  return Mesh::from_soup(soup);
+}
+
 // Peak resident memory, in bytes, of meshpro run on these arguments in a child process; -1 when
 // it fails. (Test programs that use it must depend on the meshpro target.)
 inline double meshpro_peak_bytes(const std::vector<std::string>& args) {

@@ -243,7 +243,12 @@ Mesh LevelSet::extract(const ExtractionOptions& options, ExtractionReport* repor
   }
   ExtractionReport local;
   ExtractionReport& report = report_out ? *report_out : local;
-  Mesh mesh = Mesh::from_soup(soup, &report.build);
+  // OpenVDB's arrays are copied into the soup: release them before the mesh doubles the memory.
+  std::vector<openvdb::Vec3s>().swap(points);
+  std::vector<openvdb::Vec3I>().swap(triangles);
+  std::vector<openvdb::Vec4I>().swap(quads);
+  // volumeToMesh emits each point once (one per surface cell or edge group): no merge needed.
+  Mesh mesh = Mesh::from_soup(soup, &report.build, /*points_distinct=*/true);
   report.split_vertices = report.build.split_nonmanifold_vertices;
   report.volume = std::abs(enclosed);
   report.dropped_slivers = drop_slivers(mesh, 0.25 * impl_->voxel_size * impl_->voxel_size * impl_->voxel_size);

@@ -316,6 +316,25 @@ TEST(VoxelPipeline, ExactRefusesAHoledOperandAutoWarnsAndSucceedsVoxelSucceeds) 
     EXPECT_NE(voxel.err.find(part), std::string::npos) << part << "\n" << voxel.err;
 }
 
+TEST(VoxelPipeline, ExactRefusesAnUnstitchedCubeAutoWarnsAndUnitesItWithABox) {
+  const std::string cube = temp("unstitched_cube.off"), box = temp("box_for_cube.off");
+  write_mesh(meshpro::testing::unstitched_cube(0.003), cube);
+  Mesh b = box_grid(2, {1, 1, 1});
+  translate(b, {0.5, 0.25, 0.25});
+  write_mesh(b, box);
+  const Outcome exact = run({cube, temp("cube_exact.off"), "-union", box});
+  EXPECT_EQ(exact.code, 3);
+  EXPECT_NE(exact.err.find("the working mesh is not closed"), std::string::npos) << exact.err;
+  const Outcome automatic = run({cube, temp("cube_auto.off"), "-boolean", "auto", "-union", box});
+  ASSERT_EQ(automatic.code, 0) << automatic.err;
+  EXPECT_EQ(automatic.err.rfind("meshpro: warning: -union: the working mesh is not closed", 0), 0u) << automatic.err;
+  const Mesh result = read_mesh(temp("cube_auto.off"));
+  EXPECT_TRUE(result.is_closed());
+  EXPECT_EQ(exact::count_self_intersections(result), 0u);
+  const double expected = 2 - 0.5 * 0.75 * 0.75;  // cube + box - their overlap
+  EXPECT_NEAR(report_mesh(result).volume, expected, 0.01 * expected);
+}
+
 TEST(VoxelPipeline, AutoTakesTheExactPathWhenBothOperandsAllowIt) {
   const Outcome r = run({mesh_path("cos426/cube.off"), temp("auto_exact.off"), "-v", "-boolean", "auto", "-union",
                          meshpro::testing::data_path("shapes/offset_cube.off")});

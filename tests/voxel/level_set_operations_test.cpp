@@ -165,32 +165,7 @@ TEST(VoxelBoolean, SphereWithATwoVoxelHoleUnitesWithABox) {
   EXPECT_LT(std::abs(volume(r) - expected), 0.01 * expected);
 }
 
-// The six faces of the unit cube as separate quads, each shrunk towards its centre by `gap`, so no
-// two share an edge and narrow slits run along every edge of the cube.
-Mesh unstitched_cube(double gap) {
-  PolygonSoup soup;
-  const Vec3 c{0.5, 0.5, 0.5};
-  for (int axis = 0; axis < 3; ++axis)
-    for (int side = 0; side < 2; ++side) {
-      const int u = (axis + 1) % 3, v = (axis + 2) % 3;
-      const double lo = gap, hi = 1 - gap;
-      const double uv[4][2] = {{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}};
-      const uint32_t base = static_cast<uint32_t>(soup.points.size());
-      for (const auto& q : uv) {
-        Vec3 p;
-        p[axis] = side;
-        p[u] = q[0];
-        p[v] = q[1];
-        soup.points.push_back(p);
-      }
-      // Outward: counter-clockwise seen from outside.
-      const bool flip = side == 0;
-      for (int k = 0; k < 4; ++k) soup.face_vertices.push_back(base + (flip ? 3 - k : k));
-      soup.close_face();
-    }
-  (void)c;
-  return Mesh::from_soup(soup);
-}
+using testing::unstitched_cube;
 
 TEST(VoxelBoolean, CubeOfSixUnstitchedFacesWithGapsUnitesWithABox) {
   const Mesh cube = unstitched_cube(0.003);
