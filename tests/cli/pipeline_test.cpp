@@ -401,11 +401,16 @@ TEST(VoxelPipeline, InterruptingALongVoxelizationLeavesNoOutput) {
       ::_exit(127);
     }
     ASSERT_GT(child, 0);
+#ifdef MESHPRO_SANITIZED
+    // An instrumented meshpro takes longer to reach its signal handler (and voxelizes far longer).
+    ::usleep(3000 * 1000);
+#else
     ::usleep(700 * 1000);
+#endif
     ::kill(child, signal_number);
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
-    ASSERT_TRUE(WIFEXITED(status));
+    ASSERT_TRUE(WIFEXITED(status)) << "killed by signal " << WTERMSIG(status) << " before its handler was installed";
     EXPECT_EQ(WEXITSTATUS(status), 128 + signal_number);
     struct stat st;
     EXPECT_NE(::stat(out.c_str(), &st), 0);
