@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <memory>
 
-#include "approx/analysis.h"
 #include "approx/errors.h"
 
 namespace meshpro::voxel {
