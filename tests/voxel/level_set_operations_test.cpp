@@ -61,8 +61,9 @@ double exact_boolean_volume(const Mesh& a, const Mesh& b, BooleanOp op) {
   return exact::exact_volume(x).to_double();
 }
 
-// The default voxel edge for a working mesh: Context::kDefaultVoxelSize x its radius.
-double default_voxel(const Mesh& working) { return 0.01 * bounding_box(working).radius(); }
+// The command line's default voxel edge (Context::kDefaultVoxelSize) relative to the working mesh's radius.
+constexpr double kDefaultRelativeVoxel = 0.01;
+double default_voxel(const Mesh& working) { return kDefaultRelativeVoxel * bounding_box(working).radius(); }
 
 TEST(VoxelBoolean, SphereBooleansMatchTheLensFormulaAtTheDefaultVoxelSize) {
   const Mesh a = geodesic_sphere(64), b = geodesic_sphere(64, 1.0, {1, 0, 0});
@@ -263,7 +264,10 @@ using testing::meshpro_peak_bytes;
 // The memory ceiling refuses what its estimate says will not fit, so the estimate must bound the
 // real peak (or a run it let through could be killed) without being so loose that it refuses runs
 // that fit. Measured on the largest default case the tests afford, two 200k-face spheres at the
-// default voxel size, against the same run at a voxel size too coarse to cost anything.
+// default voxel size, and at half that size, each against the same run at a voxel size too coarse
+// to cost anything. At the default size the grids are small beside the meshes, and the difference
+// of two peaks swings with how many malloc arenas the threads happened to open (18 to 27 MB seen),
+// so the estimate's looseness is judged at half the size, where the grids dominate.
 TEST(VoxelBoolean, MemoryEstimateBoundsThePeakOfALargeDefaultCase) {
 #ifdef MESHPRO_SANITIZED
   GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine inflate the peak being measured";
@@ -272,17 +276,25 @@ TEST(VoxelBoolean, MemoryEstimateBoundsThePeakOfALargeDefaultCase) {
   const std::string path_a = ::testing::TempDir() + "meshpro_peak_a.ply", path_b = ::testing::TempDir() + "meshpro_peak_b.ply";
   write_mesh(a, path_a);
   write_mesh(b, path_b);
-  const double h = default_voxel(a);
-  const double estimate = voxel::estimated_level_set_bytes(a, h, 6) + voxel::estimated_level_set_bytes(b, h, 6);
-  const double coarse = meshpro_peak_bytes({path_a, "/dev/null", "-boolean", "voxel", "-voxelsize", "0.5", "-union", path_b});
-  const double fine = meshpro_peak_bytes({path_a, "/dev/null", "-boolean", "voxel", "-union", path_b});
+  const auto union_peak = [&](double voxel_size) {
+    return meshpro_peak_bytes({path_a, "/dev/null", "-boolean", "voxel", "-voxelsize", std::to_string(voxel_size), "-union", path_b});
+  };
+  const auto estimate = [&](double h) {
+    return voxel::estimated_level_set_bytes(a, h, 6) + voxel::estimated_level_set_bytes(b, h, 6);
+  };
+  const double coarse = union_peak(0.5);
   ASSERT_GT(coarse, 0);
-  ASSERT_GT(fine, 0);
-  const double peak = fine - coarse;
-  std::printf("voxel union of 2 x 200k faces at the default voxel size: peak %.0f MB above reading, estimate %.0f MB\n",
-              peak / 1e6, estimate / 1e6);
-  EXPECT_LT(peak, estimate);
-  EXPECT_LT(estimate, 3 * peak);
+  const double h = default_voxel(a);
+  for (const double relative_size : {kDefaultRelativeVoxel, kDefaultRelativeVoxel / 2}) {
+    const double fine = union_peak(relative_size);
+    ASSERT_GT(fine, 0);
+    const double peak = fine - coarse;
+    const double estimated = estimate(h * relative_size / kDefaultRelativeVoxel);
+    std::printf("voxel union of 2 x 200k faces at voxel size %g x radius: peak %.0f MB above reading, estimate %.0f MB\n",
+                relative_size, peak / 1e6, estimated / 1e6);
+    EXPECT_LT(peak, estimated);
+    if (relative_size < kDefaultRelativeVoxel) EXPECT_LT(estimated, 3 * peak);
+  }
 }
 
 }  // namespace
