@@ -17,6 +17,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(MESHPRO_BUILD_TESTS "Build the tests" ON)
 option(MESHPRO_BUILD_BENCHMARKS "Build the benchmarks" ON)
+option(MESHPRO_BUILD_VIEWER "Build meshview (GLFW, OpenGL, ImGui)" ON)
 option(MESHPRO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(MESHPRO_WARNINGS -Wall -Wextra -Wpedantic -Wshadow=local -Wno-sign-compare)
@@ -47,6 +48,9 @@ add_subdirectory(approx)
 add_subdirectory(exact)
 add_subdirectory(voxel)
 add_subdirectory(cli)
+if(MESHPRO_BUILD_VIEWER)
+  add_subdirectory(viewer)
+endif()
 
 if(MESHPRO_BUILD_TESTS)
   enable_testing()

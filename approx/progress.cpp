@@ -7,14 +7,22 @@
 
 namespace meshpro {
 
+namespace {
+std::atomic<Progress::Observer> observer{nullptr};
+}
+
+void Progress::set_observer(Observer o) { observer = o; }
+
 Progress::Progress(std::string label)
     : label_(std::move(label)), shown_(::isatty(STDERR_FILENO) == 1), last_(std::chrono::steady_clock::now()) {}
 
 Progress::~Progress() {
+  if (const Observer o = observer) o(label_, -1);
   if (drawn_) std::fprintf(stderr, "\r%*s\r", static_cast<int>(label_.size() + 16), "");
 }
 
 void Progress::update(double fraction) {
+  if (const Observer o = observer) o(label_, std::clamp(fraction, 0.0, 1.0));
   if (!shown_) return;
   std::unique_lock<std::mutex> lock(mutex_, std::try_to_lock);
   if (!lock.owns_lock()) return;  // another thread is drawing; one line is enough

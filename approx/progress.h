@@ -19,6 +19,11 @@ class Progress {
   // fraction in [0, 1]; safe to call from several threads at once.
   void update(double fraction);
 
+  // A second display of every progress (the viewer's status line), called on each update and with
+  // fraction -1 when the operation ends; nullptr for none. Set it before starting operations.
+  using Observer = void (*)(const std::string& label, double fraction);
+  static void set_observer(Observer observer);
+
  private:
   std::string label_;
   bool shown_ = false;  // whether standard error is a terminal

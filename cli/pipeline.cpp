@@ -3,6 +3,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -63,10 +64,14 @@ void check_finite(const Mesh& mesh, const std::string& op) {
                               " (the result would not be a valid mesh)");
 }
 
-// Refuses, before any work, outputs that cannot be written or would overwrite the input.
+}  // namespace
+
 void check_output_path(const std::string& input, const std::string& output) {
   format_for_writing(output);
-  if (output == "-") return;
+  if (output != "-") check_output_location(input, output);
+}
+
+void check_output_location(const std::string& input, const std::string& output) {
   struct stat in_stat, out_stat;
   if (::stat(output.c_str(), &out_stat) == 0) {
     if (S_ISDIR(out_stat.st_mode)) throw OutputError(output + ": is a directory");
@@ -81,7 +86,22 @@ void check_output_path(const std::string& input, const std::string& output) {
   if (::access(folder.c_str(), W_OK) != 0 && !(::stat(output.c_str(), &out_stat) == 0 && !S_ISREG(out_stat.st_mode)))
     throw OutputError(output + ": the folder " + folder + " is not writable");
 }
-}  // namespace
+
+Step parse_step(const Operation& op, const std::vector<std::string>& tokens) {
+  Step step{&op, {}};
+  for (size_t k = 0; k < op.params.size(); ++k) {
+    const Param& p = op.params[k];
+    if (k >= tokens.size())
+      throw UsageError("-" + op.name + ": missing parameter " + p.name + " (usage: -" + op.name + " " + parameter_list(op) + ")");
+    Argument value;
+    value.text = tokens[k];
+    if (p.type == ParamType::Real) value.number = parse_real(op.name, p, value.text);
+    else if (p.type == ParamType::Int) value.number = parse_int(op.name, p, value.text);
+    else if (p.type == ParamType::Choice) check_choice(op.name, p, value.text);
+    step.args.push_back(std::move(value));
+  }
+  return step;
+}
 
 Invocation parse_arguments(const std::vector<std::string>& args) {
   Invocation inv;
@@ -97,18 +117,9 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
     if (a.size() > 1 && a[0] == '-') {
       const Operation* op = find_operation(std::string_view(a).substr(1));
       if (!op) throw UsageError("unknown operation '" + a + "' (meshpro -help lists them)");
-      Step step{op, {}};
-      for (const Param& p : op->params) {
-        if (i >= args.size())
-          throw UsageError("-" + op->name + ": missing parameter " + p.name + " (usage: -" + op->name + " " + parameter_list(*op) + ")");
-        Argument value;
-        value.text = args[i++];
-        if (p.type == ParamType::Real) value.number = parse_real(op->name, p, value.text);
-        else if (p.type == ParamType::Int) value.number = parse_int(op->name, p, value.text);
-        else if (p.type == ParamType::Choice) check_choice(op->name, p, value.text);
-        step.args.push_back(std::move(value));
-      }
-      inv.steps.push_back(std::move(step));
+      const size_t available = std::min(op->params.size(), args.size() - i);
+      inv.steps.push_back(parse_step(*op, std::vector<std::string>(args.begin() + i, args.begin() + i + available)));
+      i += available;
       continue;
     }
     positional.push_back(a);
@@ -121,14 +132,17 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
   return inv;
 }
 
+void load_file_arguments(Step& step) {
+  for (size_t k = 0; k < step.op->params.size(); ++k)
+    if (step.op->params[k].type == ParamType::File) {
+      Argument& arg = step.args[k];
+      arg.soup = std::make_shared<const PolygonSoup>(read_soup(arg.text));
+      arg.mesh = std::make_shared<const Mesh>(build_file_mesh(*arg.soup, arg.text));
+    }
+}
+
 void load_file_arguments(Invocation& inv) {
-  for (Step& step : inv.steps)
-    for (size_t k = 0; k < step.op->params.size(); ++k)
-      if (step.op->params[k].type == ParamType::File) {
-        Argument& arg = step.args[k];
-        arg.soup = std::make_shared<const PolygonSoup>(read_soup(arg.text));
-        arg.mesh = std::make_shared<const Mesh>(build_file_mesh(*arg.soup, arg.text));
-      }
+  for (Step& step : inv.steps) load_file_arguments(step);
 }
 
 void run_steps(Context& context, const std::vector<Step>& steps) {

@@ -21,10 +21,19 @@ struct Invocation {
   std::vector<Step> steps;
 };
 
+// Parses one operation's parameters from their words (the command line's, or the viewer's fields),
+// with the command line's checks. Throws UsageError.
+Step parse_step(const Operation& op, const std::vector<std::string>& tokens);
 // Parses the arguments (without argv[0]). Throws UsageError. File parameters are not read yet.
 Invocation parse_arguments(const std::vector<std::string>& args);
 // Reads every file parameter. Throws InputError naming the file.
 void load_file_arguments(Invocation& invocation);
+void load_file_arguments(Step& step);
+// Refuses, before any work, an output that cannot be written or would overwrite the input
+// (OutputError naming the path; UsageError for an unknown mesh format).
+void check_output_path(const std::string& input, const std::string& output);
+// The same without the format: any file (an image) in an existing, writable folder, not the input.
+void check_output_location(const std::string& input, const std::string& output);
 // Runs the steps on context.mesh in order, timing each under -v. Throws meshpro::Error.
 void run_steps(Context& context, const std::vector<Step>& steps);
 

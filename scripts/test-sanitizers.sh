@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (in
-# build-sanitize/), benchmarks excluded: run by .ci/run after the normal test command.
+# build-sanitize/), benchmarks and the viewer excluded (Mesa's and X11's own allocations would
+# drown the leak checker, and the build must fit CI's time): run by .ci/run after the normal
+# test command.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DMESHPRO_SANITIZE=ON -DMESHPRO_BUILD_BENCHMARKS=OFF > build-sanitize.configure.log 2>&1 || { cat build-sanitize.configure.log; exit 1; }
+  -DMESHPRO_SANITIZE=ON -DMESHPRO_BUILD_BENCHMARKS=OFF -DMESHPRO_BUILD_VIEWER=OFF > build-sanitize.configure.log 2>&1 || { cat build-sanitize.configure.log; exit 1; }
 cmake --build build-sanitize -j"$(nproc)"
 cd build-sanitize
 # halt_on_error: any report fails the test that triggered it.

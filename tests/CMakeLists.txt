@@ -35,3 +35,26 @@ meshpro_test(cli_tests
   SOURCES cli/bad_input_test.cpp cli/large_pipeline_test.cpp cli/malformed_input_test.cpp cli/operations_test.cpp cli/pipeline_test.cpp
   LIBS meshpro_cli)
 add_dependencies(cli_tests meshpro)
+if(MESHPRO_BUILD_VIEWER)
+  meshpro_test(viewer_tests
+    SOURCES viewer/controls_test.cpp
+    LIBS meshview_core)
+  # The rendering tests need an OpenGL context: they run under Xvfb with Mesa's software
+  # renderer (installed by scripts/setup.sh), one X server per test program. Tests that start
+  # X servers take turns, as xvfb-run -a can pick the same display number when started together.
+  add_executable(viewer_render_tests viewer/render_test.cpp)
+  target_compile_options(viewer_render_tests PRIVATE ${MESHPRO_WARNINGS})
+  target_include_directories(viewer_render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(viewer_render_tests PRIVATE
+    MESHPRO_TEST_DATA="${MESHPRO_TEST_DATA}"
+    MESHPRO_BINARY="$<TARGET_FILE:meshpro>"
+    MESHVIEW_BINARY="$<TARGET_FILE:meshview>")
+  target_link_libraries(viewer_render_tests PRIVATE meshview_core GTest::gtest GTest::gtest_main)
+  add_dependencies(viewer_render_tests meshview)
+  add_test(NAME viewer_render_tests COMMAND xvfb-run -a -s "-screen 0 1024x1024x24" $<TARGET_FILE:viewer_render_tests>)
+  set_tests_properties(viewer_render_tests PROPERTIES LABELS viewer_render_tests RESOURCE_LOCK xvfb)
+endif()
+if(MESHPRO_BUILD_VIEWER)
+  add_test(NAME gallery_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/gallery_test.sh ${PROJECT_BINARY_DIR})
+  set_tests_properties(gallery_quick PROPERTIES LABELS gallery RESOURCE_LOCK xvfb TIMEOUT 600)
+endif()

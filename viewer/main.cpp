@@ -1,0 +1,189 @@
+// meshview IN [-output_image IMG] [-output_mesh OUT] [-exit_immediately] [-keys LETTERS] [-v]
+// (-keys is ours, beyond the spec: it presses keys before the first frame, so images can show
+// edges, curvature, normals... without a person.)
+#include <epoxy/gl.h>
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <cctype>
+#include <chrono>
+#include <csignal>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "approx/errors.h"
+#include "approx/file_io.h"
+#include "approx/io.h"
+#include "cli/pipeline.h"
+#include "viewer/controls.h"
+#include "viewer/image_file.h"
+#include "viewer/panel.h"
+#include "viewer/renderer.h"
+#include "viewer/session.h"
+#include "viewer/window.h"
+
+namespace {
+using namespace meshpro;
+using namespace meshpro::viewer;
+
+constexpr int kImageSize = 800;
+
+struct Arguments {
+  std::string input, output_image, output_mesh;
+  std::string keys;  // pressed before the first frame, e.g. "EC": edges and curvature
+  bool exit_immediately = false, verbose = false;
+};
+
+Arguments parse(int argc, char** argv) {
+  Arguments a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(arg + ": missing " + (arg == "-keys" ? "letters" : "file name"));
+      return argv[++i];
+    };
+    if (arg == "-output_image") a.output_image = value();
+    else if (arg == "-output_mesh") a.output_mesh = value();
+    else if (arg == "-exit_immediately") a.exit_immediately = true;
+    else if (arg == "-keys") a.keys = value();
+    else if (arg == "-v") a.verbose = true;
+    else if (arg.size() > 1 && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
+    else if (a.input.empty()) a.input = arg;
+    else throw UsageError("unexpected argument '" + arg + "' (only IN is given without a leading '-')");
+  }
+  if (a.input.empty()) throw UsageError("expected IN (usage: meshview IN [-output_image IMG] [-output_mesh OUT] [-exit_immediately] [-keys LETTERS] [-v])");
+  for (const char c : a.keys)
+    if (!std::isalpha(static_cast<unsigned char>(c))) throw UsageError(std::string("-keys: '") + c + "' is not a letter key");
+  if (!a.output_image.empty()) image_format_for(a.output_image);
+  return a;
+}
+
+// Both outputs are checked before any work, as meshpro checks its output.
+void check_outputs(const Arguments& a) {
+  if (!a.output_mesh.empty()) cli::check_output_path(a.input, a.output_mesh);
+  if (!a.output_image.empty()) cli::check_output_location(a.input, a.output_image);
+}
+
+// The window's callbacks reach the controls through the window's user pointer; events ImGui
+// wants (typing in a field, dragging the panel) stay with ImGui.
+Controls& controls_of(GLFWwindow* w) { return *static_cast<Controls*>(glfwGetWindowUserPointer(w)); }
+
+void install_callbacks(GLFWwindow* window) {
+  glfwSetKeyCallback(window, [](GLFWwindow* w, int key, int, int action, int mods) {
+    if (!ImGui::GetIO().WantCaptureKeyboard) controls_of(w).on_key(key, action, mods);
+  });
+  glfwSetMouseButtonCallback(window, [](GLFWwindow* w, int button, int action, int mods) {
+    Controls& c = controls_of(w);
+    if (action == GLFW_RELEASE || !ImGui::GetIO().WantCaptureMouse) c.on_mouse_button(button, action, mods);
+  });
+  glfwSetCursorPosCallback(window, [](GLFWwindow* w, double x, double y) { controls_of(w).on_cursor(x, y); });
+  glfwSetScrollCallback(window, [](GLFWwindow* w, double, double dy) {
+    if (!ImGui::GetIO().WantCaptureMouse) controls_of(w).on_scroll(dy);
+  });
+  glfwSetWindowSizeCallback(window, [](GLFWwindow* w, int width, int height) { controls_of(w).resize(width, height); });
+}
+
+// One frame of the scene and the overlays into an offscreen target of the image's size.
+std::vector<uint8_t> render_image(Window& window, Renderer& renderer, const Session& session, Controls& controls) {
+  const int saved_width = controls.width(), saved_height = controls.height();
+  controls.resize(kImageSize, kImageSize);
+  OffscreenTarget target(kImageSize, kImageSize);
+  target.bind();
+  renderer.draw(session, controls, kImageSize, kImageSize);
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::GetIO().DisplaySize = ImVec2(kImageSize, kImageSize);
+  ImGui::GetIO().DisplayFramebufferScale = ImVec2(1, 1);
+  ImGui::NewFrame();
+  draw_overlays(session, controls, renderer);
+  ImGui::Render();
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  std::vector<uint8_t> pixels = target.read();
+  controls.resize(saved_width, saved_height);
+  (void)window;
+  return pixels;
+}
+
+int run(int argc, char** argv) {
+  const Arguments args = parse(argc, argv);
+  check_outputs(args);
+  const auto t0 = std::chrono::steady_clock::now();
+  BuildReport repairs;
+  Mesh mesh = read_mesh(args.input, &repairs);
+  if (args.verbose) {
+    std::cerr << "meshview: read " << args.input << ": " << std::fixed << std::setprecision(3)
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s -> " << mesh.num_vertices()
+              << " vertices, " << mesh.num_faces() << " faces" << std::defaultfloat << "\n";
+    if (repairs.any_repair()) std::cerr << "meshview: " << args.input << ": repaired: " << repairs.summary() << "\n";
+  }
+  Session session(std::move(mesh), args.verbose);
+  Controls controls(session, std::cout, kImageSize, kImageSize);
+  Window window(kImageSize, kImageSize, "meshview " + args.input, !args.exit_immediately, install_callbacks);
+  glfwSetWindowUserPointer(window.handle(), &controls);
+  // GLFW's key codes for letters are their upper-case ASCII codes.
+  for (const char c : args.keys) controls.on_key(std::toupper(static_cast<unsigned char>(c)), GLFW_PRESS, 0);
+  Renderer renderer;
+  OperationsPanel panel(args.output_mesh.empty() ? "meshview_output.off" : args.output_mesh);
+
+  if (!args.exit_immediately) {
+    while (!glfwWindowShouldClose(window.handle()) && !controls.quit_requested) {
+      // Sleep between events, but keep drawing while an operation runs (its progress moves).
+      if (session.running()) glfwWaitEventsTimeout(0.1);
+      else glfwWaitEventsTimeout(0.5);
+      int fb_width, fb_height;
+      window.framebuffer_size(fb_width, fb_height);
+      ImGui_ImplOpenGL3_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      panel.draw(session, controls);
+      draw_overlays(session, controls, renderer);
+      ImGui::Render();
+      renderer.draw(session, controls, fb_width, fb_height);
+      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (controls.screenshot_requested) {
+        controls.screenshot_requested = false;
+        const std::string name = first_unused_image_name();
+        try {
+          write_image(name, fb_width, fb_height, read_pixels(fb_width, fb_height));
+          std::cout << "wrote " << name << "\n" << std::flush;
+        } catch (const Error& e) {
+          std::cerr << "meshview: error: " << e.what() << "\n";
+        }
+      }
+      glfwSwapBuffers(window.handle());
+    }
+    session.wait();
+    session.poll();
+  }
+  if (!args.output_image.empty()) write_image(args.output_image, kImageSize, kImageSize, render_image(window, renderer, session, controls));
+  if (!args.output_mesh.empty()) session.save(args.output_mesh);
+  return 0;
+}
+
+void on_signal(int sig) {
+  remove_pending_temporary();
+  std::_Exit(128 + sig);
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  try {
+    return run(argc, argv);
+  } catch (const Error& e) {
+    std::cerr << "meshview: error: " << e.what() << "\n";
+    return e.exit_code();
+  } catch (const std::bad_alloc&) {
+    std::cerr << "meshview: error: out of memory\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "meshview: error: " << e.what() << "\n";
+    return 2;
+  }
+}
