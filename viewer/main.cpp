@@ -1,6 +1,7 @@
 // meshview IN [-output_image IMG] [-output_mesh OUT] [-exit_immediately] [-keys LETTERS] [-v]
-// (-keys is ours, beyond the spec: it presses keys before the first frame, so images can show
-// edges, curvature, normals... without a person.)
+// (-keys and -image_size are ours, beyond the spec: -keys presses keys before the first frame, so
+// images can show edges, curvature, normals... without a person; -image_size N makes the image
+// N x N instead of 800 x 800, e.g. for small pictures in a README.)
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
@@ -9,6 +10,7 @@
 #include <backends/imgui_impl_opengl3.h>
 
 #include <cctype>
+#include <cstdlib>
 #include <chrono>
 #include <csignal>
 #include <iomanip>
@@ -31,11 +33,12 @@ namespace {
 using namespace meshpro;
 using namespace meshpro::viewer;
 
-constexpr int kImageSize = 800;
+constexpr int kWindowSize = 800;
 
 struct Arguments {
   std::string input, output_image, output_mesh;
   std::string keys;  // pressed before the first frame, e.g. "EC": edges and curvature
+  int image_size = 800;  // of -output_image, square
   bool exit_immediately = false, verbose = false;
 };
 
@@ -51,12 +54,20 @@ Arguments parse(int argc, char** argv) {
     else if (arg == "-output_mesh") a.output_mesh = value();
     else if (arg == "-exit_immediately") a.exit_immediately = true;
     else if (arg == "-keys") a.keys = value();
+    else if (arg == "-image_size") {
+      const std::string text = value();
+      char* end = nullptr;
+      const long size = std::strtol(text.c_str(), &end, 10);
+      if (text.empty() || *end != '\0' || size < 16 || size > 8192)
+        throw UsageError("-image_size: expected a whole number of pixels from 16 to 8192, got '" + text + "'");
+      a.image_size = static_cast<int>(size);
+    }
     else if (arg == "-v") a.verbose = true;
     else if (arg.size() > 1 && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
     else if (a.input.empty()) a.input = arg;
     else throw UsageError("unexpected argument '" + arg + "' (only IN is given without a leading '-')");
   }
-  if (a.input.empty()) throw UsageError("expected IN (usage: meshview IN [-output_image IMG] [-output_mesh OUT] [-exit_immediately] [-keys LETTERS] [-v])");
+  if (a.input.empty()) throw UsageError("expected IN (usage: meshview IN [-output_image IMG] [-output_mesh OUT] [-exit_immediately] [-keys LETTERS] [-image_size N] [-v])");
   for (const char c : a.keys)
     if (!std::isalpha(static_cast<unsigned char>(c))) throw UsageError(std::string("-keys: '") + c + "' is not a letter key");
   if (!a.output_image.empty()) image_format_for(a.output_image);
@@ -89,15 +100,15 @@ void install_callbacks(GLFWwindow* window) {
 }
 
 // One frame of the scene and the overlays into an offscreen target of the image's size.
-std::vector<uint8_t> render_image(Window& window, Renderer& renderer, const Session& session, Controls& controls) {
+std::vector<uint8_t> render_image(int size, Renderer& renderer, const Session& session, Controls& controls) {
   const int saved_width = controls.width(), saved_height = controls.height();
-  controls.resize(kImageSize, kImageSize);
-  OffscreenTarget target(kImageSize, kImageSize);
+  controls.resize(size, size);
+  OffscreenTarget target(size, size);
   target.bind();
-  renderer.draw(session, controls, kImageSize, kImageSize);
+  renderer.draw(session, controls, size, size);
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
-  ImGui::GetIO().DisplaySize = ImVec2(kImageSize, kImageSize);
+  ImGui::GetIO().DisplaySize = ImVec2(static_cast<float>(size), static_cast<float>(size));
   ImGui::GetIO().DisplayFramebufferScale = ImVec2(1, 1);
   ImGui::NewFrame();
   draw_overlays(session, controls, renderer);
@@ -105,7 +116,6 @@ std::vector<uint8_t> render_image(Window& window, Renderer& renderer, const Sess
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
   std::vector<uint8_t> pixels = target.read();
   controls.resize(saved_width, saved_height);
-  (void)window;
   return pixels;
 }
 
@@ -122,8 +132,8 @@ int run(int argc, char** argv) {
     if (repairs.any_repair()) std::cerr << "meshview: " << args.input << ": repaired: " << repairs.summary() << "\n";
   }
   Session session(std::move(mesh), args.verbose);
-  Controls controls(session, std::cout, kImageSize, kImageSize);
-  Window window(kImageSize, kImageSize, "meshview " + args.input, !args.exit_immediately, install_callbacks);
+  Controls controls(session, std::cout, kWindowSize, kWindowSize);
+  Window window(kWindowSize, kWindowSize, "meshview " + args.input, !args.exit_immediately, install_callbacks);
   glfwSetWindowUserPointer(window.handle(), &controls);
   // GLFW's key codes for letters are their upper-case ASCII codes.
   for (const char c : args.keys) controls.on_key(std::toupper(static_cast<unsigned char>(c)), GLFW_PRESS, 0);
@@ -131,6 +141,10 @@ int run(int argc, char** argv) {
   OperationsPanel panel(args.output_mesh.empty() ? "meshview_output.off" : args.output_mesh);
 
   if (!args.exit_immediately) {
+    // Under -v, the drawing speed every few seconds: what "interactive" means on this machine.
+    int frames = 0;
+    double drawing_seconds = 0;
+    auto report_start = std::chrono::steady_clock::now();
     while (!glfwWindowShouldClose(window.handle()) && !controls.quit_requested) {
       // Sleep between events, but keep drawing while an operation runs (its progress moves).
       if (session.running()) glfwWaitEventsTimeout(0.1);
@@ -143,8 +157,23 @@ int run(int argc, char** argv) {
       panel.draw(session, controls);
       draw_overlays(session, controls, renderer);
       ImGui::Render();
+      const auto frame_start = std::chrono::steady_clock::now();
       renderer.draw(session, controls, fb_width, fb_height);
       ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      if (args.verbose) {
+        glFinish();  // so the time is the drawing's, not only its submission
+        const auto now = std::chrono::steady_clock::now();
+        drawing_seconds += std::chrono::duration<double>(now - frame_start).count();
+        ++frames;
+        if (now - report_start > std::chrono::seconds(3)) {
+          std::cerr << "meshview: " << frames << " frames drawn in " << std::fixed << std::setprecision(1)
+                    << 1000 * drawing_seconds / frames << " ms each on average (" << session.mesh().num_faces() << " faces)"
+                    << std::defaultfloat << "\n";
+          frames = 0;
+          drawing_seconds = 0;
+          report_start = now;
+        }
+      }
       if (controls.screenshot_requested) {
         controls.screenshot_requested = false;
         const std::string name = first_unused_image_name();
@@ -160,7 +189,7 @@ int run(int argc, char** argv) {
     session.wait();
     session.poll();
   }
-  if (!args.output_image.empty()) write_image(args.output_image, kImageSize, kImageSize, render_image(window, renderer, session, controls));
+  if (!args.output_image.empty()) write_image(args.output_image, args.image_size, args.image_size, render_image(args.image_size, renderer, session, controls));
   if (!args.output_mesh.empty()) session.save(args.output_mesh);
   return 0;
 }

@@ -145,7 +145,8 @@ void draw_overlays(const Session& session, const Controls& controls, const Rende
   if (controls.display.curvature) {
     // The legend: the colour bar between the saturating values of each sign, with the true extremes above it.
     const CurvatureColours& c = renderer.curvature();
-    const float x0 = static_cast<float>(controls.width()) - 230, y0 = static_cast<float>(controls.height()) - 48, w = 200, h = 14;
+    const float width = static_cast<float>(controls.width()), height = static_cast<float>(controls.height());
+    const float w = std::min(200.0f, 0.5f * width), h = 14, x0 = width - w - 12, y0 = height - 36;
     constexpr int kSteps = 40;
     for (int i = 0; i < kSteps; ++i) {
       const double t = -1 + 2.0 * (i + 0.5) / kSteps;
@@ -158,7 +159,8 @@ void draw_overlays(const Session& session, const Controls& controls, const Rende
     std::snprintf(text, sizeof text, "%.3g", c.positive_range);
     draw->AddText(ImVec2(x0 + w - ImGui::CalcTextSize(text).x, y0 + h + 2), IM_COL32(230, 230, 230, 255), text);
     std::snprintf(text, sizeof text, "Gaussian curvature: min %.3g, max %.3g", c.min, c.max);
-    draw->AddText(ImVec2(x0 + w - ImGui::CalcTextSize(text).x, y0 - 16), IM_COL32(230, 230, 230, 255), text);
+    if (ImGui::CalcTextSize(text).x > width - 8) std::snprintf(text, sizeof text, "min %.3g, max %.3g", c.min, c.max);
+    draw->AddText(ImVec2(std::max(4.0f, x0 + w - ImGui::CalcTextSize(text).x), y0 - 16), IM_COL32(230, 230, 230, 255), text);
   }
 }
 

@@ -5,7 +5,9 @@
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <fstream>
 #include <sstream>
 
@@ -223,6 +225,26 @@ TEST(Session, EveryRegisteredOperationCanBeStartedFromItsParameters) {
     session.wait();
     session.poll();  // some refuse zeros (exit 3): that is an error line, not a crash
   }
+}
+
+TEST(Session, ALongOperationShowsItsProgressWhileItRuns) {
+  // A voxel remesh fine enough to take a while reports OpenVDB's percentages through the shared
+  // progress hook; the panel's bar reads them from the session.
+  Session session(geodesic_sphere(40));
+  ASSERT_EQ(session.start(*cli::find_operation("voxelremesh"), {"0.003"}), "");
+  double seen = -1;
+  bool named = false;
+  while (session.poll().empty()) {
+    seen = std::max(seen, session.progress_fraction());
+    named = named || session.progress_label().find("voxelremesh") != std::string::npos;
+    EXPECT_EQ(session.running_operation(), "voxelremesh");
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  EXPECT_GT(seen, 0);
+  EXPECT_LE(seen, 1);
+  EXPECT_TRUE(named);
+  EXPECT_EQ(session.running_operation(), "");
+  EXPECT_EQ(session.undo_depth(), 1u);
 }
 
 TEST(CurvatureColours, NegativeZeroAndPositiveAreDistinctAndASphereIsOneColour) {

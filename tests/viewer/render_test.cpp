@@ -249,6 +249,14 @@ TEST(Meshview, WritesAnEightHundredSquareImageInEachFormatAndTheMesh) {
   ASSERT_EQ(run_meshview({spot, "-output_image", dir + "mv2.png", "-exit_immediately"}).exit_code, 0);
   std::ifstream a(dir + "mv.png", std::ios::binary), b(dir + "mv2.png", std::ios::binary);
   EXPECT_TRUE(std::equal(std::istreambuf_iterator<char>(a), {}, std::istreambuf_iterator<char>(b)));
+  // Ours beyond the spec: -image_size, and -keys pressed before the frame.
+  ASSERT_EQ(run_meshview({spot, "-image_size", "200", "-keys", "EC", "-output_image", dir + "small.png", "-exit_immediately"}).exit_code, 0);
+  int w = 0, h = 0, channels = 0;
+  unsigned char* small = stbi_load((dir + "small.png").c_str(), &w, &h, &channels, 3);
+  ASSERT_NE(small, nullptr);
+  EXPECT_EQ(w, 200);
+  EXPECT_EQ(h, 200);
+  stbi_image_free(small);
   const ProgramRun mesh = run_meshview({spot, "-output_mesh", dir + "mv.off", "-exit_immediately"});
   ASSERT_EQ(mesh.exit_code, 0) << mesh.err;
   EXPECT_EQ(read_mesh(dir + "mv.off").num_faces(), read_mesh(spot).num_faces());
@@ -270,6 +278,8 @@ TEST(Meshview, BadArgumentsAndInputsGetTheirExitCodes) {
   EXPECT_EQ(run_meshview({cube, "-output_image", "x.gif", "-exit_immediately"}).exit_code, 1);
   EXPECT_EQ(run_meshview({cube, "-frobnicate"}).exit_code, 1);
   EXPECT_EQ(run_meshview({cube, "-keys", "E1", "-exit_immediately"}).exit_code, 1);
+  EXPECT_EQ(run_meshview({cube, "-image_size", "10", "-exit_immediately"}).exit_code, 1);
+  EXPECT_EQ(run_meshview({cube, "-image_size", "2x", "-exit_immediately"}).exit_code, 1);
   const ProgramRun missing = run_meshview({"/nonexistent.off", "-exit_immediately"});
   EXPECT_EQ(missing.exit_code, 2);
   EXPECT_NE(missing.err.find("/nonexistent.off"), std::string::npos);
