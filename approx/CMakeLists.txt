@@ -10,6 +10,7 @@ add_library(meshpro_approx STATIC
   io_ply.cpp
   io_ray.cpp
   io_stl.cpp
+  memory_policy.cpp
   mesh.cpp
   parametric.cpp
   edge_queue.cpp

@@ -438,6 +438,85 @@ Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report_out, bool poin
   return mesh;
 }
 
+std::optional<Mesh> Mesh::from_closed_manifold_soup(const PolygonSoup& soup) {
+  const size_t nv = soup.points.size(), nf = soup.num_faces(), nc = soup.face_vertices.size();
+  if (nf == 0 || nc >= kInvalid / 2) return std::nullopt;
+  for (const Vec3& p : soup.points)
+    if (!is_finite(p)) return std::nullopt;
+  const std::vector<uint32_t>& corners = soup.face_vertices;
+  // The corner following each corner in its face (its edge runs from corners[c] to corners[next]).
+  std::vector<Index> next_corner(nc);
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t b = soup.face_offsets[f], e = soup.face_offsets[f + 1];
+    if (e - b < 3) return std::nullopt;
+    for (uint32_t c = b; c < e; ++c) {
+      if (corners[c] >= nv) return std::nullopt;
+      for (uint32_t d = b; d < c; ++d)
+        if (corners[d] == corners[c]) return std::nullopt;  // degenerate or pinched face
+      next_corner[c] = c + 1 == e ? b : c + 1;
+    }
+  }
+  // Corners grouped by the vertex they leave (counting sort).
+  std::vector<Index> first_out(nv + 1, 0);
+  for (size_t c = 0; c < nc; ++c) ++first_out[corners[c] + 1];
+  for (size_t v = 0; v < nv; ++v) first_out[v + 1] += first_out[v];
+  std::vector<Index> outgoing(nc);
+  {
+    std::vector<Index> fill(first_out.begin(), first_out.end() - 1);
+    for (size_t c = 0; c < nc; ++c) outgoing[fill[corners[c]]++] = static_cast<Index>(c);
+  }
+  // Each corner u -> v meets exactly one corner v -> u; two corners u -> v make the second
+  // find a mate that is taken.
+  std::vector<Index> mate(nc, kInvalid);
+  for (size_t c = 0; c < nc; ++c) {
+    if (mate[c] != kInvalid) continue;
+    const Index u = corners[c], v = corners[next_corner[c]];
+    Index found = kInvalid;
+    for (Index k = first_out[v]; k < first_out[v + 1]; ++k) {
+      const Index d = outgoing[k];
+      if (corners[next_corner[d]] != u) continue;
+      if (found != kInvalid) return std::nullopt;  // an edge of more than two faces
+      found = d;
+    }
+    if (found == kInvalid || mate[found] != kInvalid) return std::nullopt;  // open, or inconsistently oriented
+    mate[c] = found;
+    mate[found] = static_cast<Index>(c);
+  }
+  // Halfedges in opposite pairs h, h^1, numbered in corner order.
+  std::vector<Index> halfedge_of(nc, kInvalid);
+  Index pairs = 0;
+  for (size_t c = 0; c < nc; ++c)
+    if (halfedge_of[c] == kInvalid) {
+      halfedge_of[c] = 2 * pairs;
+      halfedge_of[mate[c]] = 2 * pairs + 1;
+      ++pairs;
+    }
+  std::vector<Index> to_vertex(nc), next(nc), face(nc);
+  for (size_t f = 0; f < nf; ++f)
+    for (uint32_t c = soup.face_offsets[f]; c < soup.face_offsets[f + 1]; ++c) {
+      const Index h = halfedge_of[c];
+      to_vertex[h] = corners[next_corner[c]];
+      next[h] = halfedge_of[next_corner[c]];
+      face[h] = static_cast<Index>(f);
+    }
+  // One fan per vertex: turning around v from one outgoing halfedge must meet all of them.
+  for (size_t v = 0; v < nv; ++v) {
+    const Index count = first_out[v + 1] - first_out[v];
+    if (count == 0) continue;
+    const Index start = halfedge_of[outgoing[first_out[v]]];
+    Index h = start, steps = 0;
+    do {
+      h = next[h ^ 1u];  // the next outgoing halfedge of v around its fan
+      if (++steps > count) return std::nullopt;
+    } while (h != start);
+    if (steps != count) return std::nullopt;  // a pinched vertex: several fans
+  }
+  // Faces start at the halfedge ending in their first listed vertex, as from_soup does.
+  Mesh mesh = from_halfedges(soup.points, std::move(to_vertex), std::move(next), std::move(face), nf);
+  for (size_t f = 0; f < nf; ++f) mesh.face_halfedge_[f] = halfedge_of[soup.face_offsets[f + 1] - 1];
+  return mesh;
+}
+
 Mesh Mesh::from_halfedges(std::vector<Vec3> positions, std::vector<Index> to_vertex, std::vector<Index> next,
                           std::vector<Index> face, size_t num_faces) {
   Mesh mesh;

@@ -1,5 +1,7 @@
 #include "harness.h"
 
+#include "approx/memory_policy.h"
+
 #include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -16,6 +18,8 @@
 namespace meshpro::bench {
 
 Options parse_options(int argc, char** argv) {
+  // The allocation policy of meshpro's main, for every tool alike (see approx/memory_policy.h).
+  apply_memory_policy(argv, /*huge_pages=*/true);
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -28,11 +32,9 @@ Options parse_options(int argc, char** argv) {
     else if (a == "--csv") o.csv_path = value();
     else if (a == "--work") o.work_dir = value();
     else if (a == "--shared") o.shared_meshes = value();
+    else if (a == "--only") o.only = value();
     else throw std::runtime_error("unknown option " + a);
   }
-  // The allocation policy meshpro's main uses, for every tool alike: large blocks stay in the heap.
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   if (o.quick) o.repetitions = std::min(o.repetitions, 2);
   if (o.work_dir.empty()) o.work_dir = "/tmp";
   return o;
@@ -43,6 +45,7 @@ double seconds_since(double start) { return now() - start; }
 
 void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
              const std::string& tool, const std::function<Sample()>& run) {
+  if (operation.find(options.only) == std::string::npos) return;
   for (const std::string* field : {&operation, &input, &tool})
     if (field->find(',') != std::string::npos) throw std::runtime_error("benchmark names may not contain commas (CSV): " + *field);
   int fds[2];

@@ -14,8 +14,9 @@ struct Options {
   std::string csv_path;      // rows are appended here
   std::string work_dir;      // scratch files (inputs written in each format)
   std::string shared_meshes; // ../shared/meshes/real when present, else ""
+  std::string only;          // run only the cases whose operation name contains this
 };
-// Parses --quick, --reps N, --csv PATH, --work DIR, --shared DIR.
+// Parses --quick, --reps N, --csv PATH, --work DIR, --shared DIR, --only TEXT.
 Options parse_options(int argc, char** argv);
 
 // One run of a case: the seconds of the part being measured and the output's face count.

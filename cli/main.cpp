@@ -1,5 +1,4 @@
 // meshpro IN OUT [-op [param ...]] ...
-#include <malloc.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -8,6 +7,7 @@
 #include <vector>
 
 #include "approx/file_io.h"
+#include "approx/memory_policy.h"
 #include "cli/pipeline.h"
 
 namespace {
@@ -19,10 +19,7 @@ void on_signal(int sig) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Keep large blocks in the heap and reuse them: on VMs every fresh page costs a fault, and a
-  // mesh pipeline frees and reallocates buffers of the same sizes over and over.
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  meshpro::apply_memory_policy(argv, meshpro::file_argument_bytes(argc, argv) >= meshpro::kHugePageInputBytes);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   std::ios::sync_with_stdio(false);

@@ -21,6 +21,7 @@
 #include "approx/errors.h"
 #include "approx/file_io.h"
 #include "approx/io.h"
+#include "approx/memory_policy.h"
 #include "cli/pipeline.h"
 #include "viewer/controls.h"
 #include "viewer/image_file.h"
@@ -201,6 +202,7 @@ void on_signal(int sig) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  apply_memory_policy(argv, file_argument_bytes(argc, argv) >= kHugePageInputBytes);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   try {

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "approx/analysis.h"
@@ -248,7 +249,10 @@ Mesh LevelSet::extract(const ExtractionOptions& options, ExtractionReport* repor
   std::vector<openvdb::Vec3I>().swap(triangles);
   std::vector<openvdb::Vec4I>().swap(quads);
   // volumeToMesh emits each point once (one per surface cell or edge group): no merge needed.
-  Mesh mesh = Mesh::from_soup(soup, &report.build, /*points_distinct=*/true);
+  // Its surface is almost always a closed manifold, built by the fast path; the rare
+  // non-manifold configurations take the repairing builder, which splits them.
+  std::optional<Mesh> clean = Mesh::from_closed_manifold_soup(soup);
+  Mesh mesh = clean ? std::move(*clean) : Mesh::from_soup(soup, &report.build, /*points_distinct=*/true);
   report.split_vertices = report.build.split_nonmanifold_vertices;
   report.volume = std::abs(enclosed);
   report.dropped_slivers = drop_slivers(mesh, 0.25 * impl_->voxel_size * impl_->voxel_size * impl_->voxel_size);

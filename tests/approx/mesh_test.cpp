@@ -6,6 +6,9 @@
 #include "approx/errors.h"
 #include "approx/io.h"
 #include "approx/mesh.h"
+#include "approx/primitives.h"
+
+#include <limits>
 #include "test_support.h"
 
 namespace meshpro {
@@ -27,6 +30,44 @@ TEST(MeshBuild, TetrahedronIsClosedWithExactCounts) {
   EXPECT_TRUE(m.is_closed());
   EXPECT_FALSE(r.any_repair());
   for (Index v = 0; v < 4; ++v) EXPECT_EQ(m.valence(v), 3u);
+}
+
+// The fast path builds exactly what the repairing builder builds when nothing needs repair.
+TEST(ClosedManifoldBuild, AgreesWithTheRepairingBuilderOnCleanSoups) {
+  for (const Mesh& reference : {Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}})), geodesic_sphere(12),
+                                read_mesh(mesh_path("cos426/cube.off")), torus(12, 8, 1.0, 0.3, false)}) {
+    const PolygonSoup soup = reference.to_soup();
+    const std::optional<Mesh> fast = Mesh::from_closed_manifold_soup(soup);
+    ASSERT_TRUE(fast.has_value());
+    EXPECT_TRUE(is_valid(*fast));
+    EXPECT_TRUE(fast->is_closed());
+    EXPECT_EQ(fast->num_vertices(), reference.num_vertices());
+    EXPECT_EQ(fast->num_edges(), reference.num_edges());
+    EXPECT_EQ(fast->num_faces(), reference.num_faces());
+    const PolygonSoup back = fast->to_soup();
+    EXPECT_EQ(back.face_vertices, soup.face_vertices);  // faces and their vertex order kept
+    EXPECT_EQ(back.points, soup.points);
+    for (Index v = 0; v < fast->num_vertices(); ++v) EXPECT_EQ(fast->valence(v), reference.valence(v));
+  }
+}
+
+TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
+  const auto refused = [](const PolygonSoup& soup) { return !Mesh::from_closed_manifold_soup(soup).has_value(); };
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}})));                        // open
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 3, 2}})));             // one face flipped
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {1, 2, 3}})));  // a face twice
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 3, 2}, {1, 2, 3}})));          // a repeated corner
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 9}})));             // index out of range
+  EXPECT_TRUE(refused(soup_of(kTetra, {})));
+  // Two tetrahedra sharing one vertex: closed and oriented, but the vertex has two fans.
+  std::vector<Vec3> two = kTetra;
+  for (const Vec3& p : kTetra) two.push_back(p * -1.0);
+  PolygonSoup pinched = soup_of(two, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 6, 5}, {0, 5, 7}, {0, 7, 6}, {5, 6, 7}});
+  EXPECT_TRUE(Mesh::from_soup(pinched).num_vertices() == 8u);  // the repairing builder splits it
+  EXPECT_TRUE(refused(pinched));
+  PolygonSoup infinite = soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
+  infinite.points[3].z = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(refused(infinite));
 }
 
 TEST(MeshBuild, KeepsFaceVertexOrder) {
