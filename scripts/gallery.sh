@@ -78,7 +78,7 @@ pre { font-size: 0.8em; background: #eee; padding: 0.5em; }
 .error { color: #b00; }
 </style></head><body>
 <h1>meshpro: every operation</h1>
-<p>Each row: the input, then the result of each command line, rendered by <code>meshview -output_image</code>; counts from <code>meshpro -info</code>.</p>
+<p>Each row: the input, then the result of each command line (as run from the repository's top folder), rendered by <code>meshview -output_image</code>; counts from <code>meshpro -info</code>.</p>
 HTML
 } > "$page"
 
@@ -109,7 +109,8 @@ for op in "${operations[@]}"; do
     read -r -a words <<< "$setting"
     result=meshes/${op}_$k.off
     image=images/${op}_$k.png
-    shown="meshpro $input $(basename "$result") -$op $(echo "${settings[$k]}" | trim | sed 's|@data/||g')"
+    # The command as run, from the repository's top folder.
+    shown="meshpro tests/data/$input $(basename "$result") -$op $(echo "${settings[$k]}" | trim | sed 's|@data/|tests/data/|g')"
     start=$(date +%s%N)
     if report=$("$meshpro" "$data/$input" "$out/$result" "-$op" "${words[@]}" 2> "$out/stderr.txt"); then
       seconds=$(awk -v ns=$(( $(date +%s%N) - start )) 'BEGIN {printf "%.2f", ns / 1e9}')

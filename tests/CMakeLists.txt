@@ -56,5 +56,6 @@ if(MESHPRO_BUILD_VIEWER)
 endif()
 if(MESHPRO_BUILD_VIEWER)
   add_test(NAME gallery_quick COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/gallery_test.sh ${PROJECT_BINARY_DIR})
-  set_tests_properties(gallery_quick PROPERTIES LABELS gallery RESOURCE_LOCK xvfb TIMEOUT 600)
+  # The longest test (about a minute, one process at a time): started first, beside the others.
+  set_tests_properties(gallery_quick PROPERTIES LABELS gallery RESOURCE_LOCK xvfb TIMEOUT 600 COST 10000)
 endif()
