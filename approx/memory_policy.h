@@ -13,8 +13,8 @@ namespace meshpro {
 // pages: the tunable is read only at start-up, so the restart is an exec of the same program with
 // the same arguments (same process id). It costs one more start-up (80 ms for meshpro), so callers
 // ask for it only when the work is large. If the exec fails the program carries on as it is.
-// Measured on this machine kind: -loop -smooth on 1.3M faces 6.0 -> 1.5 s (warm), an exact union
-// of two 200k-face spheres 3.5 -> 2.8 s; no change on 20k faces.
+// Measured on this machine kind: -loop -smooth on 1.3M faces 4.4 -> 2.6 s, an exact union of two
+// 200k-face spheres 3.5 -> 2.8 s; no change on 20k faces.
 void apply_memory_policy(char** argv, bool huge_pages);
 
 // The total size of the arguments that name regular files: how large the work will be, roughly.

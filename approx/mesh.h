@@ -47,6 +47,12 @@ class Mesh {
   // `points_distinct`: the caller knows no two points are equal (an isosurface extractor's output),
   // so the duplicate merge, a hash of every point, is skipped.
   static Mesh from_soup(const PolygonSoup& soup, BuildReport* report = nullptr, bool points_distinct = false);
+  // The fast path for soups known to be clean (an isosurface extractor's output): when the soup is
+  // a closed, consistently oriented 2-manifold (every directed edge once, its reverse once, one
+  // fan per vertex, no face visiting a vertex twice, finite points), builds it in a few linear
+  // passes with no repair and no point merge; otherwise returns nullopt and the caller uses
+  // from_soup, which repairs. Faces keep their order and vertex order.
+  static std::optional<Mesh> from_closed_manifold_soup(const PolygonSoup& soup);
   // The faces and points of the mesh, in mesh order.
   PolygonSoup to_soup() const;
 
@@ -54,12 +60,6 @@ class Mesh {
   // halfedges in opposite pairs h, h^1; to_vertex, next and face (kInvalid on boundary halfedges)
   // for each. prev, the face halfedges and the vertex halfedges (boundary ones preferred) are
   // derived. The caller guarantees the invariants listed at the top of this file.
-  // The fast path for soups known to be clean (an isosurface extractor's output): when the soup is
-  // a closed, consistently oriented 2-manifold (every directed edge once, its reverse once, one
-  // fan per vertex, no face visiting a vertex twice, finite points), builds it in a few linear
-  // passes with no repair and no point merge; otherwise returns nullopt and the caller uses
-  // from_soup, which repairs. Faces keep their order and vertex order.
-  static std::optional<Mesh> from_closed_manifold_soup(const PolygonSoup& soup);
   static Mesh from_halfedges(std::vector<Vec3> positions, std::vector<Index> to_vertex, std::vector<Index> next,
                              std::vector<Index> face, size_t num_faces);
 

@@ -44,13 +44,8 @@ void check_choice(const std::string& op, const Param& p, const std::string& toke
   throw UsageError("-" + op + ": parameter " + p.name + " must be one of " + words + ", got '" + token + "'");
 }
 
-template <class AnyMesh>
-std::string counts(const AnyMesh& m) {
-  return std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
-         std::to_string(m.num_faces()) + " faces";
-}
 
-std::string counts(const Context& c) { return c.exact_mesh ? counts(*c.exact_mesh) + " (exact)" : counts(c.mesh); }
+std::string counts(const Context& c) { return c.exact_mesh ? mesh_counts(*c.exact_mesh) + " (exact)" : mesh_counts(c.mesh); }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -178,7 +173,7 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
     context.mesh = read_mesh(inv.input, &context.input_repairs);
     if (inv.verbose) {
       err << "meshpro: read " << inv.input << ": " << std::fixed << std::setprecision(3) << seconds_since(t0) << " s -> "
-          << counts(context.mesh) << std::defaultfloat << "\n";
+          << mesh_counts(context.mesh) << std::defaultfloat << "\n";
       if (context.input_repairs.any_repair()) err << "meshpro: " << inv.input << ": repaired: " << context.input_repairs.summary() << "\n";
     }
     load_file_arguments(inv);

@@ -21,6 +21,14 @@ struct Invocation {
   std::vector<Step> steps;
 };
 
+// "8 vertices, 12 edges, 6 faces": the counts -v prints after each step (any mesh type with
+// num_vertices, num_edges and num_faces: ours or the exact one).
+template <class AnyMesh>
+std::string mesh_counts(const AnyMesh& m) {
+  return std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
+         std::to_string(m.num_faces()) + " faces";
+}
+
 // Parses one operation's parameters from their words (the command line's, or the viewer's fields),
 // with the command line's checks. Throws UsageError.
 Step parse_step(const Operation& op, const std::vector<std::string>& tokens);

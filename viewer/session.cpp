@@ -31,11 +31,6 @@ std::atomic<uint64_t> next_generation{1};
 double now_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-
-std::string counts(const Mesh& m) {
-  return std::to_string(m.num_vertices()) + " vertices, " + std::to_string(m.num_edges()) + " edges, " +
-         std::to_string(m.num_faces()) + " faces";
-}
 }  // namespace
 
 struct Session::Result {
@@ -105,7 +100,7 @@ std::string Session::poll() {
   if (result->changes_mesh) {
     undo_.push_back(std::move(context_.mesh));
     generation_ = next_generation++;
-    line << " -> " << counts(result->context.mesh);
+    line << " -> " << cli::mesh_counts(result->context.mesh);
   }
   // Settings (-seed, -boolean, -voxelsize) live in the context too, so it is taken whole.
   context_ = std::move(result->context);
