@@ -64,8 +64,8 @@ Mesh sphere_b(int k) { return geodesic_sphere(k, 1.0, {0.6, 0.2, 0.1}); }
 // oriented), the exact union, and the checked rounding back to doubles.
 Mesh meshpro_union(const Mesh& a, const Mesh& b) {
   exact::ExactMesh x(a), y(b);
-  exact::prepare_solid(x, "-union", "a", nullptr, &a);
-  exact::prepare_solid(y, "-union", "b", nullptr, &b);
+  exact::SolidOperand first{&x, "a", &a}, second{&y, "b", &b};
+  exact::prepare_solids("-union", first, second);
   exact::boolean(x, y, BooleanOp::Union);
   return exact::round_to_mesh(x, "union");
 }

@@ -108,11 +108,11 @@ void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
   const bool from_doubles = !c.exact_mesh;
   exact::ExactMesh& mesh = exact_working_mesh(c);
   exact::ExactMesh other(*a[0].mesh);
-  bool reoriented_mesh = false, reoriented_other = false;
-  exact::prepare_solid(mesh, "-" + op, "the working mesh", &reoriented_mesh, from_doubles ? &c.mesh : nullptr);
-  exact::prepare_solid(other, "-" + op, a[0].text, &reoriented_other, a[0].mesh.get());
-  if (reoriented_mesh) log_line(c, op, "the working mesh was inside-out; reoriented to bound its volume");
-  if (reoriented_other) log_line(c, op, a[0].text + " was inside-out; reoriented to bound its volume");
+  exact::SolidOperand first{&mesh, "the working mesh", from_doubles ? &c.mesh : nullptr};
+  exact::SolidOperand second{&other, a[0].text, a[0].mesh.get()};
+  exact::prepare_solids("-" + op, first, second);
+  if (first.reoriented) log_line(c, op, "the working mesh was inside-out; reoriented to bound its volume");
+  if (second.reoriented) log_line(c, op, a[0].text + " was inside-out; reoriented to bound its volume");
   exact::BooleanReport r;
   exact::boolean(mesh, other, kind, &r);
   if (r.non_manifold_result)

@@ -8,8 +8,11 @@
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/box_intersection_d.h>
 
+#include <algorithm>
 #include <cmath>
+#include <exception>
 #include <map>
+#include <thread>
 
 #include "approx/errors.h"
 #include "exact/exact_mesh_impl.h"
@@ -141,20 +144,32 @@ bool general_boolean(const SurfaceMesh& a_in, const SurfaceMesh& b_in, BooleanOp
 }
 
 // The sign of the enclosed volume: from doubles when their error bound (n eps times the sum of the
-// terms' magnitudes, with a wide margin) cannot change it, exactly otherwise.
+// terms' magnitudes, with a wide margin, plus what the intervals' widths can change) cannot change
+// it, exactly otherwise. The doubles are the midpoints of the points' interval approximations:
+// reading those makes no lazy numbers, and for points that are doubles they are exact.
 int volume_sign(const SurfaceMesh& mesh) {
-  double sum = 0, magnitude = 0;
+  double sum = 0, magnitude = 0, width_error = 0;
   for (auto f : mesh.faces()) {
     const auto t = triangle(mesh, f);
-    const double ax = CGAL::to_double(t[0]->x()), ay = CGAL::to_double(t[0]->y()), az = CGAL::to_double(t[0]->z());
-    const double bx = CGAL::to_double(t[1]->x()), by = CGAL::to_double(t[1]->y()), bz = CGAL::to_double(t[1]->z());
-    const double cx = CGAL::to_double(t[2]->x()), cy = CGAL::to_double(t[2]->y()), cz = CGAL::to_double(t[2]->z());
+    double c[9], width = 0, largest = 0;
+    for (int k = 0; k < 3; ++k) {
+      const auto& a = t[k]->approx();
+      const CGAL::Interval_nt<false> xyz[3] = {a.x(), a.y(), a.z()};
+      for (int i = 0; i < 3; ++i) {
+        c[3 * k + i] = 0.5 * (xyz[i].inf() + xyz[i].sup());
+        width = std::max(width, xyz[i].sup() - xyz[i].inf());
+        largest = std::max({largest, std::fabs(xyz[i].inf()), std::fabs(xyz[i].sup())});
+      }
+    }
+    // Each of the term's six products moves by at most width x largest per factor.
+    width_error += 6 * width * (2 * largest + width) * (largest + width);
+    const double ax = c[0], ay = c[1], az = c[2], bx = c[3], by = c[4], bz = c[5], cx = c[6], cy = c[7], cz = c[8];
     const double term = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
     sum += term;
     magnitude += std::fabs(ax) * (std::fabs(by * cz) + std::fabs(bz * cy)) + std::fabs(ay) * (std::fabs(bz * cx) + std::fabs(bx * cz)) +
                  std::fabs(az) * (std::fabs(bx * cy) + std::fabs(by * cx));
   }
-  const double bound = 1e-6 * magnitude + 1e-300;  // far above n eps for any mesh that fits in memory
+  const double bound = 1e-6 * magnitude + 2 * width_error + 1e-300;  // far above n eps for any mesh that fits in memory
   if (sum > bound) return 1;
   if (sum < -bound) return -1;
   ExactMesh copy;
@@ -199,6 +214,25 @@ void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::stri
     PMP::reverse_face_orientations(mesh);
     if (reoriented) *reoriented = true;
   }
+}
+
+void prepare_solids(const std::string& op, SolidOperand& first, SolidOperand& second) {
+  std::exception_ptr second_failure;
+  std::thread second_worker([&] {
+    try {
+      prepare_solid(*second.mesh, op, second.name, &second.reoriented, second.doubles);
+    } catch (...) {
+      second_failure = std::current_exception();
+    }
+  });
+  try {
+    prepare_solid(*first.mesh, op, first.name, &first.reoriented, first.doubles);
+  } catch (...) {
+    second_worker.join();
+    throw;
+  }
+  second_worker.join();
+  if (second_failure) std::rethrow_exception(second_failure);
 }
 
 void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report, bool force_general_path) {

@@ -23,6 +23,19 @@ struct BooleanReport {
 void prepare_solid(ExactMesh& mesh, const std::string& op, const std::string& operand, bool* reoriented = nullptr,
                    const Mesh* doubles = nullptr);
 
+// One operand of a boolean for prepare_solids: prepare_solid's arguments.
+struct SolidOperand {
+  ExactMesh* mesh;
+  std::string name;
+  const Mesh* doubles = nullptr;
+  bool reoriented = false;  // set by prepare_solids
+};
+
+// prepare_solid on both operands, the second on another thread: the checks (self-intersection
+// searches, mostly) are independent, and on two cores this halves their wait. When both fail, the
+// first operand's error is the one thrown.
+void prepare_solids(const std::string& op, SolidOperand& first, SolidOperand& second);
+
 // Replaces `a` by a OP b. Both must have passed prepare_solid. The result is closed, free of
 // self-intersections and outward-oriented; where the true result is non-manifold (solids touching
 // at a vertex or along an edge) the touching vertices are duplicated and the report says so. A

@@ -149,8 +149,10 @@ double round_coordinate(const Kernel::FT& x) {
 namespace {
 // The same connectivity with rounded coordinates: rounding never welds or splits anything, so
 // vertex copies made for a non-manifold result stay apart, and what rounding breaks geometrically
-// is left for the checks to see. `mesh` has no garbage.
-Mesh rounded_mesh(const SurfaceMesh& mesh) {
+// is left for the checks to see. `mesh` has no garbage. `moved`, when given, gets a flag per vertex
+// of the result: whether rounding may have moved it (its exact point is not known to be a double);
+// it is left empty when the connectivity had to be rebuilt and vertices renumbered.
+Mesh rounded_mesh(const SurfaceMesh& mesh, std::vector<char>* moved = nullptr) {
   // What CGAL's repairs may leave that meshpro's mesh cannot hold (a vertex with two fans, an edge
   // with no face) goes through the repairing soup builder instead.
   bool representable = true;
@@ -182,9 +184,16 @@ Mesh rounded_mesh(const SurfaceMesh& mesh) {
   }
   std::vector<Vec3> positions;
   positions.reserve(mesh.number_of_vertices());
+  if (moved) moved->assign(mesh.number_of_vertices(), 0);
   for (auto v : mesh.vertices()) {
     const Point& p = mesh.point(v);
     positions.push_back({round_coordinate(p.x()), round_coordinate(p.y()), round_coordinate(p.z())});
+    if (moved) {
+      // A point interval is the exact value itself; anything wider may have been rounded.
+      const auto& approx = p.approx();
+      (*moved)[v] = approx.x().inf() != approx.x().sup() || approx.y().inf() != approx.y().sup() ||
+                    approx.z().inf() != approx.z().sup();
+    }
   }
   const size_t nh = mesh.number_of_halfedges();
   std::vector<Index> to_vertex(nh), next(nh), face(nh);
@@ -307,6 +316,19 @@ size_t choose_roundings(const SurfaceMesh& source, Mesh& mesh, const std::vector
   return moved;
 }
 
+// The crossing face pairs of `mesh`, the rounding of a triangle mesh free of crossings: two faces
+// whose corners rounding left where they were are the exact faces, which do not cross, so only
+// pairs with a face that has a `moved` corner are searched.
+std::vector<std::pair<Index, Index>> crossings_made_by_rounding(const Mesh& mesh, const std::vector<char>& moved) {
+  std::vector<char> suspect(mesh.num_faces(), 0);
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    // A polygon's fan may differ from the exact mesh's: search it in full.
+    if (mesh.face_degree(f) != 3) return self_intersecting_face_pairs(mesh);
+    mesh.for_each_face_halfedge(f, [&](Index h) { suspect[f] |= moved[mesh.to_vertex(h)]; });
+  }
+  return self_intersecting_face_pairs(mesh, suspect);
+}
+
 std::vector<Index> degenerate_faces_of(const Mesh& mesh) {
   std::vector<Index> faces;
   for (Index f = 0; f < mesh.num_faces(); ++f) {
@@ -360,14 +382,15 @@ Mesh round_to_mesh(const ExactMesh& exact_mesh, const std::string& op, RoundingR
     d.crossings = must_not_cross ? count_self_intersections(m) : 0;
     return d;
   };
-  // Nearest rounding, then the other bracketing double for the vertices of broken faces.
   // Nearest rounding, then the other bracketing double for the vertices of broken faces; `found`
   // gets the defects left. The clean case tests the rounded mesh once.
   auto round_well = [&](const SurfaceMesh& exact, RoundingReport& counted, Defects& found) {
-    Mesh m = rounded_mesh(exact);
+    std::vector<char> moved;
+    Mesh m = rounded_mesh(exact, &moved);
     ++r.passes;
     const std::vector<Index> degenerate = degenerate_faces_of(m);
-    const auto pairs = must_not_cross ? self_intersecting_face_pairs(m) : std::vector<std::pair<Index, Index>>{};
+    std::vector<std::pair<Index, Index>> pairs;
+    if (must_not_cross) pairs = moved.empty() ? self_intersecting_face_pairs(m) : crossings_made_by_rounding(m, moved);
     found.degenerate = degenerate.size() > exact_degenerate ? degenerate.size() - exact_degenerate : 0;
     found.crossings = pairs.size();
     if (found.total() == 0) return m;

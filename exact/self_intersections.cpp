@@ -18,6 +18,11 @@ using Point = Kernel::Point_3;
 using Triangle = Kernel::Triangle_3;
 using Segment = Kernel::Segment_3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
+using BoxTraits = CGAL::Box_intersection_d::Box_traits_d<Box>;
+// Below this many boxes CGAL's segment tree stops splitting and scans. Mesh faces are small boxes
+// that meet few others, so scanning sooner than CGAL's default of 10 pays: a 327k-face sphere's
+// self-test took 1.0 s at 10 and 0.3-0.47 s at 1000 here.
+constexpr std::ptrdiff_t kScanCutoff = 1000;
 
 struct SoupTriangle {
   std::array<Index, 3> v;  // welded point ids: faces that share a point share its id
@@ -55,11 +60,9 @@ bool triangles_intersect(const std::vector<Point>& points, const SoupTriangle& a
   }
   return true;  // the same three points: a duplicate triangle overlaps entirely
 }
-}  // namespace
 
-size_t count_self_intersections(const Mesh& mesh) { return self_intersecting_face_pairs(mesh).size(); }
-
-std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh) {
+// `suspect` empty: every pair is searched.
+std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const std::vector<char>& suspect) {
   // Weld exactly equal positions, so that faces meeting at a split non-manifold vertex count as
   // sharing it, as they did in the file.
   std::vector<Point> points;
@@ -93,15 +96,34 @@ std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& me
   auto on_overlap = [&](const Box& x, const Box& y) {
     const SoupTriangle& a = triangles[x.info()];
     const SoupTriangle& b = triangles[y.info()];
-    if (a.face == b.face) return;  // the fan of one polygon
+    if (a.face == b.face) return;  // the fan of one polygon, or a suspect face met as itself
     if (triangles_intersect(points, a, b)) face_pairs.emplace_back(std::min(a.face, b.face), std::max(a.face, b.face));
   };
   // Sequential: on two cores the parallel version was slower, and starting its threads costs more
   // than small meshes take.
-  CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), on_overlap);
+  if (suspect.empty()) {
+    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), on_overlap, BoxTraits(), kScanCutoff);
+  } else {
+    std::vector<Box> suspect_boxes;
+    for (const Box& box : boxes)
+      if (suspect[triangles[box.info()].face]) suspect_boxes.push_back(box);
+    // A pair of two suspect faces is met twice, once from each side; the unique below keeps one.
+    CGAL::box_intersection_d<CGAL::Sequential_tag>(suspect_boxes.begin(), suspect_boxes.end(), boxes.begin(), boxes.end(),
+                                                    on_overlap, kScanCutoff);
+  }
   std::sort(face_pairs.begin(), face_pairs.end());
   face_pairs.erase(std::unique(face_pairs.begin(), face_pairs.end()), face_pairs.end());
   return face_pairs;
+}
+}  // namespace
+
+size_t count_self_intersections(const Mesh& mesh) { return face_pairs_meeting(mesh, {}).size(); }
+
+std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh) { return face_pairs_meeting(mesh, {}); }
+
+std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh, const std::vector<char>& suspect) {
+  if (std::find(suspect.begin(), suspect.end(), 1) == suspect.end()) return {};
+  return face_pairs_meeting(mesh, suspect);
 }
 
 }  // namespace meshpro::exact

@@ -14,5 +14,9 @@ namespace meshpro::exact {
 size_t count_self_intersections(const Mesh& mesh);
 // The pairs themselves (face indices, smaller first, sorted).
 std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh);
+// Only the pairs with at least one face marked in `suspect` (one flag per face): for a mesh known
+// to be free of crossings except where some faces changed, a search a few faces wide instead of
+// over every pair of neighbours.
+std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh, const std::vector<char>& suspect);
 
 }  // namespace meshpro::exact

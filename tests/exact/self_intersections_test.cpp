@@ -47,6 +47,23 @@ TEST(SelfIntersections, TwoOverlappingSpheresInOneMesh) {
   EXPECT_GT(exact::count_self_intersections(Mesh::from_soup(a)), 20u);
 }
 
+TEST(SelfIntersections, TheSuspectSearchFindsExactlyThePairsWithASuspectFace) {
+  // 338 crossing pairs; every third face suspect, then none, then all.
+  const Mesh mesh = read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj"));
+  const auto all = exact::self_intersecting_face_pairs(mesh);
+  ASSERT_EQ(all.size(), 338u);
+  std::vector<char> suspect(mesh.num_faces(), 0);
+  for (Index f = 0; f < mesh.num_faces(); f += 3) suspect[f] = 1;
+  std::vector<std::pair<Index, Index>> expected;
+  for (const auto& pair : all)
+    if (suspect[pair.first] || suspect[pair.second]) expected.push_back(pair);
+  ASSERT_GT(expected.size(), 0u);
+  ASSERT_LT(expected.size(), all.size());
+  EXPECT_EQ(exact::self_intersecting_face_pairs(mesh, suspect), expected);
+  EXPECT_TRUE(exact::self_intersecting_face_pairs(mesh, std::vector<char>(mesh.num_faces(), 0)).empty());
+  EXPECT_EQ(exact::self_intersecting_face_pairs(mesh, std::vector<char>(mesh.num_faces(), 1)), all);
+}
+
 TEST(SelfIntersections, TinyPenetrationIsFoundExactly) {
   // A triangle whose tip pierces a square by 1e-300: only exact predicates see it.
   PolygonSoup s;
