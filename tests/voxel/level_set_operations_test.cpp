@@ -120,20 +120,29 @@ struct ShippedPair {
   const char* first;
   const char* second;
   double voxel_size;  // x radius
+  // The exact results have fins far thinner than a voxel: the distance from them to the voxel
+  // result is the fins' width, which no grid can hold, so only the other direction is measured.
+  bool sub_voxel_fins = false;
 };
 
 TEST(VoxelBoolean, AgreesWithTheExactPathOnShippedPairs) {
-  // Pairs of ../shared/meshes the exact path accepts. Not mcut_042: its operands coincide to within
-  // 1e-7, and the exact results' slivers of that width are below any voxel. Not Havocglass8: its
-  // walls are thinner than two voxels at 0.0025 x radius, and the voxel path loses such walls.
+  // The pairs of ../shared/meshes the exact path accepts, but two. Not EMBER 582: its exact
+  // booleans take half a minute each. Not Havocglass8: its intersection is a shell about 0.6% of
+  // the radius thick, and the voxel path loses volume there: -2.3%, -1.7% and -1.2% at 0.002,
+  // 0.001 and 0.0005 x radius (the last 20 s and 1.9 GB), its union and difference are within 1%.
   const ShippedPair pairs[] = {
       {"real/booleans/ballA_ballB/ballA.off", "real/booleans/ballA_ballB/ballB.off", 0.01},
       {"real/booleans/manifold_offset34/Offset3.obj", "real/booleans/manifold_offset34/Offset4.obj", 0.01},
       {"real/booleans/cgal_coplanar_cube/cube.off", "real/booleans/cgal_coplanar_cube/coplanar_with_cube.off", 0.01},
+      {"real/booleans/mcut_052/src-mesh052.off", "real/booleans/mcut_052/cut-mesh052.off", 0.01},
+      {"real/booleans/mcut_057/src-mesh057.off", "real/booleans/mcut_057/cut-mesh057.off", 0.01},
+      // Its operands coincide to 1e-7 over a face: the intersection keeps a fin that thin and 0.31 wide.
+      {"real/booleans/mcut_042/src-mesh042.off", "real/booleans/mcut_042/cut-mesh042.off", 0.01, true},
   };
   for (const ShippedPair& pair : pairs) {
     const Mesh a = read_mesh(testing::mesh_path(pair.first)), b = read_mesh(testing::mesh_path(pair.second));
     const double h = pair.voxel_size * bounding_box(a).radius();
+    const double smaller_operand = std::min(volume(a), volume(b));
     for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
       exact::ExactMesh x(a), y(b);
       exact::prepare_solid(x, "-test", pair.first);
@@ -144,9 +153,16 @@ TEST(VoxelBoolean, AgreesWithTheExactPathOnShippedPairs) {
       const std::string what = std::string(pair.first) + " op " + std::to_string(static_cast<int>(op));
       EXPECT_TRUE(is_valid_solid(voxel_result)) << what;
       const double expected = volume(exact_result);
+      if (expected < 1e-3 * smaller_operand) {
+        // An empty or sliver result (mcut_057's solids touch along faces; mcut_042's coincide to
+        // 1e-7): thinner than any voxel, so relative volume and surface distance say nothing. The
+        // voxel path may drop it or keep a film; either way it adds or loses almost no volume.
+        EXPECT_LT(std::abs(volume(voxel_result) - expected), 1e-3 * smaller_operand) << what;
+        continue;
+      }
       EXPECT_LT(std::abs(volume(voxel_result) - expected), 0.01 * expected) << what;
       EXPECT_LT(max_distance(voxel_result, exact_result), 2 * h) << what;
-      EXPECT_LT(max_distance(exact_result, voxel_result), 2 * h) << what;
+      if (!pair.sub_voxel_fins) EXPECT_LT(max_distance(exact_result, voxel_result), 2 * h) << what;
     }
   }
 }
