@@ -283,10 +283,14 @@ std::vector<Operation> make_registry() {
                  }});
   const Operation::Uses exact = Operation::Uses::Exact;
   ops.push_back({"fixintersections", {},
-                 "cut faces along their mutual intersections (exactly) and discard the smaller parts pinched off inside",
+                 "cut faces along their mutual intersections (exactly) and discard the smaller parts pinched off inside; "
+                 "where three faces cross at one point (beyond CGAL 5.5's cutting), remove and refill the crossing regions",
                  [](Context& c, const Arguments&) {
                    exact::ExactMesh& mesh = exact_working_mesh(c);
-                   exact::fix_self_intersections(mesh);
+                   const exact::SelfIntersectionReport r = exact::fix_self_intersections(mesh);
+                   if (r.refilled)
+                     log_line(c, "fixintersections", r.why_refilled + "; removed and refilled the crossing regions instead (" +
+                                                         std::to_string(r.refilled_faces) + " fewer faces; the shape changes there)");
                  },
                  true, exact});
   const std::string method_note = " (exact corefinement, or level sets after -boolean voxel)";

@@ -1,8 +1,16 @@
 #include "exact/self_intersection_removal.h"
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
+#include <algorithm>
 #include <exception>
+#include <iterator>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "approx/errors.h"
 #include "exact/exact_mesh_impl.h"
@@ -22,19 +30,100 @@ bool remove_self_intersections(SurfaceMesh& mesh) {
   return all_removed;
 }
 
-void fix_self_intersections(ExactMesh& mesh) {
-  bool all_removed = false;
-  try {
-    all_removed = remove_self_intersections(mesh.impl().mesh);
-  } catch (const std::exception& e) {
-    // CGAL throws when an intersection edge would have more than two faces.
-    throw PreconditionError(std::string("-fixintersections: CGAL's autorefinement cannot resolve these intersections (") +
-                            e.what() + ": three or more faces meet at one intersection point or edge)");
+namespace {
+// CGAL's local repair, for what autorefinement cannot cut: the faces around each intersection are
+// removed and the holes refilled and smoothed until nothing crosses. It constructs in doubles (the
+// refilling solves for smooth patches), so it runs on the rounded mesh; the result is accepted
+// only if the exact predicates find no crossing in it and it is closed when the input was.
+// Returns whether it succeeded; `mesh` is replaced only then, `failure` says why not otherwise.
+bool repair_by_refilling(SurfaceMesh& mesh, size_t& replaced_faces, std::string& failure) {
+  failure = "removing and refilling the crossing regions failed too";
+  using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using DoubleMesh = CGAL::Surface_mesh<Epick::Point_3>;
+  DoubleMesh doubles;
+  std::vector<DoubleMesh::Vertex_index> vertex(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  for (auto v : mesh.vertices()) {
+    const Point& p = mesh.point(v);
+    vertex[v] = doubles.add_vertex({round_coordinate(p.x()), round_coordinate(p.y()), round_coordinate(p.z())});
   }
-  if (!all_removed)
-    throw PreconditionError("-fixintersections: some self-intersections could not be removed (the faces meet in a "
-                            "configuration that leaves no outer surface)");
+  for (auto f : mesh.faces()) {
+    std::vector<DoubleMesh::Vertex_index> corners;
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) corners.push_back(vertex[v]);
+    if (doubles.add_face(corners) == DoubleMesh::null_face()) return false;
+  }
+  // Refilling replaces the crossing regions; when they are most of the mesh, no shape would be
+  // left to keep (and CGAL's repair spends many seconds failing).
+  std::vector<std::pair<DoubleMesh::Face_index, DoubleMesh::Face_index>> pairs;
+  PMP::self_intersections(doubles, std::back_inserter(pairs));
+  std::vector<char> crossing(doubles.number_of_faces(), 0);
+  for (const auto& [f, g] : pairs) crossing[f] = crossing[g] = 1;
+  const size_t crossing_faces = std::count(crossing.begin(), crossing.end(), 1);
+  if (crossing_faces * 4 > doubles.number_of_faces()) {
+    failure = std::to_string(crossing_faces) + " of its " + std::to_string(doubles.number_of_faces()) +
+              " faces cross others, too many to remove and refill";
+    return false;
+  }
+  const bool was_closed = CGAL::is_closed(doubles);
+  const size_t faces_before = doubles.number_of_faces();
+  try {
+    if (!PMP::experimental::remove_self_intersections(doubles)) return false;
+  } catch (const std::exception&) {
+    return false;  // a precondition of CGAL's repair (checked in debug builds) failed
+  }
+  doubles.collect_garbage();
+  if (doubles.is_empty() || PMP::does_self_intersect(doubles) || (was_closed && !CGAL::is_closed(doubles))) return false;
+  replaced_faces = faces_before > doubles.number_of_faces() ? faces_before - doubles.number_of_faces() : 0;
+  SurfaceMesh exact_mesh;
+  std::vector<SurfaceMesh::Vertex_index> back(doubles.number_of_vertices());
+  for (auto v : doubles.vertices()) {
+    const auto& p = doubles.point(v);
+    back[v] = exact_mesh.add_vertex(Point(p.x(), p.y(), p.z()));
+  }
+  for (auto f : doubles.faces()) {
+    std::vector<SurfaceMesh::Vertex_index> corners;
+    for (auto v : CGAL::vertices_around_face(doubles.halfedge(f), doubles)) corners.push_back(back[v]);
+    exact_mesh.add_face(corners);
+  }
+  mesh = std::move(exact_mesh);
+  return true;
+}
+}  // namespace
+
+SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
+  SelfIntersectionReport report;
+  SurfaceMesh& surface = mesh.impl().mesh;
+  const SurfaceMesh input = surface;
+  std::string refusal;
+  try {
+    if (remove_self_intersections(surface)) {
+      mesh.free_of_self_intersections = true;
+      return report;
+    }
+    refusal = "some self-intersections could not be removed (the faces meet in a configuration that leaves no outer surface)";
+  } catch (const PreconditionError&) {
+    surface = input;
+    throw;
+  } catch (const std::exception& e) {
+    // CGAL throws when three faces meet at one intersection point, or an intersection edge would
+    // have more than two faces.
+    refusal = std::string("CGAL's autorefinement cannot cut these intersections (") + e.what() +
+              ": three or more faces meet at one intersection point or edge)";
+  }
+  surface = input;
+  fan_triangulate(surface);
+  // Zero-area faces were removable (remove_self_intersections got past them); CGAL's repair
+  // requires that, unchecked in release builds.
+  remove_degenerate_triangles(surface);
+  std::string failure;
+  if (!repair_by_refilling(surface, report.refilled_faces, failure)) {
+    surface = input;
+    throw PreconditionError("-fixintersections: " + refusal + ", and " + failure +
+                            "; -voxelremesh h makes a watertight copy without crossings");
+  }
+  report.refilled = true;
+  report.why_refilled = refusal;
   mesh.free_of_self_intersections = true;
+  return report;
 }
 
 }  // namespace meshpro::exact

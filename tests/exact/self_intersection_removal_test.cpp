@@ -2,6 +2,7 @@
 // union, with no exact self-intersection left.
 #include <gtest/gtest.h>
 
+#include "approx/analysis.h"
 #include "approx/errors.h"
 #include "approx/io.h"
 #include "approx/parametric.h"
@@ -44,18 +45,40 @@ TEST(FixIntersections, ShippedSelfIntersectingSolid) {
   EXPECT_EQ(count_self_intersections(result), 0u);
 }
 
+TEST(FixIntersections, TriplePointsAreRemovedAndRefilled) {
+  // Three faces cross at one point here, which CGAL 5.5's autorefinement cannot cut: the crossing
+  // regions are removed and refilled, and the solid stays closed with nearly its volume.
+  const Mesh wing = read_mesh(mesh_path("real/selfintersect/bad-stl-wing.stl"));
+  ASSERT_EQ(count_self_intersections(wing), 53u);
+  ExactMesh e(wing);
+  const SelfIntersectionReport report = fix_self_intersections(e);
+  EXPECT_TRUE(report.refilled);
+  EXPECT_NE(report.why_refilled.find("triple intersection"), std::string::npos) << report.why_refilled;
+  const Mesh result = round_to_mesh(e, "fixintersections");
+  EXPECT_TRUE(is_valid(result));
+  EXPECT_TRUE(result.is_closed());
+  EXPECT_EQ(count_self_intersections(result), 0u);
+  const MeshReport before = report_mesh(wing), after = report_mesh(result);
+  EXPECT_EQ(after.euler_characteristic, 2);
+  EXPECT_NEAR(after.volume, before.volume, 0.005 * before.volume);
+  EXPECT_TRUE(bounding_box(result).min == bounding_box(wing).min);
+  EXPECT_TRUE(bounding_box(result).max == bounding_box(wing).max);
+}
+
 TEST(FixIntersections, UnresolvableConfigurationsAreRefusedCleanly) {
-  // CGAL's autorefinement does not handle three faces meeting at one intersection point, which
-  // these scans have; the operation must say so, not crash or write a crossing mesh.
-  for (const char* path : {"real/selfintersect/bad-stl-wing.stl", "real/selfintersect/openscad-nonmanifold-crash.obj"}) {
-    SCOPED_TRACE(path);
-    ExactMesh e(read_mesh(mesh_path(path)));
-    try {
-      fix_self_intersections(e);
-      EXPECT_EQ(count_self_intersections(round_to_mesh(e, "fixintersections")), 0u);
-    } catch (const PreconditionError& error) {
-      EXPECT_NE(std::string(error.what()).find("-fixintersections:"), std::string::npos);
-    }
+  // An open, non-manifold OpenSCAD export with 7545 crossing pairs, 2812 of them coplanar: neither
+  // the exact cut nor the refilling resolves it. The operation must say so, leave the mesh as it
+  // was, and point to the voxel path.
+  const Mesh scan = read_mesh(mesh_path("real/selfintersect/openscad-nonmanifold-crash.obj"));
+  ExactMesh e(scan);
+  const size_t faces_before = e.num_faces();
+  try {
+    fix_self_intersections(e);
+    EXPECT_EQ(count_self_intersections(round_to_mesh(e, "fixintersections")), 0u);
+  } catch (const PreconditionError& error) {
+    EXPECT_NE(std::string(error.what()).find("-fixintersections:"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("-voxelremesh"), std::string::npos);
+    EXPECT_EQ(e.num_faces(), faces_before);
   }
 }
 
