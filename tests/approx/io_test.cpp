@@ -4,6 +4,10 @@
 
 #include <cstring>
 #include <fstream>
+#include <string>
+#include <vector>
+
+#include <stb/stb_image_write.h>
 
 #include "approx/analysis.h"
 #include "approx/errors.h"
@@ -311,6 +315,80 @@ TEST(HeightField, PpmBecomesAGridOfQuadsWithLuminanceHeights) {
   EXPECT_NEAR(m.position(2).x, 1.0, 1e-12);  // longer side spans [0, 1]
   // Faces look up (+z).
   EXPECT_GT(face_area_vector(m, 0).z, 0);
+}
+
+TEST(HeightField, PgmSamplesAreScaledByTheirMaximumValue) {
+  // 2 x 2, maximum 15, with a comment in the header: 0, 15 / 5, 10.
+  std::string pgm = "P5\n# a comment\n2 2\n15\n";
+  for (unsigned char c : {0, 15, 5, 10}) pgm.push_back(static_cast<char>(c));
+  const PolygonSoup soup = parse_height_field(pgm, "field.pgm");
+  ASSERT_EQ(soup.points.size(), 4u);
+  EXPECT_NEAR(soup.points[1].z, 0.1, 1e-12);
+  EXPECT_NEAR(soup.points[2].z, 0.1 / 3, 1e-12);
+  EXPECT_NEAR(soup.points[3].z, 0.2 / 3, 1e-12);
+}
+
+TEST(HeightField, SixteenBitPnmSamplesAreBigEndian) {
+  // 2 x 2 RGB, maximum 1000: grey 1000 (white), grey 500, black, and pure green 1000.
+  std::string ppm = "P6 2 2 1000\n";
+  auto put = [&](unsigned v) { ppm.push_back(static_cast<char>(v >> 8)), ppm.push_back(static_cast<char>(v & 255)); };
+  for (unsigned v : {1000, 1000, 1000, 500, 500, 500, 0, 0, 0, 0, 1000, 0}) put(v);
+  const PolygonSoup soup = parse_height_field(ppm, "field.ppm");
+  ASSERT_EQ(soup.points.size(), 4u);
+  EXPECT_NEAR(soup.points[0].z, 0.1, 1e-12);
+  EXPECT_NEAR(soup.points[1].z, 0.05, 1e-12);
+  EXPECT_NEAR(soup.points[2].z, 0.0, 1e-12);
+  EXPECT_NEAR(soup.points[3].z, 0.1 * 0.7152, 1e-12);
+  // The same in grey (P5): stb converting its one channel to three read past its buffer.
+  std::string pgm = "P5 2 2 1000\n";
+  for (unsigned v : {1000, 500, 0, 250}) pgm.push_back(static_cast<char>(v >> 8)), pgm.push_back(static_cast<char>(v & 255));
+  const PolygonSoup grey = parse_height_field(pgm, "field.pgm");
+  ASSERT_EQ(grey.points.size(), 4u);
+  EXPECT_NEAR(grey.points[1].z, 0.05, 1e-12);
+  EXPECT_NEAR(grey.points[3].z, 0.025, 1e-12);
+  // One sample short: refused before reading, naming the declared size.
+  ppm.pop_back();
+  try {
+    parse_height_field(ppm, "short.ppm");
+    ADD_FAILURE() << "a truncated 16-bit PPM was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("declares 2 x 2 pixels but the file is only"), std::string::npos) << e.what();
+  }
+}
+
+std::string encode_image(bool png, int width, int height, const std::vector<unsigned char>& grey) {
+  std::string out;
+  auto append = [](void* context, void* data, int size) { static_cast<std::string*>(context)->append(static_cast<char*>(data), size); };
+  if (png) stbi_write_png_to_func(append, &out, width, height, 1, grey.data(), width);
+  else stbi_write_jpg_to_func(append, &out, width, height, 1, grey.data(), 100);
+  return out;
+}
+
+TEST(HeightField, PngAndJpegDecodeThroughStb) {
+  const std::vector<unsigned char> grey = {0, 255, 51, 255, 0, 102};
+  const PolygonSoup png = parse_height_field(encode_image(true, 3, 2, grey), "field.png");
+  ASSERT_EQ(png.points.size(), 6u);
+  for (size_t i = 0; i < 6; ++i) EXPECT_NEAR(png.points[i].z, 0.1 * grey[i] / 255.0, 1e-12) << i;
+  const PolygonSoup jpeg = parse_height_field(encode_image(false, 3, 2, grey), "field.jpg");
+  ASSERT_EQ(jpeg.points.size(), 6u);
+  for (size_t i = 0; i < 6; ++i) EXPECT_NEAR(jpeg.points[i].z, 0.1 * grey[i] / 255.0, 0.01) << i;  // lossy
+}
+
+TEST(HeightField, ForgedAndForeignImagesAreRefusedBeforeDecoding) {
+  // A JPEG of 64 x 64 whose frame header is rewritten to claim 8000 x 8000: stb would fill the
+  // missing blocks and make 64M vertices from a few hundred bytes.
+  std::string jpeg = encode_image(false, 64, 64, std::vector<unsigned char>(64 * 64, 128));
+  const size_t frame = jpeg.find("\xff\xc0");
+  ASSERT_NE(frame, std::string::npos);
+  for (size_t k : {frame + 5, frame + 7}) jpeg[k] = static_cast<char>(8000 >> 8), jpeg[k + 1] = static_cast<char>(8000 & 255);
+  try {
+    parse_height_field(jpeg, "forged.jpg");
+    ADD_FAILURE() << "a forged JPEG was decoded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("declares 8000 x 8000 pixels, more than a file of"), std::string::npos) << e.what();
+  }
+  // TGA data (which stb would also decode) under any name.
+  EXPECT_THROW(parse_height_field(std::string("\0\0\2\0\0\0\0\0\0\0\0\0\x40\x1f\x40\x1f\x18\0", 18), "a.png"), InputError);
 }
 
 // --- Writing ------------------------------------------------------------------------------
