@@ -5,7 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMESHPRO_FUZZ=ON \
+# Line tables only (-g1), as in the sanitizer build: crash reports still name file and line.
+CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1" -DMESHPRO_FUZZ=ON \
   -DMESHPRO_BUILD_TESTS=OFF -DMESHPRO_BUILD_BENCHMARKS=OFF > build-fuzz.configure.log 2>&1 || { cat build-fuzz.configure.log; exit 1; }
 cmake --build build-fuzz -j"$(nproc)" --target fuzz_off fuzz_ray fuzz_obj fuzz_ply fuzz_stl fuzz_image fuzz_arguments
 if [ "${1:-}" = "--seconds" ]; then

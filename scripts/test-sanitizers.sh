@@ -2,11 +2,12 @@
 # The whole test suite built with AddressSanitizer and UndefinedBehaviorSanitizer (in
 # build-sanitize/), benchmarks and the viewer excluded (Mesa's and X11's own allocations would
 # drown the leak checker, and the build must fit CI's time): run by .ci/run after the normal
-# test command.
+# test command. Line tables only (-g1): the reports still name file and line, and full debug
+# information doubled the build of the exact-kernel files (exact/boolean.cpp: 350 s against 164 s).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
-cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DMESHPRO_SANITIZE=ON -DMESHPRO_BUILD_BENCHMARKS=OFF -DMESHPRO_BUILD_VIEWER=OFF > build-sanitize.configure.log 2>&1 || { cat build-sanitize.configure.log; exit 1; }
 cmake --build build-sanitize -j"$(nproc)"
 cd build-sanitize
