@@ -45,7 +45,7 @@ double seconds_since(double start) { return now() - start; }
 
 void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
              const std::string& tool, const std::function<Sample()>& run) {
-  if (operation.find(options.only) == std::string::npos) return;
+  if ((operation + " | " + input).find(options.only) == std::string::npos) return;
   for (const std::string* field : {&operation, &input, &tool})
     if (field->find(',') != std::string::npos) throw std::runtime_error("benchmark names may not contain commas (CSV): " + *field);
   int fds[2];

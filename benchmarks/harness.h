@@ -14,7 +14,7 @@ struct Options {
   std::string csv_path;      // rows are appended here
   std::string work_dir;      // scratch files (inputs written in each format)
   std::string shared_meshes; // ../shared/meshes/real when present, else ""
-  std::string only;          // run only the cases whose operation name contains this
+  std::string only;          // run only the cases whose "operation | input" contains this
 };
 // Parses --quick, --reps N, --csv PATH, --work DIR, --shared DIR, --only TEXT.
 Options parse_options(int argc, char** argv);
