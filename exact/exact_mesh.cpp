@@ -3,7 +3,9 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/box_intersection_d.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <unordered_map>
@@ -253,21 +255,42 @@ size_t choose_roundings(const SurfaceMesh& source, Mesh& mesh, const std::vector
   std::vector<BoundingBox> face_box(mesh.num_faces());
   for (Index f = 0; f < mesh.num_faces(); ++f)
     mesh.for_each_face_halfedge(f, [&](Index h) { face_box[f].add(mesh.position(mesh.to_vertex(h))); });
-  // Defects among the faces near v: those whose boxes meet the box of v's faces (grown by the
-  // few ulps a re-rounding moves it).
-  auto local_defects = [&](Index v) {
+  auto grown = [](BoundingBox box, double ulps) {
+    const double grow = ulps * std::numeric_limits<double>::epsilon() *
+                        std::max({std::fabs(box.min.x), std::fabs(box.min.y), std::fabs(box.min.z), std::fabs(box.max.x),
+                                  std::fabs(box.max.y), std::fabs(box.max.z), 1e-300});
+    box.min = box.min - Vec3{grow, grow, grow};
+    box.max = box.max + Vec3{grow, grow, grow};
+    return box;
+  };
+  // The box of v's faces, grown by the few ulps a re-rounding moves it.
+  auto ring_of = [&](Index v) {
     BoundingBox ring;
     mesh.for_each_outgoing(v, [&](Index h) {
       if (!mesh.is_boundary_halfedge(h)) mesh.for_each_face_halfedge(mesh.face(h), [&](Index g) { ring.add(mesh.position(mesh.to_vertex(g))); });
     });
-    const double grow = 4 * std::numeric_limits<double>::epsilon() *
-                        std::max({std::fabs(ring.min.x), std::fabs(ring.min.y), std::fabs(ring.min.z), std::fabs(ring.max.x),
-                                  std::fabs(ring.max.y), std::fabs(ring.max.z), 1e-300});
-    ring.min = ring.min - Vec3{grow, grow, grow};
-    ring.max = ring.max + Vec3{grow, grow, grow};
+    return grown(ring, 4);
+  };
+  // The faces each candidate's ring can meet during the search, found once with CGAL's box
+  // intersection instead of scanning every face per trial: every vertex stays within one ulp of
+  // where it starts, so boxes grown by a few more ulps now hold all of them.
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
+  auto as_box = [](const BoundingBox& b, size_t info) {
+    return Box(CGAL::Bbox_3(b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z), info);
+  };
+  std::vector<Box> ring_boxes, face_boxes;
+  for (size_t i = 0; i < vertices.size(); ++i) ring_boxes.push_back(as_box(grown(ring_of(vertices[i]), 8), i));
+  for (Index f = 0; f < mesh.num_faces(); ++f) face_boxes.push_back(as_box(grown(face_box[f], 4), f));
+  std::vector<std::vector<Index>> nearby_faces(vertices.size());
+  CGAL::box_intersection_d(ring_boxes.begin(), ring_boxes.end(), face_boxes.begin(), face_boxes.end(),
+                           [&](const Box& ring, const Box& face) { nearby_faces[ring.info()].push_back(static_cast<Index>(face.info())); });
+  for (auto& faces : nearby_faces) std::sort(faces.begin(), faces.end());  // the order a full scan visits them
+  // Defects among the faces near the candidate: those whose boxes meet its ring.
+  auto local_defects = [&](size_t candidate) {
+    const BoundingBox ring = ring_of(vertices[candidate]);
     PolygonSoup soup;
     std::unordered_map<Index, uint32_t> index;
-    for (Index f = 0; f < mesh.num_faces(); ++f) {
+    for (Index f : nearby_faces[candidate]) {
       if (!face_box[f].intersects(ring)) continue;
       mesh.for_each_face_halfedge(f, [&](Index h) {
         const Index w = mesh.to_vertex(h);
@@ -292,21 +315,22 @@ size_t choose_roundings(const SurfaceMesh& source, Mesh& mesh, const std::vector
   size_t moved = 0;
   for (int round = 0; round < 3; ++round) {
     bool improved = false;
-    for (Index v : vertices) {
+    for (size_t candidate = 0; candidate < vertices.size(); ++candidate) {
+      const Index v = vertices[candidate];
       const Point& p = source.point(SurfaceMesh::Vertex_index(v));
       const auto xs = bracketing_doubles(p.x()), ys = bracketing_doubles(p.y()), zs = bracketing_doubles(p.z());
       const Vec3 original = mesh.position(v);
-      size_t best_total = local_defects(v);
+      size_t best_total = local_defects(candidate);
       if (best_total == 0) continue;
       Vec3 best = original;
       for (double x : xs)
         for (double y : ys)
           for (double z : zs) {
-            const Vec3 candidate{x, y, z};
-            if (candidate == original) continue;
-            move(v, candidate);
-            const size_t total = local_defects(v);
-            if (total < best_total) best_total = total, best = candidate;
+            const Vec3 trial{x, y, z};
+            if (trial == original) continue;
+            move(v, trial);
+            const size_t total = local_defects(candidate);
+            if (total < best_total) best_total = total, best = trial;
           }
       move(v, best);
       if (!(best == original)) ++moved, improved = true;
