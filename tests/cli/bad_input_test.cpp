@@ -63,6 +63,37 @@ TEST(BadInput, EveryOperationCopesWithEveryBadMesh) {
   }
 }
 
+// Every file parameter of every operation, given a file that does not exist (exit 2, before any
+// work) and an empty mesh file (a valid result or one of meshpro's errors).
+TEST(BadInput, EveryFileParameterCopesWithAMissingAndAnEmptyFile) {
+  const PolygonSoup sphere = read_mesh(meshpro::testing::mesh_path("cos426/ico.off")).to_soup();
+  const std::string missing = meshpro::testing::data_path("shapes/no-such-mesh.off");
+  const std::string empty = meshpro::testing::data_path("shapes/empty.off");
+  size_t file_parameters = 0;
+  for (const Operation& op : operations()) {
+    const auto row = table().find(op.name);
+    ASSERT_NE(row, table().end()) << "-" << op.name << " has no row in operation_table.h";
+    for (size_t k = 0; k < op.params.size(); ++k) {
+      if (op.params[k].type != ParamType::File) continue;
+      ++file_parameters;
+      SCOPED_TRACE("-" + op.name + " " + op.params[k].name);
+      std::vector<std::string> args = row->second.args;
+      args[k] = missing;
+      try {
+        run_operation(op, args, Mesh::from_soup(sphere));
+        ADD_FAILURE() << "a missing file was accepted";
+      } catch (const Error& e) {
+        EXPECT_EQ(e.exit_code(), 2);
+        EXPECT_NE(std::string(e.what()).find("no-such-mesh.off"), std::string::npos) << e.what();
+      }
+      args[k] = empty;
+      const std::string outcome = run_one(op, args, sphere);
+      EXPECT_TRUE(outcome.empty() || outcome.rfind("exit ", 0) == 0) << outcome;
+    }
+  }
+  EXPECT_GE(file_parameters, 8u);  // the three booleans, -bezier, -bspline, -revolution, -sweep's two
+}
+
 // Parameters out of range: a usage error (exit 1), or a precondition error naming the operation.
 TEST(BadInput, ParametersOutOfRangeAreRefusedWithTheirExitCode) {
   const PolygonSoup sphere = read_mesh(meshpro::testing::mesh_path("cos426/ico.off")).to_soup();
