@@ -6,26 +6,13 @@
 #include <vector>
 
 #include "approx/analysis.h"
+#include "approx/disjoint_sets.h"
 #include "approx/errors.h"
 #include "approx/grid_cells.h"
 
 namespace meshpro {
 
 namespace {
-struct DisjointSets {
-  std::vector<Index> parent;
-  explicit DisjointSets(size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), Index{0}); }
-  Index find(Index v) {
-    while (parent[v] != v) v = parent[v] = parent[parent[v]];
-    return v;
-  }
-  // The smaller index represents the set, so a merged vertex keeps the earliest position.
-  void unite(Index a, Index b) {
-    a = find(a), b = find(b);
-    if (a != b) parent[std::max(a, b)] = std::min(a, b);
-  }
-};
-
 double squared_distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b, double* t_out) {
   const Vec3 ab = b - a;
   const double length2 = dot(ab, ab);

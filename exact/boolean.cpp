@@ -4,6 +4,7 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/box_intersection_d.h>
@@ -14,6 +15,7 @@
 #include <map>
 #include <thread>
 
+#include "approx/disjoint_sets.h"
 #include "approx/errors.h"
 #include "exact/exact_mesh_impl.h"
 #include "exact/self_intersections.h"
@@ -96,6 +98,88 @@ std::vector<Location> classify_faces(const SurfaceMesh& mesh, const SurfaceMesh&
   return location;
 }
 
+// The order of directions about `axis`, counter-clockwise seen from its tip, starting at `start`
+// (0 for `start` itself); only the components perpendicular to the axis count.
+struct AboutAxis {
+  Vector axis, start;
+  // 0: along start; 1: the half-turn counter-clockwise of it; 2: opposite start; 3: the rest.
+  int half(const Vector& d) const {
+    const CGAL::Sign turn = CGAL::sign(CGAL::determinant(start, d, axis));
+    if (turn == CGAL::POSITIVE) return 1;
+    if (turn == CGAL::NEGATIVE) return 3;
+    // In the plane of start and the axis: same or opposite side, from the perpendicular parts.
+    return CGAL::sign((start * d) * (axis * axis) - (start * axis) * (d * axis)) == CGAL::POSITIVE ? 0 : 2;
+  }
+  bool less(const Vector& a, const Vector& b) const {
+    const int ha = half(a), hb = half(b);
+    if (ha != hb) return ha < hb;
+    return CGAL::sign(CGAL::determinant(a, b, axis)) == CGAL::POSITIVE;
+  }
+};
+
+// A closed, consistently oriented triangle soup whose surface touches itself along edges (four or
+// more faces at an edge, as where a solid is pinched along a line) as a valid mesh: at each such
+// edge the faces are paired radially, each face with its neighbour across the solid's inside,
+// and every vertex gets one copy per fan of faces joined through edges. Returns false when the
+// soup is not of that kind (an odd or unbalanced edge, faces at one angle), leaving `out` alone.
+bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std::vector<size_t>>& faces, SurfaceMesh& out) {
+  // Each face's directed edges, grouped by undirected edge.
+  std::map<std::pair<size_t, size_t>, std::vector<std::pair<size_t, int>>> edge_faces;  // -> (face, corner)
+  for (size_t f = 0; f < faces.size(); ++f) {
+    if (faces[f].size() != 3) return false;
+    for (int k = 0; k < 3; ++k) {
+      const size_t u = faces[f][k], v = faces[f][(k + 1) % 3];
+      edge_faces[{std::min(u, v), std::max(u, v)}].push_back({f, k});
+    }
+  }
+  DisjointSets corners(3 * faces.size());  // corner 3f + k is vertex faces[f][k] in face f
+  auto join = [&](size_t f, int k, size_t g, int l) {
+    // Directed edges (k -> k+1) in f and (l -> l+1) in g run opposite ways: f's corner k meets
+    // g's corner l + 1, and f's k + 1 meets g's l.
+    corners.unite(static_cast<Index>(3 * f + k), static_cast<Index>(3 * g + (l + 1) % 3));
+    corners.unite(static_cast<Index>(3 * f + (k + 1) % 3), static_cast<Index>(3 * g + l));
+  };
+  for (const auto& [edge, incident] : edge_faces) {
+    const auto [u, v] = edge;
+    auto runs_forward = [&](const std::pair<size_t, int>& c) { return faces[c.first][c.second] == u; };
+    size_t forward = 0;
+    for (const auto& c : incident) forward += runs_forward(c);
+    if (2 * forward != incident.size()) return false;
+    if (incident.size() == 2) {
+      join(incident[0].first, incident[0].second, incident[1].first, incident[1].second);
+      continue;
+    }
+    // Around the axis u -> v: a face running v -> u has the inside counter-clockwise of it, up to
+    // the next face, which must run u -> v.
+    const Vector axis = points[v] - points[u];
+    auto third = [&](const std::pair<size_t, int>& c) { return points[faces[c.first][(c.second + 2) % 3]] - points[u]; };
+    const AboutAxis order{axis, third(incident[0])};
+    std::vector<std::pair<size_t, int>> sorted = incident;
+    std::sort(sorted.begin(), sorted.end(), [&](const auto& a, const auto& b) { return order.less(third(a), third(b)); });
+    for (size_t i = 0; i < sorted.size(); ++i) {
+      const auto& next = sorted[(i + 1) % sorted.size()];
+      if (!order.less(third(sorted[i]), third(next)) && i + 1 < sorted.size()) return false;  // two faces at one angle
+      if (runs_forward(sorted[i]) == runs_forward(next)) return false;
+      if (!runs_forward(sorted[i])) join(sorted[i].first, sorted[i].second, next.first, next.second);
+    }
+  }
+  // One point copy per fan.
+  std::map<Index, size_t> copy_of_fan;
+  std::vector<Point> copies;
+  std::vector<std::vector<size_t>> manifold_faces(faces.size(), std::vector<size_t>(3));
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto [it, inserted] = copy_of_fan.emplace(corners.find(static_cast<Index>(3 * f + k)), copies.size());
+      if (inserted) copies.push_back(points[faces[f][k]]);
+      manifold_faces[f][k] = it->second;
+    }
+  SurfaceMesh built;
+  if (!PMP::is_polygon_soup_a_polygon_mesh(manifold_faces)) return false;
+  PMP::polygon_soup_to_polygon_mesh(copies, manifold_faces, built);
+  out = std::move(built);
+  return true;
+}
+
 // The general path: corefine, classify, select, and build the result from a soup, duplicating
 // the edges and vertices where the result touches itself.
 bool general_boolean(const SurfaceMesh& a_in, const SurfaceMesh& b_in, BooleanOp op, SurfaceMesh& out) {
@@ -140,7 +224,14 @@ bool general_boolean(const SurfaceMesh& a_in, const SurfaceMesh& b_in, BooleanOp
     if (keep_from_a(in_b[f])) add(a, f, false);
   for (auto f : b.faces())
     if (keep_from_b(in_a[f])) add(b, f, op == BooleanOp::Difference);
-  return build_from_soup(points, faces, out);
+  const std::vector<std::vector<size_t>> selected = faces;  // build_from_soup reorders it
+  const bool duplicated = build_from_soup(points, faces, out);
+  bool closed = true;
+  for (auto h : out.halfedges()) closed &= !out.is_border(h);
+  // Orienting the soup pairs the faces at an edge of four arbitrarily and can leave it open;
+  // pairing them radially keeps it closed.
+  if (!closed && build_pinched_solid(points, selected, out)) return true;
+  return duplicated;
 }
 
 // The sign of the enclosed volume: from doubles when their error bound (n eps times the sum of the

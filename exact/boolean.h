@@ -38,9 +38,10 @@ void prepare_solids(const std::string& op, SolidOperand& first, SolidOperand& se
 
 // Replaces `a` by a OP b. Both must have passed prepare_solid. The result is closed, free of
 // self-intersections and outward-oriented; where the true result is non-manifold (solids touching
-// at a vertex or along an edge) the touching vertices are duplicated and the report says so. A
-// result whose edges have four faces in a configuration that cannot be paired into a closed
-// surface is refused with PreconditionError.
+// at a vertex or along an edge) the touching vertices are duplicated and the report says so;
+// along an edge the faces are paired radially, each with its neighbour across the inside. A result
+// whose faces at an edge cannot be paired so (two of them at one angle) is refused with
+// PreconditionError.
 // `force_general_path` runs the path used for non-manifold results on every input (for tests).
 void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report = nullptr,
              bool force_general_path = false);

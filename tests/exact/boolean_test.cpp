@@ -211,8 +211,9 @@ TEST(BooleanStress, ChainOfTenBooleans) {
     const ExactMesh operand = solid(b);
     const BooleanOp op = k % 3 == 0 ? BooleanOp::Union : (k % 3 == 1 ? BooleanOp::Difference : BooleanOp::Intersection);
     boolean(r, operand, op);
-    if (op == BooleanOp::Difference)  // (R - B) + (R n B) = R, exactly
+    if (op == BooleanOp::Difference) {  // (R - B) + (R n B) = R, exactly
       EXPECT_TRUE(exact_volume(r) + exact_volume(compute(before, operand, BooleanOp::Intersection)) == exact_volume(before));
+    }
   }
   EXPECT_TRUE(is_valid_solid(r));
 }
@@ -269,19 +270,23 @@ TEST(BooleanReal, ShippedPairs) {
   }
 }
 
-TEST(BooleanReal, EdgeTangentDifferenceIsRefusedNotWrittenOpen) {
-  // cube - B, where an edge of B lies in a face of the cube: the true result has edges with four
-  // faces that do not pair into a closed surface; the other operations are valid.
-  const ExactMesh a = solid(read_mesh(mesh_path("real/booleans/cgal_coplanar_cube/cube.off")));
-  const ExactMesh b = solid(read_mesh(mesh_path("real/booleans/cgal_coplanar_cube/edge_tangent_to_cube.off")));
-  for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection}) EXPECT_TRUE(is_valid_solid(compute(a, b, op)));
-  EXPECT_TRUE(is_valid_solid(compute(b, a, BooleanOp::Difference)));
-  try {
-    const ExactMesh d = compute(a, b, BooleanOp::Difference);
-    EXPECT_TRUE(is_valid_solid(d));
-  } catch (const PreconditionError& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot be written as a closed mesh"), std::string::npos) << e.what();
-  }
+TEST(BooleanReal, EdgeTangentDifferenceIsPinchedAlongTheEdge) {
+  // cube - B, where B's roof ridge lies in the cube's top face: the true result is pinched along
+  // the ridge, four faces meeting there. Paired radially, each face with its neighbour across the
+  // inside, it is a closed mesh with the ridge's vertices duplicated, and the volume identities
+  // hold exactly.
+  const Mesh cube = read_mesh(mesh_path("real/booleans/cgal_coplanar_cube/cube.off"));
+  const Mesh house = read_mesh(mesh_path("real/booleans/cgal_coplanar_cube/edge_tangent_to_cube.off"));
+  check_pair(cube, house);
+  const ExactMesh a = solid(cube), b = solid(house);
+  ExactMesh d = a;
+  BooleanReport report;
+  boolean(d, b, BooleanOp::Difference, &report);
+  EXPECT_TRUE(report.non_manifold_result);
+  EXPECT_GT(report.split_elements, 0u);
+  const Mesh rounded = round_to_mesh(d, "subtract");
+  EXPECT_TRUE(rounded.is_closed());
+  EXPECT_EQ(count_self_intersections(rounded), 0u);
 }
 
 TEST(BooleanPreconditions, RefusesOpenAndSelfIntersectingOperands) {
