@@ -3,6 +3,7 @@
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
+#include <CGAL/Mpzf.h>
 #include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
@@ -87,19 +88,40 @@ int ExactScalar::sign() const { return static_cast<int>(CGAL::sign(impl_->value)
 
 ExactScalar exact_volume(const ExactMesh& exact_mesh) {
   const SurfaceMesh& mesh = exact_mesh.impl().mesh;
+  // Triangles whose corners are doubles (most of a boolean's result) are summed in CGAL's Mpzf,
+  // an exact multiprecision float without a rational's gcds; the rest in rationals.
+  CGAL::Mpzf six_volume_of_doubles = 0;
   Rational six_volume = 0;
+  auto as_double = [](const Point& p, std::array<double, 3>& xyz) {
+    const auto& approx = p.approx();
+    const CGAL::Interval_nt<false> c[3] = {approx.x(), approx.y(), approx.z()};
+    for (int i = 0; i < 3; ++i) {
+      if (c[i].inf() != c[i].sup()) return false;
+      xyz[i] = c[i].inf();
+    }
+    return true;
+  };
   for (auto f : mesh.faces()) {
     const auto h0 = mesh.halfedge(f);
     const Point& a = mesh.point(mesh.target(h0));
-    const Rational ax = CGAL::exact(a.x()), ay = CGAL::exact(a.y()), az = CGAL::exact(a.z());
     for (auto h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h)) {
       const Point& b = mesh.point(mesh.target(h));
       const Point& c = mesh.point(mesh.target(mesh.next(h)));
+      std::array<double, 3> da, db, dc;
+      if (as_double(a, da) && as_double(b, db) && as_double(c, dc)) {
+        const CGAL::Mpzf ax(da[0]), ay(da[1]), az(da[2]), bx(db[0]), by(db[1]), bz(db[2]), cx(dc[0]), cy(dc[1]), cz(dc[2]);
+        six_volume_of_doubles = six_volume_of_doubles + (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx));
+        continue;
+      }
+      const Rational ax = CGAL::exact(a.x()), ay = CGAL::exact(a.y()), az = CGAL::exact(a.z());
       const Rational bx = CGAL::exact(b.x()), by = CGAL::exact(b.y()), bz = CGAL::exact(b.z());
       const Rational cx = CGAL::exact(c.x()), cy = CGAL::exact(c.y()), cz = CGAL::exact(c.z());
       six_volume += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
     }
   }
+  Rational of_doubles;  // zero, as the export requires
+  six_volume_of_doubles.export_to_mpq_t(of_doubles.get_mpq_t());
+  six_volume += of_doubles;
   return ExactScalar(std::make_shared<const ExactScalar::Impl>(ExactScalar::Impl{Rational(six_volume / Rational(6))}));
 }
 
