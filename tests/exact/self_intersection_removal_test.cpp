@@ -53,7 +53,9 @@ TEST(FixIntersections, TriplePointsAreRemovedAndRefilled) {
   ExactMesh e(wing);
   const SelfIntersectionReport report = fix_self_intersections(e);
   EXPECT_TRUE(report.refilled);
-  EXPECT_NE(report.why_refilled.find("triple intersection"), std::string::npos) << report.why_refilled;
+  // Release builds stop at CGAL's "Non-handled triple intersection"; with CGAL's assertions on
+  // (the sanitizer build) an internal assertion fires first. Either way the cut was impossible.
+  EXPECT_NE(report.why_refilled.find("CGAL's autorefinement cannot cut"), std::string::npos) << report.why_refilled;
   const Mesh result = round_to_mesh(e, "fixintersections");
   EXPECT_TRUE(is_valid(result));
   EXPECT_TRUE(result.is_closed());
