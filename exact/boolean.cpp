@@ -140,7 +140,7 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std
     corners.unite(static_cast<Index>(3 * f + (k + 1) % 3), static_cast<Index>(3 * g + l));
   };
   for (const auto& [edge, incident] : edge_faces) {
-    const auto [u, v] = edge;
+    const size_t u = edge.first, v = edge.second;  // not a structured binding: lambdas capture u
     auto runs_forward = [&](const std::pair<size_t, int>& c) { return faces[c.first][c.second] == u; };
     size_t forward = 0;
     for (const auto& c : incident) forward += runs_forward(c);
