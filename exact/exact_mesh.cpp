@@ -92,15 +92,6 @@ ExactScalar exact_volume(const ExactMesh& exact_mesh) {
   // an exact multiprecision float without a rational's gcds; the rest in rationals.
   CGAL::Mpzf six_volume_of_doubles = 0;
   Rational six_volume = 0;
-  auto as_double = [](const Point& p, std::array<double, 3>& xyz) {
-    const auto& approx = p.approx();
-    const CGAL::Interval_nt<false> c[3] = {approx.x(), approx.y(), approx.z()};
-    for (int i = 0; i < 3; ++i) {
-      if (c[i].inf() != c[i].sup()) return false;
-      xyz[i] = c[i].inf();
-    }
-    return true;
-  };
   for (auto f : mesh.faces()) {
     const auto h0 = mesh.halfedge(f);
     const Point& a = mesh.point(mesh.target(h0));
@@ -108,7 +99,7 @@ ExactScalar exact_volume(const ExactMesh& exact_mesh) {
       const Point& b = mesh.point(mesh.target(h));
       const Point& c = mesh.point(mesh.target(mesh.next(h)));
       std::array<double, 3> da, db, dc;
-      if (as_double(a, da) && as_double(b, db) && as_double(c, dc)) {
+      if (known_doubles(a, da) && known_doubles(b, db) && known_doubles(c, dc)) {
         const CGAL::Mpzf ax(da[0]), ay(da[1]), az(da[2]), bx(db[0]), by(db[1]), bz(db[2]), cx(dc[0]), cy(dc[1]), cz(dc[2]);
         six_volume_of_doubles = six_volume_of_doubles + (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx));
         continue;
@@ -212,12 +203,8 @@ Mesh rounded_mesh(const SurfaceMesh& mesh, std::vector<char>* moved = nullptr) {
   for (auto v : mesh.vertices()) {
     const Point& p = mesh.point(v);
     positions.push_back({round_coordinate(p.x()), round_coordinate(p.y()), round_coordinate(p.z())});
-    if (moved) {
-      // A point interval is the exact value itself; anything wider may have been rounded.
-      const auto& approx = p.approx();
-      (*moved)[v] = approx.x().inf() != approx.x().sup() || approx.y().inf() != approx.y().sup() ||
-                    approx.z().inf() != approx.z().sup();
-    }
+    std::array<double, 3> unused;
+    if (moved) (*moved)[v] = !known_doubles(p, unused);  // anything not known to be a double may have been rounded
   }
   const size_t nh = mesh.number_of_halfedges();
   std::vector<Index> to_vertex(nh), next(nh), face(nh);

@@ -3,6 +3,7 @@
 // exact/ includes CGAL's exact kernel.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 
+#include <array>
 #include <map>
 #include <CGAL/Surface_mesh.h>
 
@@ -43,6 +44,17 @@ bool build_from_soup(const std::vector<Point>& points, std::vector<std::vector<s
 // triangulates everywhere.
 void fan_triangulate(SurfaceMesh& mesh);
 
+// Whether the point's interval approximation is a single double in every coordinate, which is
+// then the exact value (points made from doubles); `xyz` gets them.
+inline bool known_doubles(const Point& p, std::array<double, 3>& xyz) {
+  const auto& approx = p.approx();
+  const CGAL::Interval_nt<false> c[3] = {approx.x(), approx.y(), approx.z()};
+  for (int i = 0; i < 3; ++i) {
+    if (c[i].inf() != c[i].sup()) return false;
+    xyz[i] = c[i].inf();
+  }
+  return true;
+}
 // Rounds one coordinate: the nearest double when the filtered approximation already pins it down,
 // otherwise from the exact value.
 double round_coordinate(const Kernel::FT& x);
