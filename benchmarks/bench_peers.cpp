@@ -65,8 +65,7 @@ Mesh sphere_b(int k) { return geodesic_sphere(k, 1.0, {0.6, 0.2, 0.1}); }
 Mesh meshpro_union(const Mesh& a, const Mesh& b) {
   exact::ExactMesh x(a), y(b);
   exact::SolidOperand first{&x, "a", &a}, second{&y, "b", &b};
-  exact::prepare_solids("-union", first, second);
-  exact::boolean(x, y, BooleanOp::Union);
+  exact::checked_boolean(first, second, BooleanOp::Union);
   return exact::round_to_mesh(x, "union");
 }
 

@@ -110,11 +110,10 @@ void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
   exact::ExactMesh other(*a[0].mesh);
   exact::SolidOperand first{&mesh, "the working mesh", from_doubles ? &c.mesh : nullptr};
   exact::SolidOperand second{&other, a[0].text, a[0].mesh.get()};
-  exact::prepare_solids("-" + op, first, second);
+  exact::BooleanReport r;
+  exact::checked_boolean(first, second, kind, &r);
   if (first.reoriented) log_line(c, op, "the working mesh was inside-out; reoriented to bound its volume");
   if (second.reoriented) log_line(c, op, a[0].text + " was inside-out; reoriented to bound its volume");
-  exact::BooleanReport r;
-  exact::boolean(mesh, other, kind, &r);
   if (r.non_manifold_result)
     log_line(c, op, "the result is non-manifold (the solids touch along edges or at vertices): " +
                         std::to_string(r.split_elements) + " vertex copies keep the mesh valid");

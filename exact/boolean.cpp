@@ -12,8 +12,9 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <functional>
+#include <future>
 #include <map>
-#include <thread>
 
 #include "approx/disjoint_sets.h"
 #include "approx/errors.h"
@@ -277,24 +278,31 @@ size_t count_vertex_copies(const SurfaceMesh& mesh) {
 }
 }  // namespace
 
-void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::string& operand, bool* reoriented,
-                   const Mesh* doubles) {
+namespace {
+std::string self_intersection_message(const std::string& what) {
+  return what + " intersects itself; remove the intersections with -fixintersections first";
+}
+
+// On the double coordinates when the mesh is them: the same exact predicates, without the exact
+// kernel's lazy numbers.
+bool self_intersects(const ExactMesh& exact_mesh, const Mesh* doubles) {
+  return doubles ? count_self_intersections(*doubles) > 0 : PMP::does_self_intersect(exact_mesh.impl().mesh);
+}
+
+// prepare_solid without the search for self-intersections: fanned, closed, bounding a volume and
+// facing out. A mesh that cannot be oriented is searched first, so that one which intersects
+// itself is refused for that, the cause.
+void prepare_closed_and_oriented(ExactMesh& exact_mesh, const std::string& what, bool* reoriented, const Mesh* doubles) {
   SurfaceMesh& mesh = exact_mesh.impl().mesh;
   fan_triangulate(mesh);
   if (reoriented) *reoriented = false;
   if (mesh.is_empty()) return;
-  const std::string what = op + ": " + operand;
   if (!exact_mesh.is_closed())
     throw PreconditionError(what + " is not closed (it has boundary edges), so it bounds no volume; close it with "
                             "-fixcracks or -fixholes first");
-  if (!exact_mesh.free_of_self_intersections) {
-    // On the double coordinates when the mesh is them: the same exact predicates, without the
-    // exact kernel's lazy numbers.
-    if (doubles ? count_self_intersections(*doubles) > 0 : PMP::does_self_intersect(mesh))
-      throw PreconditionError(what + " intersects itself; remove the intersections with -fixintersections first");
-    exact_mesh.free_of_self_intersections = true;
-  }
   if (!PMP::does_bound_a_volume(mesh)) {
+    if (!exact_mesh.free_of_self_intersections && self_intersects(exact_mesh, doubles))
+      throw PreconditionError(self_intersection_message(what));
     PMP::orient_to_bound_a_volume(mesh);
     if (!PMP::does_bound_a_volume(mesh))
       throw PreconditionError(what + " does not bound a volume (its shells cannot be oriented consistently)");
@@ -307,30 +315,77 @@ void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::stri
   }
 }
 
-void prepare_solids(const std::string& op, SolidOperand& first, SolidOperand& second) {
-  std::exception_ptr second_failure;
-  std::thread second_worker([&] {
-    try {
-      prepare_solid(*second.mesh, op, second.name, &second.reoriented, second.doubles);
-    } catch (...) {
-      second_failure = std::current_exception();
+void boolean_then_commit(ExactMesh& a, SurfaceMesh& second, BooleanOp op, BooleanReport* report, bool force_general_path,
+                         bool checks_pending, const std::function<void()>& await_checks);
+}  // namespace
+
+void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::string& operand, bool* reoriented,
+                   const Mesh* doubles) {
+  const std::string what = op + ": " + operand;
+  prepare_closed_and_oriented(exact_mesh, what, reoriented, doubles);
+  if (exact_mesh.impl().mesh.is_empty() || exact_mesh.free_of_self_intersections) return;
+  if (self_intersects(exact_mesh, doubles)) throw PreconditionError(self_intersection_message(what));
+  exact_mesh.free_of_self_intersections = true;
+}
+
+void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, BooleanReport* report) {
+  const std::string name = op_name(op);
+  SolidOperand* operands[2] = {&first, &second};
+  // The searches for self-intersections are most of the checks' time. Those on double meshes run on
+  // another thread while the boolean runs, and the result is kept only if they find nothing; one
+  // on an exact mesh runs first, as its lazy numbers are shared with the boolean's copies.
+  std::vector<SolidOperand*> search_beside;
+  for (SolidOperand* operand : operands) {
+    const std::string what = name + ": " + operand->name;
+    prepare_closed_and_oriented(*operand->mesh, what, &operand->reoriented, operand->doubles);
+    if (operand->mesh->impl().mesh.is_empty() || operand->mesh->free_of_self_intersections) continue;
+    if (operand->doubles) {
+      search_beside.push_back(operand);
+    } else {
+      if (self_intersects(*operand->mesh, nullptr)) throw PreconditionError(self_intersection_message(what));
+      operand->mesh->free_of_self_intersections = true;
     }
+  }
+  // The worker returns the first operand found to intersect itself, or none. The future's
+  // destructor waits for it on every path out, exceptions included.
+  std::future<SolidOperand*> crossing = std::async(std::launch::async, [search_beside]() -> SolidOperand* {
+    for (SolidOperand* operand : search_beside)
+      if (count_self_intersections(*operand->doubles) > 0) return operand;
+    return nullptr;
   });
+  bool awaited = false;
+  auto await_checks = [&] {
+    if (awaited) return;
+    awaited = true;
+    if (SolidOperand* operand = crossing.get()) throw PreconditionError(self_intersection_message(name + ": " + operand->name));
+    for (SolidOperand* operand : search_beside) operand->mesh->free_of_self_intersections = true;
+  };
   try {
-    prepare_solid(*first.mesh, op, first.name, &first.reoriented, first.doubles);
+    boolean_then_commit(*first.mesh, second.mesh->impl().mesh, op, report, false, !search_beside.empty(), await_checks);
+  } catch (const PreconditionError&) {
+    throw;
   } catch (...) {
-    second_worker.join();
+    await_checks();  // an operand that intersects itself explains whatever the boolean made of it
     throw;
   }
-  second_worker.join();
-  if (second_failure) std::rethrow_exception(second_failure);
 }
 
 void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report, bool force_general_path) {
+  SurfaceMesh second = b.impl().mesh;
+  boolean_then_commit(a, second, op, report, force_general_path, false, [] {});
+}
+
+namespace {
+// boolean(), calling `await_checks` before it runs the general path and before it replaces `a`:
+// checks running beside it may still refuse the operands. Both meshes are corefined in place
+// (CGAL's fastest use, without copies): `second` is consumed, and `a`, when refused, holds the
+// same solid with the intersection edges inserted.
+void boolean_then_commit(ExactMesh& a, SurfaceMesh& second, BooleanOp op, BooleanReport* report, bool force_general_path,
+                         bool checks_pending, const std::function<void()>& await_checks) {
   BooleanReport r;
   SurfaceMesh& first = a.impl().mesh;
-  const SurfaceMesh& second = b.impl().mesh;
   if (first.is_empty() || second.is_empty()) {
+    await_checks();
     // An empty solid: the union is the other one, the intersection empty, a - {} = a, {} - b = {}.
     if (op == BooleanOp::Union && first.is_empty()) first = second;
     else if (op == BooleanOp::Intersection) first.clear();
@@ -340,13 +395,16 @@ void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* repo
   SurfaceMesh result;
   bool manifold = false;
   if (!force_general_path) {
-    SurfaceMesh a_copy = first, b_copy = second;
+    // While an operand's search is pending, CGAL checks the faces it cuts, so that one which
+    // intersects itself there is refused instead of corefined.
+    const auto guard = PMP::parameters::throw_on_self_intersection(checks_pending);
     switch (op) {
-      case BooleanOp::Union: manifold = PMP::corefine_and_compute_union(a_copy, b_copy, result); break;
-      case BooleanOp::Intersection: manifold = PMP::corefine_and_compute_intersection(a_copy, b_copy, result); break;
-      case BooleanOp::Difference: manifold = PMP::corefine_and_compute_difference(a_copy, b_copy, result); break;
+      case BooleanOp::Union: manifold = PMP::corefine_and_compute_union(first, second, result, guard); break;
+      case BooleanOp::Intersection: manifold = PMP::corefine_and_compute_intersection(first, second, result, guard); break;
+      case BooleanOp::Difference: manifold = PMP::corefine_and_compute_difference(first, second, result, guard); break;
     }
   }
+  await_checks();
   if (manifold) {
     // CGAL's builder leaves a vertex where the result touches itself at a point with two fans.
     r.split_elements = PMP::duplicate_non_manifold_vertices(result);
@@ -367,5 +425,6 @@ void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* repo
   a.free_of_self_intersections = true;
   if (report) *report = r;
 }
+}  // namespace
 
 }  // namespace meshpro::exact

@@ -23,18 +23,21 @@ struct BooleanReport {
 void prepare_solid(ExactMesh& mesh, const std::string& op, const std::string& operand, bool* reoriented = nullptr,
                    const Mesh* doubles = nullptr);
 
-// One operand of a boolean for prepare_solids: prepare_solid's arguments.
+// One operand of checked_boolean: prepare_solid's arguments.
 struct SolidOperand {
   ExactMesh* mesh;
   std::string name;
   const Mesh* doubles = nullptr;
-  bool reoriented = false;  // set by prepare_solids
+  bool reoriented = false;  // set by checked_boolean
 };
 
-// prepare_solid on both operands, the second on another thread: the checks (self-intersection
-// searches, mostly) are independent, and on two cores this halves their wait. When both fail, the
-// first operand's error is the one thrown.
-void prepare_solids(const std::string& op, SolidOperand& first, SolidOperand& second);
+// prepare_solid on both operands, then `boolean` (first = first OP second), as the pipeline runs
+// a boolean. The searches for self-intersections on double meshes run on another thread beside the
+// boolean, which on two cores hides most of their time; the result replaces the first operand only
+// once they have found nothing (refused, it holds the same solid, perhaps cut along the other's
+// surface). The second operand is consumed: corefined in place, without a copy. Both operands' closedness and orientation are checked before
+// either's self-intersections; the first failure in that order is the error thrown.
+void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, BooleanReport* report = nullptr);
 
 // Replaces `a` by a OP b. Both must have passed prepare_solid. The result is closed, free of
 // self-intersections and outward-oriented; where the true result is non-manifold (solids touching

@@ -5,8 +5,10 @@
 #include <cmath>
 #include <random>
 
+#include "approx/analysis.h"
 #include "approx/errors.h"
 #include "approx/io.h"
+#include "approx/parametric.h"
 #include "approx/primitives.h"
 #include "approx/transform.h"
 #include "exact/boolean.h"
@@ -312,6 +314,66 @@ TEST(BooleanPreconditions, InsideOutOperandIsReoriented) {
   prepare_solid(e, "-union", "inverted", &reoriented);
   EXPECT_TRUE(reoriented);
   EXPECT_EQ(exact_volume(e).to_double(), 1.0);
+}
+
+// checked_boolean searches the operands beside the boolean and keeps its result only if they pass.
+struct CheckedCase {
+  Mesh first, second;
+  ExactMesh x, y;
+  SolidOperand a, b;
+  CheckedCase(Mesh f, Mesh s) : first(std::move(f)), second(std::move(s)), x(first), y(second), a{&x, "A", &first}, b{&y, "B", &second} {}
+};
+
+// A unit cube at `at` with its top corner pulled down through its bottom face: one closed,
+// outward-facing shell (so it passes the orientation checks) that crosses itself.
+Mesh dented_cube(const Vec3& at) {
+  Mesh m = box(at, at + Vec3{1, 1, 1});
+  m.set_position(6, at + Vec3{0.8, 0.8, -0.6});
+  return m;
+}
+
+TEST(CheckedBoolean, AgreesWithPrepareThenBoolean) {
+  CheckedCase c(unit_cube(), rotated(unit_cube(), 0.4, {0.5, 0.5, 0.5}, {1, 1, 0}));
+  checked_boolean(c.a, c.b, BooleanOp::Union);
+  EXPECT_TRUE(c.x.free_of_self_intersections);
+  const ExactMesh expected = compute(solid(unit_cube()), solid(rotated(unit_cube(), 0.4, {0.5, 0.5, 0.5}, {1, 1, 0})),
+                                     BooleanOp::Union);
+  EXPECT_EQ(exact_volume(c.x), exact_volume(expected));
+  EXPECT_EQ(c.x.num_faces(), expected.num_faces());
+}
+
+TEST(CheckedBoolean, SelfIntersectingOperandIsRefusedAndTheFirstKept) {
+  // Crossing where the operands meet (CGAL's own guard sees it) and far from it (only the search does).
+  for (const Vec3& at : {Vec3{0.5, 0.2, 0.3}, Vec3{5, 5, 5}}) {
+    ASSERT_GT(count_self_intersections(dented_cube(at)), 0u);
+    Mesh second = box({0.5, 0.5, 0.5}, {1.5, 1.5, 1.5});
+    append_mesh(second, dented_cube(at));
+    CheckedCase c(unit_cube(), second);
+    try {
+      checked_boolean(c.a, c.b, BooleanOp::Union);
+      FAIL() << "accepted a self-intersecting operand";
+    } catch (const PreconditionError& error) {
+      EXPECT_NE(std::string(error.what()).find("-union: B intersects itself"), std::string::npos) << error.what();
+    }
+    // Not replaced: the same closed unit cube, perhaps cut along the other's surface.
+    EXPECT_TRUE(c.x.is_closed());
+    EXPECT_EQ(exact_volume(c.x).to_double(), 1.0);
+    EXPECT_EQ(bounding_box(round_to_mesh(c.x, "test")).max, (Vec3{1, 1, 1}));
+  }
+}
+
+TEST(CheckedBoolean, OpenOperandIsNamedBeforeTheOthersCrossings) {
+  Mesh open = unit_cube();
+  PolygonSoup s = open.to_soup();
+  s.face_offsets.pop_back();  // drop the last face
+  s.face_vertices.resize(s.face_offsets.back());
+  CheckedCase c(dented_cube({0, 0, 0}), Mesh::from_soup(s));
+  try {
+    checked_boolean(c.a, c.b, BooleanOp::Intersection);
+    FAIL() << "accepted an open operand";
+  } catch (const PreconditionError& error) {
+    EXPECT_NE(std::string(error.what()).find("-intersect: B is not closed"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace
