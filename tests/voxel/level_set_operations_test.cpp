@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 #include "approx/analysis.h"
 #include "approx/errors.h"
@@ -123,13 +124,17 @@ struct ShippedPair {
   // The exact results have fins far thinner than a voxel: the distance from them to the voxel
   // result is the fins' width, which no grid can hold, so only the other direction is measured.
   bool sub_voxel_fins = false;
+  std::vector<BooleanOp> ops = {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference};
 };
 
 TEST(VoxelBoolean, AgreesWithTheExactPathOnShippedPairs) {
-  // The pairs of ../shared/meshes the exact path accepts, but two. Not EMBER 582: its exact
-  // booleans take half a minute each. Not Havocglass8: its intersection is a shell about 0.6% of
-  // the radius thick, and the voxel path loses volume there: -2.3%, -1.7% and -1.2% at 0.002,
-  // 0.001 and 0.0005 x radius (the last 20 s and 1.9 GB), its union and difference are within 1%.
+  // The pairs of ../shared/meshes the exact path accepts, but EMBER 582 (its exact booleans take
+  // half a minute each) and Havocglass8's intersection. That result is a bar about 6 x 6 in cross
+  // section, 1000 long, with a fin along one edge 0.13 to 0.5 thick (0.0002 to 0.0008 x radius),
+  // 6.3 wide and 480 long, which is 1.5% of its volume: a grid of 0.002 x radius drops the fin
+  // (its far end is 479 from the voxel result) and with it 2.3% of the volume. Remeshing the exact
+  // intersection alone comes within 1% only at 0.0005 x its radius (0.6%; 0.035% at 0.00025),
+  // and the whole glass at such a voxel needs more than 3 GB. Its difference has a thinner fin.
   const ShippedPair pairs[] = {
       {"real/booleans/ballA_ballB/ballA.off", "real/booleans/ballA_ballB/ballB.off", 0.01},
       {"real/booleans/manifold_offset34/Offset3.obj", "real/booleans/manifold_offset34/Offset4.obj", 0.01},
@@ -138,12 +143,14 @@ TEST(VoxelBoolean, AgreesWithTheExactPathOnShippedPairs) {
       {"real/booleans/mcut_057/src-mesh057.off", "real/booleans/mcut_057/cut-mesh057.off", 0.01},
       // Its operands coincide to 1e-7 over a face: the intersection keeps a fin that thin and 0.31 wide.
       {"real/booleans/mcut_042/src-mesh042.off", "real/booleans/mcut_042/cut-mesh042.off", 0.01, true},
+      {"real/booleans/manifold_havocglass8/Havocglass8_left.obj", "real/booleans/manifold_havocglass8/Havocglass8_right.obj",
+       0.002, true, {BooleanOp::Union, BooleanOp::Difference}},
   };
   for (const ShippedPair& pair : pairs) {
     const Mesh a = read_mesh(testing::mesh_path(pair.first)), b = read_mesh(testing::mesh_path(pair.second));
     const double h = pair.voxel_size * bounding_box(a).radius();
     const double smaller_operand = std::min(volume(a), volume(b));
-    for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
+    for (BooleanOp op : pair.ops) {
       exact::ExactMesh x(a), y(b);
       exact::prepare_solid(x, "-test", pair.first);
       exact::prepare_solid(y, "-test", pair.second);
