@@ -129,12 +129,13 @@ struct ShippedPair {
 
 TEST(VoxelBoolean, AgreesWithTheExactPathOnShippedPairs) {
   // The pairs of ../shared/meshes the exact path accepts, but EMBER 582 (its exact booleans take
-  // half a minute each) and Havocglass8's intersection. That result is a bar about 6 x 6 in cross
-  // section, 1000 long, with a fin along one edge 0.13 to 0.5 thick (0.0002 to 0.0008 x radius),
-  // 6.3 wide and 480 long, which is 1.5% of its volume: a grid of 0.002 x radius drops the fin
-  // (its far end is 479 from the voxel result) and with it 2.3% of the volume. Remeshing the exact
-  // intersection alone comes within 1% only at 0.0005 x its radius (0.6%; 0.035% at 0.00025),
-  // and the whole glass at such a voxel needs more than 3 GB. Its difference has a thinner fin.
+  // half a minute each) and Havocglass8's intersection. That result has a fin along one edge 0.13
+  // to 0.2 thick (0.0002 to 0.0003 x radius), 6.3 wide and about 470 long. A grid of 0.002 x radius
+  // drops it (its far end is 479 from the voxel result), and the result loses 2.3% of its volume
+  // (1.7% at 0.001, 1.2% at 0.0005). Remeshing the exact intersection alone loses 2.0%, 1.6%, 0.6%
+  // and 0.035% at 0.002, 0.001, 0.0005 and 0.00025 x its own radius: only voxels near the fin's
+  // thickness hold it, and the whole glass at such a voxel needs more than 3 GB. Its difference
+  // keeps a fin too, so only the distance from the voxel result is measured.
   const ShippedPair pairs[] = {
       {"real/booleans/ballA_ballB/ballA.off", "real/booleans/ballA_ballB/ballB.off", 0.01},
       {"real/booleans/manifold_offset34/Offset3.obj", "real/booleans/manifold_offset34/Offset4.obj", 0.01},
