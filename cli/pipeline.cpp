@@ -142,8 +142,8 @@ void load_file_arguments(Invocation& inv) {
 
 void run_steps(Context& context, const std::vector<Step>& steps) {
   for (const Step& step : steps) {
+    if (step.op->uses == Operation::Uses::Doubles) settle_exact_mesh(context);  // logs its own time
     const auto t0 = std::chrono::steady_clock::now();
-    if (step.op->uses == Operation::Uses::Doubles) settle_exact_mesh(context);
     step.op->run(context, step.args);
     if (step.op->uses == Operation::Uses::Exact) context.exact_producer = step.op->name;
     if (step.op->changes_mesh) {

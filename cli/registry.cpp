@@ -1,6 +1,8 @@
 #include "cli/registry.h"
 
 #include <algorithm>
+#include <chrono>
+#include <cstdio>
 #include <ostream>
 #include <sstream>
 
@@ -359,9 +361,15 @@ std::vector<Operation> make_registry() {
 void settle_exact_mesh(Context& c) {
   if (!c.exact_mesh) return;
   exact::RoundingReport report;
+  const auto start = std::chrono::steady_clock::now();
   c.mesh = exact::round_to_mesh(*c.exact_mesh, c.exact_producer, &report);
   c.exact_mesh.reset();
-  log_line(c, c.exact_producer, report.summary().empty() ? "" : "rounding to double: " + report.summary());
+  // Checking what rounding broke can take long on results with many constructed points: say so.
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.3f s",
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  const std::string summary = report.summary();
+  log_line(c, c.exact_producer, "rounding to double, checked exactly: " + std::string(seconds) + (summary.empty() ? "" : ", " + summary));
 }
 
 exact::ExactMesh& exact_working_mesh(Context& c) {

@@ -252,6 +252,12 @@ TEST(ExactPipeline, ConsecutiveExactOperationsRoundOnceAtTheEnd) {
     EXPECT_NE(r.err.substr(at, r.err.find('\n', at) - at).find("(exact)"), std::string::npos) << r.err;
   }
   EXPECT_EQ(r.err.find("-info: 0.000 s -> 0 vertices"), std::string::npos);
+  // Rounded once, before -info, under the name of the step that made the exact mesh, with its time.
+  const std::string rounded = "meshpro: -cropcap: rounding to double, checked exactly: ";
+  const size_t rounding = r.err.find(rounded);
+  ASSERT_NE(rounding, std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("rounding to double", rounding + rounded.size()), std::string::npos) << r.err;
+  EXPECT_LT(rounding, r.err.find("meshpro: -info: ")) << r.err;
   EXPECT_NE(r.out.find("closed: yes"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("self-intersections: 0 face pairs"), std::string::npos) << r.out;
   const Mesh written = read_mesh(temp("exact.off"));
