@@ -32,11 +32,11 @@ struct SolidOperand {
 };
 
 // prepare_solid on both operands, then `boolean` (first = first OP second), as the pipeline runs
-// a boolean. The searches for self-intersections on double meshes run on another thread beside the
-// boolean, which on two cores hides most of their time; the result replaces the first operand only
-// once they have found nothing (refused, it holds the same solid, perhaps cut along the other's
-// surface). The second operand is consumed: corefined in place, without a copy. Both operands' closedness and orientation are checked before
-// either's self-intersections; the first failure in that order is the error thrown.
+// a boolean. Both operands' closedness and orientation are checked first; the first failure in that
+// order is the error thrown. Their searches for self-intersections on the double meshes then run on
+// another thread beside the boolean, which on two cores hides most of their time, and the result
+// replaces the first operand only once they have found nothing (refused, it holds the same solid,
+// perhaps cut along the other's surface). The second operand is consumed: corefined in place.
 void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, BooleanReport* report = nullptr);
 
 // Replaces `a` by a OP b. Both must have passed prepare_solid. The result is closed, free of
