@@ -333,7 +333,7 @@ void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, Bo
   SolidOperand* operands[2] = {&first, &second};
   // The searches for self-intersections are most of the checks' time. Those on double meshes run on
   // another thread while the boolean runs, and the result is kept only if they find nothing; one
-  // on an exact mesh runs first, as its lazy numbers are shared with the boolean's copies.
+  // on an exact mesh runs first, as the boolean changes that mesh (and its lazy numbers) meanwhile.
   std::vector<SolidOperand*> search_beside;
   for (SolidOperand* operand : operands) {
     const std::string what = name + ": " + operand->name;
