@@ -47,10 +47,6 @@ void check_choice(const std::string& op, const Param& p, const std::string& toke
 
 std::string counts(const Context& c) { return c.exact_mesh ? mesh_counts(*c.exact_mesh) + " (exact)" : mesh_counts(c.mesh); }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // Throws PreconditionError when an operation produced a NaN or infinite coordinate.
 void check_finite(const Mesh& mesh, const std::string& op) {
   for (Index v = 0; v < mesh.num_vertices(); ++v)

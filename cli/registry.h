@@ -1,6 +1,7 @@
 #pragma once
 // The one registry of operations. `meshpro -help`, the argument parser and the viewer's menu are
 // all generated from it: an operation is added here and nowhere else.
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
@@ -78,6 +79,9 @@ const std::vector<Operation>& operations();
 // Rounds the exact working mesh into Context::mesh (checked; see exact::round_to_mesh) and drops
 // it. Nothing to do when there is none.
 void settle_exact_mesh(Context& context);
+
+// Seconds from t0 to now, for -v's timings.
+double seconds_since(std::chrono::steady_clock::time_point t0);
 // The working mesh as an exact mesh, converted from the double one if it is not exact yet.
 exact::ExactMesh& exact_working_mesh(Context& context);
 const Operation* find_operation(std::string_view name);  // name without '-'; nullptr if unknown

@@ -289,6 +289,12 @@ bool self_intersects(const ExactMesh& exact_mesh, const Mesh* doubles) {
   return doubles ? count_self_intersections(*doubles) > 0 : PMP::does_self_intersect(exact_mesh.impl().mesh);
 }
 
+// Refuses a mesh that intersects itself; one that passes is marked free of self-intersections.
+void search_for_self_intersections(ExactMesh& exact_mesh, const std::string& what, const Mesh* doubles) {
+  if (self_intersects(exact_mesh, doubles)) throw PreconditionError(self_intersection_message(what));
+  exact_mesh.free_of_self_intersections = true;
+}
+
 // prepare_solid without the search for self-intersections: fanned, closed, bounding a volume and
 // facing out. A mesh that cannot be oriented is searched first, so that one which intersects
 // itself is refused for that, the cause.
@@ -324,8 +330,7 @@ void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::stri
   const std::string what = op + ": " + operand;
   prepare_closed_and_oriented(exact_mesh, what, reoriented, doubles);
   if (exact_mesh.impl().mesh.is_empty() || exact_mesh.free_of_self_intersections) return;
-  if (self_intersects(exact_mesh, doubles)) throw PreconditionError(self_intersection_message(what));
-  exact_mesh.free_of_self_intersections = true;
+  search_for_self_intersections(exact_mesh, what, doubles);
 }
 
 void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, BooleanReport* report) {
@@ -339,18 +344,14 @@ void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, Bo
     const std::string what = name + ": " + operand->name;
     prepare_closed_and_oriented(*operand->mesh, what, &operand->reoriented, operand->doubles);
     if (operand->mesh->impl().mesh.is_empty() || operand->mesh->free_of_self_intersections) continue;
-    if (operand->doubles) {
-      search_beside.push_back(operand);
-    } else {
-      if (self_intersects(*operand->mesh, nullptr)) throw PreconditionError(self_intersection_message(what));
-      operand->mesh->free_of_self_intersections = true;
-    }
+    if (operand->doubles) search_beside.push_back(operand);
+    else search_for_self_intersections(*operand->mesh, what, nullptr);
   }
   // The worker returns the first operand found to intersect itself, or none. The future's
   // destructor waits for it on every path out, exceptions included.
   std::future<SolidOperand*> crossing = std::async(std::launch::async, [search_beside]() -> SolidOperand* {
     for (SolidOperand* operand : search_beside)
-      if (count_self_intersections(*operand->doubles) > 0) return operand;
+      if (count_self_intersections(*operand->doubles) > 0) return operand;  // doubles only: the boolean changes the exact meshes
     return nullptr;
   });
   bool awaited = false;
