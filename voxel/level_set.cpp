@@ -1,5 +1,6 @@
 #include "voxel/level_set.h"
 
+#include <openvdb/math/Proximity.h>
 #include <openvdb/openvdb.h>
 #include <openvdb/tools/Composite.h>
 #include <openvdb/tools/LevelSetMeasure.h>
@@ -7,8 +8,11 @@
 #include <openvdb/tools/SignedFloodFill.h>
 #include <openvdb/tools/VolumeToMesh.h>
 #include <openvdb/tree/LeafManager.h>
+#include <tbb/concurrent_vector.h>
+#include <tbb/parallel_for.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -107,6 +111,80 @@ void sign_by_winding_number(openvdb::FloatGrid& grid, const Mesh& mesh) {
   openvdb::tools::signedFloodFill(grid.tree());
 }
 
+// OpenVDB signs a closed mesh by flooding the outside through the voxels the surface does not
+// cross, and calls inside what the flood misses. A crevice narrower than about two voxels is
+// crossed everywhere, so the flood never enters it and the crevice is filled: on EMBER case 582's
+// operand a 37-degree groove was filled 3.3 voxels deep, and a cavity behind a narrow neck would be
+// filled whole. So each voxel signed inside is checked against the side of the closest polygon
+// OpenVDB found for it; only where that says outside is the winding number asked, and it decides
+// (the polygon's side alone would mislead near a shell inside another shell, or past a sharp
+// edge). Voxels within a hundredth of a voxel of the surface or of their polygon's plane keep
+// their sign (a vertex of the mesh can sit on a voxel, where the winding number is undefined),
+// and so do those it leaves in doubt. Returns how many voxels changed sign.
+size_t correct_signs_by_nearest_polygon(openvdb::FloatGrid& grid, const openvdb::Int32Grid& nearest_polygon,
+                                        const MeshAdapter& adapter, const Mesh& mesh) {
+  using Leaf = openvdb::FloatTree::LeafNodeType;
+  auto corner = [&](size_t polygon, size_t k) {
+    openvdb::Vec3d p;
+    adapter.getIndexSpacePoint(polygon, k, p);
+    return p;
+  };
+  // Outward or inward as a whole, by the enclosed volume's sign (in index space; only its sign counts).
+  double six_volume = 0;
+  for (size_t n = 0; n < adapter.polygonCount(); ++n)
+    for (size_t k = 1; k + 1 < adapter.vertexCount(n); ++k)
+      six_volume += corner(n, 0).dot(corner(n, k).cross(corner(n, k + 1)));
+  const double outward = six_volume < 0 ? -1 : 1;
+  // In voxels: positive outside the closest polygon's plane, negative inside.
+  auto side_of_nearest = [&](const openvdb::Vec3d& p, size_t polygon) {
+    double best = std::numeric_limits<double>::infinity(), side = 0;
+    for (size_t k = 1; k + 1 < adapter.vertexCount(polygon); ++k) {
+      const openvdb::Vec3d a = corner(polygon, 0), b = corner(polygon, k), c = corner(polygon, k + 1);
+      openvdb::Vec3d uvw;
+      const openvdb::Vec3d q = openvdb::math::closestPointOnTriangleToPoint(a, b, c, p, uvw);
+      const double distance = (p - q).lengthSqr();
+      const openvdb::Vec3d normal = (b - a).cross(c - a);
+      const double length = normal.length();
+      if (distance < best && length > 0) best = distance, side = (p - q).dot(normal) / length;
+    }
+    return outward * side;
+  };
+  constexpr double kOnSurface = 0.01;  // voxels
+  const float on_surface = static_cast<float>(kOnSurface * grid.voxelSize()[0]);
+  tbb::concurrent_vector<std::pair<Leaf*, openvdb::Index>> disputed;
+  openvdb::tree::LeafManager<openvdb::FloatTree> leaves(grid.tree());
+  leaves.foreach([&](Leaf& leaf, size_t) {
+    const auto* polygons = nearest_polygon.tree().probeConstLeaf(leaf.origin());
+    if (!polygons) return;
+    for (auto it = leaf.beginValueOn(); it; ++it) {
+      if (*it > -on_surface) continue;  // the flood reached it: outside, or on the surface
+      const openvdb::Int32 polygon = polygons->getValue(it.pos());
+      if (polygon < 0 || static_cast<size_t>(polygon) >= adapter.polygonCount()) continue;
+      const openvdb::Coord ijk = it.getCoord();
+      const double side = side_of_nearest(openvdb::Vec3d(ijk.x(), ijk.y(), ijk.z()), static_cast<size_t>(polygon));
+      if (side > kOnSurface) disputed.push_back({&leaf, it.pos()});
+    }
+  });
+  if (disputed.empty()) return 0;
+  const WindingNumber winding(mesh);
+  const openvdb::math::Transform& transform = grid.transform();
+  std::atomic<size_t> flipped{0};
+  tbb::parallel_for(size_t(0), disputed.size(), [&](size_t i) {
+    Leaf& leaf = *disputed[i].first;
+    const openvdb::Index pos = disputed[i].second;
+    const openvdb::Vec3d p = transform.indexToWorld(leaf.offsetToGlobalCoord(pos));
+    const double w = std::abs(winding(Vec3{p.x(), p.y(), p.z()}));
+    if (w < 0.25) {
+      leaf.setValueOnly(pos, -leaf.getValue(pos));
+      ++flipped;
+    }
+  });
+  // A cavity behind a narrow neck is flooded by nothing: its band voxels are now outside, and
+  // the inactive tiles inside it follow them.
+  if (flipped > 0) openvdb::tools::signedFloodFill(grid.tree());
+  return flipped;
+}
+
 double signed_volume(const std::vector<openvdb::Vec3s>& points, const std::vector<openvdb::Vec3I>& triangles,
                      const std::vector<openvdb::Vec4I>& quads) {
   auto tet = [&](unsigned a, unsigned b, unsigned c) {
@@ -160,6 +238,7 @@ const char* signing_name(Signing signing) {
 struct LevelSet::Impl {
   openvdb::FloatGrid::Ptr grid;
   Signing signing = Signing::FloodFill;
+  size_t resigned_voxels = 0;
   double voxel_size = 0;
 };
 
@@ -181,9 +260,14 @@ LevelSet::LevelSet(const Mesh& mesh, const LevelSetOptions& options) : impl_(std
   const MeshAdapter adapter(mesh, h);
   ProgressInterrupter interrupter(options.progress_label);
   if (impl_->signing == Signing::FloodFill) {
+    // OpenVDB would drop the band of surfaces its flood leaves inside (taking them for the inner
+    // parts of overlapping shells), and with it the band around a cavity behind a narrow neck,
+    // whose sign the winding number below restores. Inner shells stay inside by that number too.
+    openvdb::Int32Grid nearest_polygon;
     impl_->grid = openvdb::tools::meshToVolume<openvdb::FloatGrid>(
         interrupter, adapter, *transform, static_cast<float>(options.exterior_band),
-        static_cast<float>(options.interior_band));
+        static_cast<float>(options.interior_band), openvdb::tools::DISABLE_INTERSECTING_VOXEL_REMOVAL, &nearest_polygon);
+    impl_->resigned_voxels = correct_signs_by_nearest_polygon(*impl_->grid, nearest_polygon, adapter, mesh);
   } else {
     // The distance field is unsigned (one band width), the sign comes from the winding number.
     const float band = static_cast<float>(std::max(options.exterior_band, options.interior_band));
@@ -198,6 +282,7 @@ LevelSet::~LevelSet() = default;
 LevelSet::LevelSet(LevelSet&&) noexcept = default;
 LevelSet& LevelSet::operator=(LevelSet&&) noexcept = default;
 
+size_t LevelSet::resigned_voxels() const { return impl_->resigned_voxels; }
 Signing LevelSet::signing() const { return impl_->signing; }
 double LevelSet::voxel_size() const { return impl_->voxel_size; }
 size_t LevelSet::active_voxels() const { return static_cast<size_t>(impl_->grid->activeVoxelCount()); }

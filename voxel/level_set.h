@@ -41,7 +41,8 @@ struct ExtractionReport {
 class LevelSet {
  public:
   // A closed mesh (every edge with two faces; self-intersecting or several overlapping shells
-  // allowed) is signed by flood fill from the outside, where the union of the shells is inside.
+  // allowed) is signed by flood fill from the outside, where the union of the shells is inside,
+  // and the winding number settles the voxels where that disagrees with their nearest polygon.
   // A mesh with boundary edges (holes, cracks, loose patches) is signed by its winding number,
   // which closes gaps up to a few voxels wide. Throws PreconditionError for a non-positive voxel
   // size, a mesh without faces, or a grid too large for OpenVDB's integer coordinates.
@@ -51,6 +52,9 @@ class LevelSet {
   LevelSet& operator=(LevelSet&&) noexcept;
 
   Signing signing() const;
+  // Voxels of a flood-filled level set whose sign the winding number corrected: the air of
+  // crevices, and of cavities behind necks, too narrow for OpenVDB's flood from the outside to enter.
+  size_t resigned_voxels() const;
   double voxel_size() const;
   size_t active_voxels() const;
   double volume() const;  // of the solid, measured on the level set

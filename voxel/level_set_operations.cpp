@@ -86,6 +86,7 @@ Mesh run_pipeline(const std::vector<Operand>& operands, const std::vector<Boolea
       const Operand& o = operands[k];
       LevelSet level_set = rasterize(*o.mesh, s, o.what, widening(o) * o.exterior, widening(o) * o.interior);
       report.signings.push_back(level_set.signing());
+      report.resigned_voxels += level_set.resigned_voxels();
       timer.done("voxelize " + o.what);
       if (!result) {
         result = std::make_unique<LevelSet>(std::move(level_set));
@@ -137,6 +138,8 @@ std::string VoxelReport::summary() const {
   }
   s += "signed by ";
   for (size_t k = 0; k < signings.size(); ++k) s += (k ? " / " : "") + std::string(signing_name(signings[k]));
+  if (resigned_voxels)
+    s += "; " + std::to_string(resigned_voxels) + " voxels in crevices the flood fill missed signed by winding number";
   if (split_vertices) s += "; " + std::to_string(split_vertices) + " pinched vertices split";
   if (dropped_slivers) s += "; " + std::to_string(dropped_slivers) + " sliver shells enclosing no voxel dropped";
   if (band_widening > 1) s += "; narrow band widened " + std::to_string(static_cast<int>(band_widening)) + "x to close holes";

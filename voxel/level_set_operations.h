@@ -23,6 +23,7 @@ struct VoxelReport {
   size_t active_voxels = 0;  // of the final grid
   std::vector<std::pair<std::string, double>> stage_seconds;
   std::vector<Signing> signings;  // of each rasterized mesh
+  size_t resigned_voxels = 0;     // voxels of crevices the flood fill missed, signed by winding number
   size_t split_vertices = 0;      // pinched isosurface vertices split apart
   size_t dropped_slivers = 0;     // shells enclosing less than a quarter voxel, dropped
   double band_widening = 1;       // factor the narrow band grew by to close an open input

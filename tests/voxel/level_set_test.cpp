@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <vector>
 
 #include "approx/analysis.h"
 #include "approx/errors.h"
@@ -27,6 +29,66 @@ TEST(LevelSet, UnitCubeVolumeWithinOnePercent) {
   EXPECT_NEAR(cube.volume(), 1.0, 0.01);
   EXPECT_GT(cube.active_voxels(), 0u);
   EXPECT_EQ(cube.signing(), voxel::Signing::FloodFill);
+  EXPECT_EQ(cube.resigned_voxels(), 0u);  // its edges mislead the nearest-polygon test; the winding number agrees
+}
+
+// A unit cube (z from 0 to 1) with a V-groove down its top along z: opening `degrees`, apex at
+// (0.5, 1 - depth). Caps are fanned from the apex, which sees every corner of the notched square.
+Mesh grooved_cube(double degrees, double depth) {
+  const double half_width = depth * std::tan(degrees / 2 * kPi / 180);
+  const std::vector<std::array<double, 2>> outline = {
+      {0.5, 1 - depth}, {0.5 - half_width, 1}, {0, 1}, {0, 0}, {1, 0}, {1, 1}, {0.5 + half_width, 1}};
+  PolygonSoup soup;
+  const uint32_t n = static_cast<uint32_t>(outline.size());
+  for (double z : {0.0, 1.0})
+    for (const auto& [x, y] : outline) soup.points.push_back({x, y, z});
+  for (uint32_t k = 1; k + 1 < n; ++k) {
+    soup.face_vertices.insert(soup.face_vertices.end(), {0, k + 1, k});  // z = 0, facing -z
+    soup.close_face();
+    soup.face_vertices.insert(soup.face_vertices.end(), {n, n + k, n + k + 1});
+    soup.close_face();
+  }
+  for (uint32_t k = 0; k < n; ++k) {
+    const uint32_t next = (k + 1) % n;
+    soup.face_vertices.insert(soup.face_vertices.end(), {k, next, n + next, n + k});
+    soup.close_face();
+  }
+  return Mesh::from_soup(soup);
+}
+
+// The highest point where the isosurface crosses the vertical line x = 0.5, z = 0.5: the groove's
+// floor if the grid kept it all, higher where it was filled.
+double highest_crossing_of_the_groove_plane(const Mesh& m) {
+  double highest = -1;
+  for (Index f = 0; f < m.num_faces(); ++f)
+    m.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      const Vec3 p = m.position(a), q = m.position(b), r = m.position(c);
+      // Barycentric coordinates of (0.5, 0.5) in the triangle projected on the xz-plane.
+      const double det = (q.x - p.x) * (r.z - p.z) - (r.x - p.x) * (q.z - p.z);
+      if (det == 0) return;
+      const double u = ((0.5 - p.x) * (r.z - p.z) - (r.x - p.x) * (0.5 - p.z)) / det;
+      const double v = ((q.x - p.x) * (0.5 - p.z) - (0.5 - p.x) * (q.z - p.z)) / det;
+      if (u < 0 || v < 0 || u + v > 1) return;
+      highest = std::max(highest, p.y + u * (q.y - p.y) + v * (r.y - p.y));
+    });
+  return highest;
+}
+
+TEST(LevelSet, NarrowGrooveIsKeptUntilItIsAboutAVoxelWide) {
+  // OpenVDB's flood from the outside cannot enter where the groove is narrower than about two
+  // voxels: alone it filled this one up to where it is 1.45 voxels wide (2.7 voxels deep). With the
+  // winding number signing that air, only the bottom, where no grid point lies inside the groove,
+  // is lost: up to 0.4 voxels wide (0.75 deep).
+  const double h = 0.02, degrees = 30, depth = 0.5;
+  const double width_per_height = 2 * std::tan(degrees / 2 * kPi / 180);
+  voxel::LevelSetOptions options;
+  options.voxel_size = h;
+  const voxel::LevelSet level_set(grooved_cube(degrees, depth), options);
+  EXPECT_EQ(level_set.signing(), voxel::Signing::FloodFill);
+  EXPECT_GT(level_set.resigned_voxels(), 0u);
+  const double filled = highest_crossing_of_the_groove_plane(level_set.extract({})) - (1 - depth);
+  EXPECT_GT(filled, 0);
+  EXPECT_LT(filled * width_per_height, 0.75 * h) << "filled " << filled / h << " voxels deep";
 }
 
 TEST(LevelSet, SphereVolumeConvergesAsVoxelsShrink) {
