@@ -27,8 +27,14 @@ meshpro_test(reference_tests
 meshpro_test(exact_tests
   SOURCES exact/boolean_test.cpp exact/crop_test.cpp exact/hole_filling_test.cpp exact/self_intersection_removal_test.cpp exact/self_intersections_test.cpp exact/volume_test.cpp
   LIBS meshpro_exact)
+set(voxel_test_sources voxel/level_set_test.cpp voxel/level_set_operations_test.cpp)
+if(NOT MESHPRO_SANITIZE)
+  # The sanitizer run leaves out every VoxelBoolean test (scripts/test-sanitizers.sh), and this
+  # file instantiates CGAL's exact corefinement: compiling it there would only cost CI's time.
+  list(APPEND voxel_test_sources voxel/exact_agreement_test.cpp)
+endif()
 meshpro_test(voxel_tests
-  SOURCES voxel/level_set_test.cpp voxel/level_set_operations_test.cpp
+  SOURCES ${voxel_test_sources}
   LIBS meshpro_voxel meshpro_exact CGAL::CGAL)
 add_dependencies(voxel_tests meshpro)  # the memory test measures meshpro's own peak
 meshpro_test(cli_tests
