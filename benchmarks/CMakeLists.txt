@@ -14,9 +14,11 @@ target_link_libraries(bench_ops PRIVATE meshpro_bench_harness CGAL::CGAL OpenMes
 add_executable(bench_simplify bench_simplify.cpp)
 target_link_libraries(bench_simplify PRIVATE meshpro_bench_harness CGAL::CGAL Eigen3::Eigen)
 
-# One translation unit holds every exact-kernel template of the benchmarks (slow to compile).
-add_executable(bench_peers bench_peers.cpp)
-target_link_libraries(bench_peers PRIVATE meshpro_bench_harness meshpro_exact meshpro_voxel CGAL::CGAL Eigen3::Eigen OpenVDB::openvdb TBB::tbb)
+# The peers' templates are the slowest code to compile: three translation units, so that they
+# compile side by side (bench_peers.h).
+add_executable(bench_peers bench_peers.cpp bench_peers_repairs.cpp bench_peers_voxel.cpp)
+include(CGAL_TBB_support)  # CGAL's parallel self-intersection search, in the checked CGAL union
+target_link_libraries(bench_peers PRIVATE meshpro_bench_harness meshpro_exact meshpro_voxel CGAL::CGAL CGAL::TBB_support Eigen3::Eigen OpenVDB::openvdb TBB::tbb)
 target_compile_definitions(bench_peers PRIVATE MESHPRO_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 
 add_executable(bench_report bench_report.cpp)

@@ -24,16 +24,18 @@ struct OpenMeshTraits : public OpenMesh::DefaultTraits {
 using OpenMeshPoly = OpenMesh::PolyMesh_ArrayKernelT<OpenMeshTraits>;
 using OpenMeshTri = OpenMesh::TriMesh_ArrayKernelT<OpenMeshTraits>;
 
-// Our mesh in the peers' structures, vertex for vertex and face for face.
-inline CgalMesh to_cgal(const Mesh& m) {
-  CgalMesh c;
-  c.reserve(static_cast<CgalMesh::size_type>(m.num_vertices()), static_cast<CgalMesh::size_type>(m.num_edges()),
-            static_cast<CgalMesh::size_type>(m.num_faces()));
-  for (const Vec3& p : m.positions()) c.add_vertex({p.x, p.y, p.z});
-  std::vector<CgalMesh::Vertex_index> face;
+// Our mesh in the peers' structures, vertex for vertex and face for face (any CGAL Surface_mesh:
+// the inexact-constructions kernel's by default).
+template <class TM = CgalMesh>
+TM to_cgal(const Mesh& m) {
+  TM c;
+  c.reserve(static_cast<typename TM::size_type>(m.num_vertices()), static_cast<typename TM::size_type>(m.num_edges()),
+            static_cast<typename TM::size_type>(m.num_faces()));
+  for (const Vec3& p : m.positions()) c.add_vertex(typename TM::Point(p.x, p.y, p.z));
+  std::vector<typename TM::Vertex_index> face;
   for (Index f = 0; f < m.num_faces(); ++f) {
     face.clear();
-    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(CgalMesh::Vertex_index(m.to_vertex(h))); });
+    m.for_each_face_halfedge(f, [&](Index h) { face.push_back(typename TM::Vertex_index(m.to_vertex(h))); });
     c.add_face(face);
   }
   return c;

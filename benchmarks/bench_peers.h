@@ -1,0 +1,24 @@
+#pragma once
+// bench_peers' parts, one translation unit each: the peers' templates (CGAL's exact kernel and Nef
+// polyhedra, its repairs, OpenVDB) are the slowest code of the project to compile, and apart they
+// compile side by side.
+#include <string>
+
+#include "approx/mesh.h"
+#include "harness.h"
+
+namespace meshpro::bench {
+
+// The union of a and b: meshpro's exact path (with and without its checks) against CGAL's
+// corefinement with the exact and the inexact-constructions kernel, and Nef polyhedra if asked.
+void bench_exact_union(const Options& options, const std::string& input, const Mesh& a, const Mesh& b, bool with_nef);
+
+// The voxel union of two unit spheres against OpenVDB's mesh -> level set -> CSG -> mesh called
+// directly, at r/128 and (full mode) r/256.
+void bench_voxel_union(const Options& options, const std::string& input, const Mesh& a, const Mesh& b);
+
+// Crop and cap, stitching a seam and filling a hole on a unit sphere, against CGAL's clip,
+// stitch_borders and triangulate_refine_and_fair_hole.
+void bench_repairs(const Options& options, const std::string& input, const Mesh& sphere);
+
+}  // namespace meshpro::bench

@@ -1,0 +1,122 @@
+// meshpro's crop and cap, crack stitching and hole filling against CGAL's clip, stitch_borders and
+// triangulate_refine_and_fair_hole called directly on the same sphere (bench_peers.h).
+#include <CGAL/Polygon_mesh_processing/clip.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/stitch_borders.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
+
+#include <iterator>
+#include <vector>
+
+#include "approx/analysis.h"
+#include "approx/crack_fixing.h"
+#include "bench_peers.h"
+#include "exact/crop.h"
+#include "exact/exact_mesh.h"
+#include "exact/hole_filling.h"
+#include "peers.h"
+
+namespace meshpro::bench {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+
+// The sphere without its faces above z = 0.8: one cap-shaped hole, the same for both fillers.
+Mesh with_cap_hole(const Mesh& sphere) {
+  PolygonSoup soup;
+  soup.points = sphere.positions();
+  for (Index f = 0; f < sphere.num_faces(); ++f) {
+    if (face_centroid(sphere, f).z > 0.8) continue;
+    sphere.for_each_face_halfedge(f, [&](Index h) { soup.face_vertices.push_back(sphere.to_vertex(h)); });
+    soup.close_face();
+  }
+  return Mesh::from_soup(soup);
+}
+
+}  // namespace
+
+void bench_repairs(const Options& options, const std::string& input, const Mesh& sphere) {
+  const size_t faces = sphere.num_faces();
+  // The same half: CGAL keeps the negative side of its plane, meshpro the positive side of its.
+  measure(options, "crop and cap", input, faces, "meshpro", [&] {
+    exact::ExactMesh m(sphere);
+    m.free_of_self_intersections = true;
+    const double t0 = now();
+    exact::crop(m, 0, -0.3, -1, 0.1, true);
+    const Mesh out = exact::round_to_mesh(m, "cropcap");
+    return Sample{seconds_since(t0), out.num_faces()};
+  });
+  measure(options, "crop and cap", input, faces, "CGAL clip_volume", [&] {
+    CgalMesh m = to_cgal(sphere);
+    const double t0 = now();
+    PMP::clip(m, CgalKernel::Plane_3(0, 0.3, 1, -0.1), CGAL::parameters::clip_volume(true));
+    return Sample{seconds_since(t0), m.number_of_faces()};
+  });
+  // The sphere cut along z = 0 into two halves with their own copies of the seam vertices.
+  // The same seam: the lower half's own copies of the seam vertices, then -fixcracks.
+  measure(options, "stitch a seam", input, faces, "meshpro", [&] {
+    PolygonSoup soup;
+    soup.points = sphere.positions();
+    std::vector<uint32_t> copy(soup.points.size(), UINT32_MAX);
+    for (Index f = 0; f < sphere.num_faces(); ++f) {
+      const bool lower = face_centroid(sphere, f).z < 0;
+      sphere.for_each_face_halfedge(f, [&](Index h) {
+        const Index v = sphere.to_vertex(h);
+        if (!lower) return soup.face_vertices.push_back(v);
+        // Moved by 1e-9 so that reading does not weld the copies back.
+        if (copy[v] == UINT32_MAX) copy[v] = static_cast<uint32_t>(soup.points.size()), soup.points.push_back(soup.points[v] + Vec3{1e-9, 0, 0});
+        soup.face_vertices.push_back(copy[v]);
+      });
+      soup.close_face();
+    }
+    Mesh m = Mesh::from_soup(soup);
+    const double t0 = now();
+    fix_cracks(m, 1e-6);
+    return Sample{seconds_since(t0), m.num_faces()};
+  });
+  measure(options, "stitch a seam", input, faces, "CGAL stitch_borders", [&] {
+    std::vector<CgalKernel::Point_3> points;
+    for (const Vec3& p : sphere.positions()) points.emplace_back(p.x, p.y, p.z);
+    std::vector<size_t> copy(points.size(), size_t(-1));
+    std::vector<std::vector<size_t>> polygons;
+    for (Index f = 0; f < sphere.num_faces(); ++f) {
+      std::vector<size_t> poly;
+      const bool lower = face_centroid(sphere, f).z < 0;
+      sphere.for_each_face_halfedge(f, [&](Index h) {
+        const Index v = sphere.to_vertex(h);
+        if (!lower) return poly.push_back(v);
+        if (copy[v] == size_t(-1)) copy[v] = points.size(), points.push_back(points[v]);
+        poly.push_back(copy[v]);
+      });
+      polygons.push_back(poly);
+    }
+    CgalMesh m;
+    PMP::polygon_soup_to_polygon_mesh(points, polygons, m);
+    const double t0 = now();
+    PMP::stitch_borders(m);
+    return Sample{seconds_since(t0), m.number_of_faces()};
+  });
+  measure(options, "fill a hole", input, faces, "meshpro", [&] {
+    Mesh m = with_cap_hole(sphere);
+    const double t0 = now();
+    exact::fill_holes(m);
+    return Sample{seconds_since(t0), m.num_faces()};
+  });
+  measure(options, "fill a hole", input, faces, "CGAL triangulate_refine_and_fair_hole", [&] {
+    CgalMesh m = to_cgal(with_cap_hole(sphere));
+    CgalMesh::Halfedge_index border;
+    for (auto h : m.halfedges())
+      if (m.is_border(h)) {
+        border = h;
+        break;
+      }
+    const double t0 = now();
+    std::vector<CgalMesh::Face_index> patch;
+    std::vector<CgalMesh::Vertex_index> added;
+    PMP::triangulate_refine_and_fair_hole(m, border, std::back_inserter(patch), std::back_inserter(added));
+    return Sample{seconds_since(t0), m.number_of_faces()};
+  });
+}
+
+}  // namespace meshpro::bench
