@@ -18,6 +18,7 @@ target_link_libraries(bench_simplify PRIVATE meshpro_bench_harness CGAL::CGAL Ei
 # compile side by side (bench_peers.h).
 add_executable(bench_peers bench_peers.cpp bench_peers_repairs.cpp bench_peers_voxel.cpp)
 include(CGAL_TBB_support)  # CGAL's parallel self-intersection search, in the checked CGAL union
+target_compile_options(bench_peers PRIVATE -Wno-maybe-uninitialized)  # as exact/: CGAL's own headers trip it
 target_link_libraries(bench_peers PRIVATE meshpro_bench_harness meshpro_exact meshpro_voxel CGAL::CGAL CGAL::TBB_support Eigen3::Eigen OpenVDB::openvdb TBB::tbb)
 target_compile_definitions(bench_peers PRIVATE MESHPRO_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/data")
 

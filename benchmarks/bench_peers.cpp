@@ -40,16 +40,21 @@ Mesh meshpro_union(const Mesh& a, const Mesh& b) {
   return exact::round_to_mesh(x, "union");
 }
 
-// CGAL's union as a script that promises what meshpro's -union does would call it: Epeck meshes
-// made from the doubles; each operand checked closed, free of self-intersections (CGAL's parallel
-// search) and bounding a volume; the union; the result rounded to doubles and checked for
-// zero-area and crossing faces. It repairs nothing: a failed check throws.
-size_t cgal_checked_union(const Mesh& a, const Mesh& b) {
-  CgalExactMesh x = to_cgal<CgalExactMesh>(a), y = to_cgal<CgalExactMesh>(b), out;
-  for (const CgalExactMesh* operand : {&x, &y})
-    if (!CGAL::is_closed(*operand) || PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(*operand) ||
-        !PMP::does_bound_a_volume(*operand))
+// CGAL's union called from doubles to doubles: Epeck meshes made from the operands, the union,
+// the result rounded to doubles. With `checked`, as a script that promises what meshpro's -union
+// does would call it, each check where it is cheapest: each operand checked first on its doubles
+// (exact predicates) for being closed, free of self-intersections (CGAL's parallel search) and
+// bounding a volume; the rounded result checked for zero-area and crossing faces. It repairs
+// nothing: a failed check throws.
+size_t cgal_union_from_doubles(const Mesh& a, const Mesh& b, bool checked) {
+  for (const Mesh* operand : {&a, &b}) {
+    if (!checked) break;
+    const CgalMesh doubles = to_cgal(*operand);
+    if (!CGAL::is_closed(doubles) || PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(doubles) ||
+        !PMP::does_bound_a_volume(doubles))
       throw std::runtime_error("an operand is not a solid");
+  }
+  CgalExactMesh x = to_cgal<CgalExactMesh>(a), y = to_cgal<CgalExactMesh>(b), out;
   if (!PMP::corefine_and_compute_union(x, y, out)) throw std::runtime_error("union failed");
   CgalMesh rounded;
   rounded.reserve(out.number_of_vertices(), out.number_of_edges(), out.number_of_faces());
@@ -62,6 +67,7 @@ size_t cgal_checked_union(const Mesh& a, const Mesh& b) {
     for (auto v : CGAL::vertices_around_face(out.halfedge(f), out)) corners.push_back(v);
     rounded.add_face(corners);
   }
+  if (!checked) return rounded.number_of_faces();
   std::vector<CgalMesh::Face_index> degenerate;
   PMP::degenerate_faces(rounded, std::back_inserter(degenerate));
   if (!degenerate.empty() || PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(rounded))
@@ -92,10 +98,15 @@ void bench_exact_union(const Options& options, const std::string& input, const M
     if (!PMP::corefine_and_compute_union(x, y, out)) throw std::runtime_error("union failed");
     return Sample{seconds_since(t0), out.number_of_faces()};
   });
-  // What the checks cost CGAL: beside meshpro's first row, what the conversions cost meshpro.
-  measure(options, "union", input, faces, "CGAL exact kernel, checked", [&] {
+  // CGAL from doubles to doubles, as meshpro's first row, without and with the same checks.
+  measure(options, "union", input, faces, "CGAL exact kernel doubles in and out", [&] {
     const double t0 = now();
-    const size_t out_faces = cgal_checked_union(a, b);
+    const size_t out_faces = cgal_union_from_doubles(a, b, false);
+    return Sample{seconds_since(t0), out_faces};
+  });
+  measure(options, "union", input, faces, "CGAL exact kernel checked", [&] {
+    const double t0 = now();
+    const size_t out_faces = cgal_union_from_doubles(a, b, true);
     return Sample{seconds_since(t0), out_faces};
   });
   measure(options, "union", input, faces, "CGAL inexact constructions", [&] {
