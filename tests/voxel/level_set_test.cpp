@@ -38,22 +38,20 @@ Mesh grooved_cube(double degrees, double depth) {
   const double half_width = depth * std::tan(degrees / 2 * kPi / 180);
   const std::vector<std::array<double, 2>> outline = {
       {0.5, 1 - depth}, {0.5 - half_width, 1}, {0, 1}, {0, 0}, {1, 0}, {1, 1}, {0.5 + half_width, 1}};
-  PolygonSoup soup;
   const uint32_t n = static_cast<uint32_t>(outline.size());
+  std::vector<Vec3> points;
   for (double z : {0.0, 1.0})
-    for (const auto& [x, y] : outline) soup.points.push_back({x, y, z});
+    for (const auto& [x, y] : outline) points.push_back({x, y, z});
+  std::vector<std::vector<uint32_t>> faces;
   for (uint32_t k = 1; k + 1 < n; ++k) {
-    soup.face_vertices.insert(soup.face_vertices.end(), {0, k + 1, k});  // z = 0, facing -z
-    soup.close_face();
-    soup.face_vertices.insert(soup.face_vertices.end(), {n, n + k, n + k + 1});
-    soup.close_face();
+    faces.push_back({0, k + 1, k});  // z = 0, facing -z
+    faces.push_back({n, n + k, n + k + 1});
   }
   for (uint32_t k = 0; k < n; ++k) {
     const uint32_t next = (k + 1) % n;
-    soup.face_vertices.insert(soup.face_vertices.end(), {k, next, n + next, n + k});
-    soup.close_face();
+    faces.push_back({k, next, n + next, n + k});
   }
-  return Mesh::from_soup(soup);
+  return Mesh::from_soup(testing::soup_of(std::move(points), std::move(faces)));
 }
 
 // The highest point where the isosurface crosses the vertical line x = 0.5, z = 0.5: the groove's
