@@ -6,7 +6,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstdint>
+#include <functional>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -61,25 +65,103 @@ bool triangles_intersect(const std::vector<Point>& points, const SoupTriangle& a
   return true;  // the same three points: a duplicate triangle overlaps entirely
 }
 
-// `suspect` empty: every pair is searched.
+// The faces whose boxes may overlap a suspect face's box, flagged; all of them when that cannot be
+// narrowed. The suspects go into a grid of cells as large as the largest suspect box, and a face is
+// kept when a cell its box covers holds one. Rounding moves few vertices, so the search then welds,
+// tests and boxes the faces near them instead of every face of the mesh.
+std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect) {
+  std::vector<CGAL::Bbox_3> box(mesh.num_faces());
+  CGAL::Bbox_3 suspects;  // empty
+  double cell = 0;
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    mesh.for_each_face_halfedge(f, [&](Index h) {
+      const Vec3& p = mesh.position(mesh.to_vertex(h));
+      box[f] += CGAL::Bbox_3(p.x, p.y, p.z, p.x, p.y, p.z);
+    });
+    if (!suspect[f]) continue;
+    suspects += box[f];
+    for (int axis = 0; axis < 3; ++axis) cell = std::max(cell, box[f].max(axis) - box[f].min(axis));
+  }
+  std::vector<char> all(mesh.num_faces(), 1);
+  // Point-sized suspects, or a grid too fine to index: no narrowing.
+  if (!(cell > 0)) return all;
+  std::array<int64_t, 3> last{};
+  for (int axis = 0; axis < 3; ++axis) {
+    const double cells = std::floor((suspects.max(axis) - suspects.min(axis)) / cell);
+    if (!(cells < 1e12)) return all;
+    last[axis] = static_cast<int64_t>(cells);
+  }
+  // Monotone in x, so boxes that overlap share a cell index on every axis.
+  auto cell_of = [&](double x, int axis) {
+    return std::clamp(static_cast<int64_t>(std::floor((x - suspects.min(axis)) / cell)), int64_t(0), last[axis]);
+  };
+  struct CellHash {
+    size_t operator()(const std::array<int64_t, 3>& c) const {
+      return std::hash<int64_t>()(c[0] * 73856093 ^ c[1] * 19349663 ^ c[2] * 83492791);
+    }
+  };
+  // Calls `visit` on each cell of `b`, clipped to the suspects' grid; false if `b` covers more cells
+  // than `limit`, without visiting.
+  auto for_each_cell = [&](const CGAL::Bbox_3& b, int64_t limit, auto&& visit) {
+    std::array<int64_t, 3> lo, hi;
+    int64_t count = 1;
+    for (int axis = 0; axis < 3; ++axis) {
+      lo[axis] = cell_of(b.min(axis), axis), hi[axis] = cell_of(b.max(axis), axis);
+      count *= hi[axis] - lo[axis] + 1;
+      if (count > limit) return false;
+    }
+    for (int64_t i = lo[0]; i <= hi[0]; ++i)
+      for (int64_t j = lo[1]; j <= hi[1]; ++j)
+        for (int64_t k = lo[2]; k <= hi[2]; ++k) visit(std::array<int64_t, 3>{i, j, k});
+    return true;
+  };
+  std::unordered_set<std::array<int64_t, 3>, CellHash> occupied;
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    if (suspect[f]) for_each_cell(box[f], 8, [&](const std::array<int64_t, 3>& c) { occupied.insert(c); });  // at most 2 cells per axis
+  std::vector<char> near(mesh.num_faces(), 0);
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    if (suspect[f]) {
+      near[f] = 1;
+      continue;
+    }
+    if (!CGAL::do_overlap(box[f], suspects)) continue;
+    bool found = false;
+    // A face much larger than a cell is kept rather than visited cell by cell.
+    if (!for_each_cell(box[f], 512, [&](const std::array<int64_t, 3>& c) { found = found || occupied.count(c) > 0; })) found = true;
+    near[f] = found;
+  }
+  return near;
+}
+
+// `suspect` empty: every pair is searched. Otherwise only the faces that may meet a suspect one.
 std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const std::vector<char>& suspect) {
+  const std::vector<char> searched = suspect.empty() ? std::vector<char>(mesh.num_faces(), 1) : faces_near(mesh, suspect);
   // Weld exactly equal positions, so that faces meeting at a split non-manifold vertex count as
   // sharing it, as they did in the file.
+  const size_t searched_faces = suspect.empty() ? mesh.num_faces() : std::count(searched.begin(), searched.end(), 1);
   std::vector<Point> points;
-  std::vector<Index> id(mesh.num_vertices());
+  std::vector<Index> id(mesh.num_vertices(), kInvalid);
   {
     std::unordered_map<Vec3, Index, Vec3Hash> first;
-    first.reserve(mesh.num_vertices());
-    for (Index v = 0; v < mesh.num_vertices(); ++v) {
+    first.reserve(std::min<size_t>(mesh.num_vertices(), searched_faces * 3));
+    auto weld = [&](Index v) {
+      if (id[v] != kInvalid) return;
       const Vec3& p = mesh.position(v);
       const auto [it, inserted] = first.emplace(p, static_cast<Index>(points.size()));
       if (inserted) points.emplace_back(p.x, p.y, p.z);
       id[v] = it->second;
+    };
+    if (suspect.empty()) {
+      for (Index v = 0; v < mesh.num_vertices(); ++v) weld(v);
+    } else {
+      for (Index f = 0; f < mesh.num_faces(); ++f)
+        if (searched[f]) mesh.for_each_face_halfedge(f, [&](Index h) { weld(mesh.to_vertex(h)); });
     }
   }
   std::vector<SoupTriangle> triangles;
-  triangles.reserve(mesh.num_faces() * 2);
+  triangles.reserve(searched_faces * 2);
   for (Index f = 0; f < mesh.num_faces(); ++f) {
+    if (!searched[f]) continue;
     mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
       const SoupTriangle t{{id[a], id[b], id[c]}, f};
       // Zero-area triangles have no interior to cross (and CGAL's tests reject them).

@@ -2,6 +2,10 @@
 // an independent exact-predicate checker on the files' own indices).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
+#include "approx/analysis.h"
 #include "approx/io.h"
 #include "approx/primitives.h"
 #include "approx/transform.h"
@@ -48,18 +52,33 @@ TEST(SelfIntersections, TwoOverlappingSpheresInOneMesh) {
 }
 
 TEST(SelfIntersections, TheSuspectSearchFindsExactlyThePairsWithASuspectFace) {
-  // 338 crossing pairs; every third face suspect, then none, then all.
+  // 338 crossing pairs. The suspect search looks only at faces near the suspect ones: suspects
+  // spread everywhere, a few on the crossing curve (whose partners lie only in their cells), the
+  // faces on one side of a plane, none, and all.
   const Mesh mesh = read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj"));
   const auto all = exact::self_intersecting_face_pairs(mesh);
   ASSERT_EQ(all.size(), 338u);
-  std::vector<char> suspect(mesh.num_faces(), 0);
-  for (Index f = 0; f < mesh.num_faces(); f += 3) suspect[f] = 1;
-  std::vector<std::pair<Index, Index>> expected;
-  for (const auto& pair : all)
-    if (suspect[pair.first] || suspect[pair.second]) expected.push_back(pair);
-  ASSERT_GT(expected.size(), 0u);
-  ASSERT_LT(expected.size(), all.size());
-  EXPECT_EQ(exact::self_intersecting_face_pairs(mesh, suspect), expected);
+  auto expect_pairs_with_a_suspect = [&](const std::vector<char>& suspect, const char* what) {
+    std::vector<std::pair<Index, Index>> expected;
+    for (const auto& pair : all)
+      if (suspect[pair.first] || suspect[pair.second]) expected.push_back(pair);
+    ASSERT_GT(expected.size(), 0u) << what;
+    ASSERT_LT(expected.size(), all.size()) << what;
+    EXPECT_EQ(exact::self_intersecting_face_pairs(mesh, suspect), expected) << what;
+  };
+  std::vector<char> every_third(mesh.num_faces(), 0);
+  for (Index f = 0; f < mesh.num_faces(); f += 3) every_third[f] = 1;
+  expect_pairs_with_a_suspect(every_third, "every third face");
+  std::vector<char> on_the_curve(mesh.num_faces(), 0);
+  for (size_t k = 0; k < all.size(); k += 10) on_the_curve[all[k].second] = 1;
+  expect_pairs_with_a_suspect(on_the_curve, "a few faces on the crossing curve");
+  std::vector<char> one_side(mesh.num_faces(), 0);
+  std::vector<double> crossing_x;  // a plane through the middle of the crossings
+  for (const auto& pair : all) crossing_x.push_back(face_centroid(mesh, pair.first).x);
+  std::sort(crossing_x.begin(), crossing_x.end());
+  const double middle = crossing_x[crossing_x.size() / 2];
+  for (Index f = 0; f < mesh.num_faces(); ++f) one_side[f] = face_centroid(mesh, f).x > middle;
+  expect_pairs_with_a_suspect(one_side, "the faces on one side of a plane");
   EXPECT_TRUE(exact::self_intersecting_face_pairs(mesh, std::vector<char>(mesh.num_faces(), 0)).empty());
   EXPECT_EQ(exact::self_intersecting_face_pairs(mesh, std::vector<char>(mesh.num_faces(), 1)), all);
 }
