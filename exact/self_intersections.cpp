@@ -91,13 +91,15 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
     if (!(cells < 1e12)) return all;
     last[axis] = static_cast<int64_t>(cells);
   }
-  // Monotone in x, so boxes that overlap share a cell index on every axis.
+  // Monotone in x, so boxes that overlap share a cell index on every axis. Clamped before the
+  // conversion: a large face reaching far past the suspects would overflow it.
   auto cell_of = [&](double x, int axis) {
-    return std::clamp(static_cast<int64_t>(std::floor((x - suspects.min(axis)) / cell)), int64_t(0), last[axis]);
+    return static_cast<int64_t>(std::clamp(std::floor((x - suspects.min(axis)) / cell), 0.0, static_cast<double>(last[axis])));
   };
   struct CellHash {
     size_t operator()(const std::array<int64_t, 3>& c) const {
-      return std::hash<int64_t>()(c[0] * 73856093 ^ c[1] * 19349663 ^ c[2] * 83492791);
+      const uint64_t i = static_cast<uint64_t>(c[0]), j = static_cast<uint64_t>(c[1]), k = static_cast<uint64_t>(c[2]);
+      return std::hash<uint64_t>()(i * 73856093u ^ j * 19349663u ^ k * 83492791u);
     }
   };
   // Calls `visit` on each cell of `b`, clipped to the suspects' grid; false if `b` covers more cells
@@ -116,8 +118,9 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
     return true;
   };
   std::unordered_set<std::array<int64_t, 3>, CellHash> occupied;
+  // A suspect box is at most a cell wide: 2 cells per axis, 3 where the division rounds up.
   for (Index f = 0; f < mesh.num_faces(); ++f)
-    if (suspect[f]) for_each_cell(box[f], 8, [&](const std::array<int64_t, 3>& c) { occupied.insert(c); });  // at most 2 cells per axis
+    if (suspect[f] && !for_each_cell(box[f], 27, [&](const std::array<int64_t, 3>& c) { occupied.insert(c); })) return all;
   std::vector<char> near(mesh.num_faces(), 0);
   for (Index f = 0; f < mesh.num_faces(); ++f) {
     if (suspect[f]) {
