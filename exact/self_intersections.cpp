@@ -6,13 +6,13 @@
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstdint>
-#include <functional>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
+
+#include "approx/grid_cells.h"
 
 namespace meshpro::exact {
 
@@ -85,42 +85,30 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
   std::vector<char> all(mesh.num_faces(), 1);
   // Point-sized suspects, or a grid too fine to index: no narrowing.
   if (!(cell > 0)) return all;
-  std::array<int64_t, 3> last{};
-  for (int axis = 0; axis < 3; ++axis) {
-    const double cells = std::floor((suspects.max(axis) - suspects.min(axis)) / cell);
-    if (!(cells < 1e12)) return all;
-    last[axis] = static_cast<int64_t>(cells);
-  }
-  // Monotone in x, so boxes that overlap share a cell index on every axis. Clamped before the
-  // conversion: a large face reaching far past the suspects would overflow it.
-  auto cell_of = [&](double x, int axis) {
-    return static_cast<int64_t>(std::clamp(std::floor((x - suspects.min(axis)) / cell), 0.0, static_cast<double>(last[axis])));
-  };
-  struct CellHash {
-    size_t operator()(const std::array<int64_t, 3>& c) const {
-      const uint64_t i = static_cast<uint64_t>(c[0]), j = static_cast<uint64_t>(c[1]), k = static_cast<uint64_t>(c[2]);
-      return std::hash<uint64_t>()(i * 73856093u ^ j * 19349663u ^ k * 83492791u);
-    }
-  };
-  // Calls `visit` on each cell of `b`, clipped to the suspects' grid; false if `b` covers more cells
-  // than `limit`, without visiting.
+  const Vec3 origin{suspects.xmin(), suspects.ymin(), suspects.zmin()}, spacing{cell, cell, cell};
+  const GridCell last = grid_cell(Vec3{suspects.xmax(), suspects.ymax(), suspects.zmax()} - origin, spacing);
+  if (*std::max_element(last.begin(), last.end()) > int64_t(1e12)) return all;
+  // Calls `visit` on each cell of `b`, clipped to the suspects' grid (floor is monotone, so boxes
+  // that overlap share a cell on every axis); false if `b` covers more cells than `limit`, without
+  // visiting.
   auto for_each_cell = [&](const CGAL::Bbox_3& b, int64_t limit, auto&& visit) {
-    std::array<int64_t, 3> lo, hi;
+    GridCell lo = grid_cell(Vec3{b.xmin(), b.ymin(), b.zmin()} - origin, spacing);
+    GridCell hi = grid_cell(Vec3{b.xmax(), b.ymax(), b.zmax()} - origin, spacing);
     int64_t count = 1;
     for (int axis = 0; axis < 3; ++axis) {
-      lo[axis] = cell_of(b.min(axis), axis), hi[axis] = cell_of(b.max(axis), axis);
+      lo[axis] = std::clamp(lo[axis], int64_t(0), last[axis]), hi[axis] = std::clamp(hi[axis], int64_t(0), last[axis]);
       count *= hi[axis] - lo[axis] + 1;
       if (count > limit) return false;
     }
     for (int64_t i = lo[0]; i <= hi[0]; ++i)
       for (int64_t j = lo[1]; j <= hi[1]; ++j)
-        for (int64_t k = lo[2]; k <= hi[2]; ++k) visit(std::array<int64_t, 3>{i, j, k});
+        for (int64_t k = lo[2]; k <= hi[2]; ++k) visit(GridCell{i, j, k});
     return true;
   };
-  std::unordered_set<std::array<int64_t, 3>, CellHash> occupied;
+  std::unordered_set<GridCell, GridCellHash> occupied;
   // A suspect box is at most a cell wide: 2 cells per axis, 3 where the division rounds up.
   for (Index f = 0; f < mesh.num_faces(); ++f)
-    if (suspect[f] && !for_each_cell(box[f], 27, [&](const std::array<int64_t, 3>& c) { occupied.insert(c); })) return all;
+    if (suspect[f] && !for_each_cell(box[f], 27, [&](const GridCell& c) { occupied.insert(c); })) return all;
   std::vector<char> near(mesh.num_faces(), 0);
   for (Index f = 0; f < mesh.num_faces(); ++f) {
     if (suspect[f]) {
@@ -130,7 +118,7 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
     if (!CGAL::do_overlap(box[f], suspects)) continue;
     bool found = false;
     // A face much larger than a cell is kept rather than visited cell by cell.
-    if (!for_each_cell(box[f], 512, [&](const std::array<int64_t, 3>& c) { found = found || occupied.count(c) > 0; })) found = true;
+    if (!for_each_cell(box[f], 512, [&](const GridCell& c) { found = found || occupied.count(c) > 0; })) found = true;
     near[f] = found;
   }
   return near;
