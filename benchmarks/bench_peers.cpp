@@ -47,24 +47,28 @@ Mesh meshpro_union(const Mesh& a, const Mesh& b) {
 // bounding a volume; the rounded result checked for zero-area and crossing faces. It repairs
 // nothing: a failed check throws.
 size_t cgal_union_from_doubles(const Mesh& a, const Mesh& b, bool checked) {
-  for (const Mesh* operand : {&a, &b}) {
-    if (!checked) break;
-    const CgalMesh doubles = to_cgal(*operand);
-    if (!CGAL::is_closed(doubles) || PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(doubles) ||
-        !PMP::does_bound_a_volume(doubles))
-      throw std::runtime_error("an operand is not a solid");
+  if (checked) {
+    for (const Mesh* operand : {&a, &b}) {
+      const CgalMesh doubles = to_cgal(*operand);
+      if (!CGAL::is_closed(doubles) || PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(doubles) ||
+          !PMP::does_bound_a_volume(doubles))
+        throw std::runtime_error("an operand is not a solid");
+    }
   }
   CgalExactMesh x = to_cgal<CgalExactMesh>(a), y = to_cgal<CgalExactMesh>(b), out;
   if (!PMP::corefine_and_compute_union(x, y, out)) throw std::runtime_error("union failed");
   CgalMesh rounded;
   rounded.reserve(out.number_of_vertices(), out.number_of_edges(), out.number_of_faces());
+  // By index: the output may keep removed vertices, which renumber the rounded ones.
+  std::vector<CgalMesh::Vertex_index> rounded_vertex(out.number_of_vertices() + out.number_of_removed_vertices());
   for (auto v : out.vertices()) {
     const ExactKernel::Point_3& p = out.point(v);
-    rounded.add_vertex({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
+    rounded_vertex[v] = rounded.add_vertex({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
   }
+  std::vector<CgalMesh::Vertex_index> corners;
   for (auto f : out.faces()) {
-    std::vector<CgalMesh::Vertex_index> corners;
-    for (auto v : CGAL::vertices_around_face(out.halfedge(f), out)) corners.push_back(v);
+    corners.clear();
+    for (auto v : CGAL::vertices_around_face(out.halfedge(f), out)) corners.push_back(rounded_vertex[v]);
     rounded.add_face(corners);
   }
   if (!checked) return rounded.number_of_faces();
