@@ -37,4 +37,12 @@ struct OutputError : Error {
   explicit OutputError(const std::string& m) : Error(ErrorKind::Output, m) {}
 };
 
+// A library's exception message as one line (the error contract is one line per error).
+inline std::string one_line(std::string text) {
+  for (char& ch : text)
+    if (ch == '\n' || ch == '\r') ch = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text.empty() ? "an unexplained library error" : text;
+}
+
 }  // namespace meshpro

@@ -23,6 +23,8 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
   const MeshReport r = report_mesh(mesh);
   const size_t intersections = exact::count_self_intersections(mesh);
   const auto old_precision = out.precision(10);
+  if (input_repairs && input_repairs->any_repair())
+    out << "as read: " << input_repairs->summary() << " (the file as given; every count below is after these repairs)\n";
   out << "vertices: " << r.vertices << " (isolated: " << r.isolated_vertices << ")\n";
   out << "edges: " << r.edges << " (boundary: " << r.boundary_edges << ")\n";
   out << "faces: " << r.faces;
@@ -40,14 +42,27 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
   out << "\n";
   out << "components: " << r.components << "\n";
   out << "boundary loops: " << r.boundary_loops << "\n";
-  out << "closed: " << (r.closed ? "yes" : "no") << "\n";
-  // The mesh structure holds only manifold, consistently oriented meshes: what the input needed
-  // to become one is listed under "repaired on reading".
-  out << "manifold: yes\n";
-  out << "orientable: yes\n";
+  // The mesh structure holds only manifold, consistently oriented meshes. For the input as read,
+  // what the file itself had comes first and the counts are labelled as after the repairs.
+  const BuildReport* file = input_repairs && input_repairs->any_repair() ? input_repairs : nullptr;
+  const bool file_closed_differs = file && (file->split_nonmanifold_edges || file->cut_nonorientable_edges);
+  out << "closed: " << (r.closed ? "yes" : "no") << (file_closed_differs ? " (after the repairs)" : "") << "\n";
+  if (file && (file->split_nonmanifold_edges || file->split_nonmanifold_vertices)) {
+    out << "manifold: no in the file (" << file->split_nonmanifold_edges << " edges of more than two faces, "
+        << file->split_nonmanifold_vertices << " vertex copies for vertices with several fans); yes after the repairs\n";
+  } else {
+    out << "manifold: yes\n";
+  }
+  if (file && file->cut_nonorientable_edges)
+    out << "orientable: no in the file (" << file->cut_nonorientable_edges << " edges cut); yes after the repairs\n";
+  else if (file && file->flipped_faces)
+    out << "orientable: yes (" << file->flipped_faces << " faces of the file flipped to agree with their neighbours)\n";
+  else
+    out << "orientable: yes\n";
   out << "euler characteristic: " << r.euler_characteristic << "\n";
   out << "genus: " << r.genus << "\n";
-  out << "self-intersections: " << intersections << " face pairs (exact predicates)\n";
+  out << "self-intersections: " << intersections << " face pairs (exact predicates"
+      << (file && file->dropped_duplicate_faces ? "; duplicate faces of the file not counted" : "") << ")\n";
   out << "area: " << r.area << "\n";
   if (r.closed) out << "volume: " << r.volume << "\n";
   else out << "volume: undefined (not closed)\n";
@@ -57,7 +72,6 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
   }
   out << "edge length: min " << r.min_edge << ", mean " << r.mean_edge << ", max " << r.max_edge << "\n";
   out << "gaussian curvature: min " << r.min_curvature << ", max " << r.max_curvature << "\n";
-  if (input_repairs && input_repairs->any_repair()) out << "repaired on reading: " << input_repairs->summary() << "\n";
   out.precision(old_precision);
 }
 

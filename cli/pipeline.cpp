@@ -26,13 +26,26 @@ double parse_real(const std::string& op, const Param& p, const std::string& toke
   return v;
 }
 
-double parse_int(const std::string& op, const Param& p, const std::string& token) {
+long long parse_int(const std::string& op, const Param& p, const std::string& token) {
   char* end = nullptr;
   errno = 0;
   const long long v = std::strtoll(token.c_str(), &end, 10);
-  if (token.empty() || end != token.c_str() + token.size() || errno == ERANGE)
+  if (token.empty() || end != token.c_str() + token.size())
     throw UsageError("-" + op + ": parameter " + p.name + " must be an integer, got '" + token + "'");
-  return static_cast<double>(v);
+  if (errno == ERANGE)
+    throw UsageError("-" + op + ": parameter " + p.name + " is beyond the 64-bit integers, got '" + token + "'");
+  return v;
+}
+
+void check_bound(const std::string& op, const Param& p, double v, const std::string& token) {
+  const char* need = nullptr;
+  switch (p.bound) {
+    case Param::Bound::Any: return;
+    case Param::Bound::NonNegative: need = v >= 0 ? nullptr : "0 or more"; break;
+    case Param::Bound::Positive: need = v > 0 ? nullptr : "positive"; break;
+    case Param::Bound::UnitInterval: need = v >= 0 && v <= 1 ? nullptr : "in [0, 1]"; break;
+  }
+  if (need) throw UsageError("-" + op + ": parameter " + p.name + " must be " + need + ", got '" + token + "'");
 }
 
 void check_choice(const std::string& op, const Param& p, const std::string& token) {
@@ -56,6 +69,20 @@ void check_finite(const Mesh& mesh, const std::string& op) {
 }
 
 }  // namespace
+
+void run_operation(const Operation& op, Context& context, const Arguments& args) {
+  try {
+    op.run(context, args);
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    // A library's exception (CGAL's, OpenVDB's, the standard library's) is a failed precondition of
+    // this operation that the library noticed before we did: one line naming it, never an abort.
+    throw PreconditionError("-" + op.name + " failed: " + one_line(e.what()));
+  }
+}
 
 void check_output_path(const std::string& input, const std::string& output) {
   format_for_writing(output);
@@ -86,8 +113,14 @@ Step parse_step(const Operation& op, const std::vector<std::string>& tokens) {
       throw UsageError("-" + op.name + ": missing parameter " + p.name + " (usage: -" + op.name + " " + parameter_list(op) + ")");
     Argument value;
     value.text = tokens[k];
-    if (p.type == ParamType::Real) value.number = parse_real(op.name, p, value.text);
-    else if (p.type == ParamType::Int) value.number = parse_int(op.name, p, value.text);
+    if (p.type == ParamType::Real) {
+      value.number = parse_real(op.name, p, value.text);
+      check_bound(op.name, p, value.number, value.text);
+    } else if (p.type == ParamType::Int) {
+      value.integer = parse_int(op.name, p, value.text);
+      value.number = static_cast<double>(value.integer);
+      check_bound(op.name, p, value.number, value.text);  // exact: a bound is 0 or 1
+    }
     else if (p.type == ParamType::Choice) check_choice(op.name, p, value.text);
     step.args.push_back(std::move(value));
   }
@@ -140,7 +173,7 @@ void run_steps(Context& context, const std::vector<Step>& steps) {
   for (const Step& step : steps) {
     if (step.op->uses == Operation::Uses::Doubles) settle_exact_mesh(context);  // logs its own time
     const auto t0 = std::chrono::steady_clock::now();
-    step.op->run(context, step.args);
+    run_operation(*step.op, context, step.args);
     if (step.op->uses == Operation::Uses::Exact) context.exact_producer = step.op->name;
     if (step.op->changes_mesh) {
       context.mesh_is_input = false;
@@ -163,7 +196,8 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
     check_output_path(inv.input, inv.output);
     Context context;
     context.verbose = inv.verbose;
-    context.report = &out;
+    // With the mesh on standard output, reports must not mix into it.
+    context.report = inv.output == "-" ? &err : &out;
     context.log = &err;
     auto t0 = std::chrono::steady_clock::now();
     context.mesh = read_mesh(inv.input, &context.input_repairs);
@@ -186,7 +220,13 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
     err << "meshpro: error: " << e.what() << "\n";
     return e.exit_code();
   } catch (const std::bad_alloc&) {
+    out.flush();
     err << "meshpro: error: out of memory\n";
+    return static_cast<int>(ErrorKind::Precondition);
+  } catch (const std::exception& e) {
+    // Outside any operation (reading, writing): still one line and an exit code, never an abort.
+    out.flush();
+    err << "meshpro: error: " << one_line(e.what()) << "\n";
     return static_cast<int>(ErrorKind::Precondition);
   }
 }

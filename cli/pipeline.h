@@ -42,6 +42,9 @@ void load_file_arguments(Step& step);
 void check_output_path(const std::string& input, const std::string& output);
 // The same without the format: any file (an image) in an existing, writable folder, not the input.
 void check_output_location(const std::string& input, const std::string& output);
+// Runs one operation; any std::exception other than meshpro::Error and bad_alloc becomes a
+// PreconditionError naming the operation (exit 3).
+void run_operation(const Operation& op, Context& context, const Arguments& args);
 // Runs the steps on context.mesh in order, timing each under -v. Throws meshpro::Error.
 void run_steps(Context& context, const std::vector<Step>& steps);
 

@@ -34,7 +34,15 @@ namespace {
 Vec3 vec(const Arguments& a, size_t first) { return {a[first].number, a[first + 1].number, a[first + 2].number}; }
 
 // "x radius" parameters: the radius of the working mesh when the operation is reached.
-double times_radius(const Context& c, double value) { return value * bounding_box(c.mesh).radius(); }
+// A mesh whose points all coincide (or that has none) has radius 0: such a parameter would be 0
+// whatever was given, so the operation is refused naming the mesh, not the value.
+double times_radius(const Context& c, double value, const std::string& op) {
+  const double radius = bounding_box(c.mesh).radius();
+  if (!(radius > 0) || !std::isfinite(radius))
+    throw PreconditionError("-" + op + ": the working mesh has no extent (radius " + std::to_string(radius) +
+                            "), and this operation's lengths are given in units of it");
+  return value * radius;
+}
 
 // A file parameter as an ordered point list: closed when the file has a face, or when its last
 // point repeats its first.
@@ -64,7 +72,15 @@ void run_crop(Context& c, const Arguments& a, bool cap) {
   const bool from_doubles = !c.exact_mesh;
   exact::ExactMesh& mesh = exact_working_mesh(c);
   // Known to be free of self-intersections, rounding the cut must not create any.
-  if (from_doubles) mesh.free_of_self_intersections = exact::count_self_intersections(c.mesh) == 0;
+  size_t crossings = 0;
+  if (from_doubles) mesh.free_of_self_intersections = (crossings = exact::count_self_intersections(c.mesh)) == 0;
+  // A cap needs the cut's loops to be simple curves in the plane; faces that cross each other make
+  // loops that cross, and the cap's triangulation of them is not a surface.
+  if (cap && !mesh.free_of_self_intersections)
+    throw PreconditionError("-cropcap: the mesh intersects itself" +
+                            (crossings ? " (" + std::to_string(crossings) + " crossing face pairs)" : std::string()) +
+                            ", so the cut's loops can cross and no cap closes them; remove the crossings with "
+                            "-fixintersections first, or use -crop");
   exact::CropReport r;
   exact::crop(mesh, a[0].number, a[1].number, a[2].number, a[3].number, cap, &r);
   std::string text = std::to_string(r.clipped_faces) + " faces clipped, " + std::to_string(r.in_plane_kept) +
@@ -73,31 +89,26 @@ void run_crop(Context& c, const Arguments& a, bool cap) {
   log_line(c, cap ? "cropcap" : "crop", text);
 }
 
-// Runs a voxel operation on the working mesh. Adaptive extraction merges cells and can make faces
-// cross; such a result is redone with half the adaptivity, down to uniform cells, so the voxel path
-// never hands on a self-intersecting mesh.
+// Runs a voxel operation on the working mesh. OpenVDB's extraction can emit zero-area faces and
+// faces that cross (adaptive merging, surfaces through grid points, pinches): the result must be
+// free of both by the exact predicates, or the voxel path extracts it again (see VoxelSettings).
 void run_voxel(Context& c, const std::string& op, double voxel_size_factor,
                const std::function<Mesh(const voxel::VoxelSettings&, voxel::VoxelReport*)>& operation) {
   settle_exact_mesh(c);
   voxel::VoxelSettings s;
-  s.voxel_size = times_radius(c, voxel_size_factor);
+  s.voxel_size = times_radius(c, voxel_size_factor, op);
   s.adaptivity = c.voxel_adaptivity;
   s.triangulate = c.voxel_triangles;
   s.operation = "-" + op;
-  for (;;) {
-    voxel::VoxelReport r;
-    Mesh result = operation(s, &r);
-    size_t crossings = 0;
-    if (s.adaptivity > 0 && (crossings = exact::count_self_intersections(result)) > 0) {
-      log_line(c, op, "adaptivity " + std::to_string(s.adaptivity) + " made " + std::to_string(crossings) +
-                          " self-intersecting face pairs; extracting again with half of it");
-      s.adaptivity = s.adaptivity < 0.01 ? 0 : s.adaptivity / 2;
-      continue;
-    }
-    log_line(c, op, "voxel " + std::to_string(s.voxel_size) + ": " + r.summary());
-    c.mesh = std::move(result);
-    return;
-  }
+  s.check = [](const Mesh& mesh) -> std::string {
+    if (const size_t flat = exact::count_zero_area_faces(mesh)) return std::to_string(flat) + " zero-area faces";
+    if (const size_t crossings = exact::count_self_intersections(mesh))
+      return std::to_string(crossings) + " crossing face pairs";
+    return "";
+  };
+  voxel::VoxelReport r;
+  c.mesh = operation(s, &r);
+  log_line(c, op, "voxel " + std::to_string(s.voxel_size) + ": " + r.summary());
 }
 
 void run_voxel_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
@@ -128,24 +139,46 @@ void run_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::stri
         run_exact_boolean(c, a, kind, op);
       } catch (const PreconditionError& e) {
         throw PreconditionError(std::string(e.what()) + "; or take the voxel path with -boolean voxel (or auto)");
+      } catch (const Error&) {
+        throw;
+      } catch (const std::bad_alloc&) {
+        throw;
+      } catch (const std::exception& e) {
+        // CGAL's corefinement met what our checks let through (faces touching along coincident edges).
+        throw PreconditionError("-" + op + ": the exact path failed: " + one_line(e.what()) +
+                                "; take the voxel path with -boolean voxel (or auto)");
       }
       return;
     case Context::BooleanMethod::Voxel: run_voxel_boolean(c, a, kind, op); return;
     case Context::BooleanMethod::Auto: break;
   }
   const bool from_doubles = !c.exact_mesh;
+  std::string why;
   try {
     run_exact_boolean(c, a, kind, op);
+    return;
   } catch (const PreconditionError& e) {
-    // The exact attempt may have fanned or reoriented a copy of doubles we still have.
-    if (from_doubles) c.exact_mesh.reset();
-    if (c.log) *c.log << "meshpro: warning: " << e.what() << "; using the voxel path (-boolean auto)\n";
-    run_voxel_boolean(c, a, kind, op);
+    why = e.what();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    // CGAL noticed a precondition our checks let through (a self-intersection met while cutting).
+    // It may have left the exact working mesh half cut; only a copy of doubles is safe to go on from.
+    why = "-" + op + ": the exact path failed: " + one_line(e.what());
+    if (!from_doubles) throw PreconditionError(why);
   }
+  // The exact attempt may have fanned or reoriented a copy of doubles we still have.
+  if (from_doubles) c.exact_mesh.reset();
+  if (c.log) *c.log << "meshpro: warning: " << why << "; using the voxel path (-boolean auto)\n";
+  run_voxel_boolean(c, a, kind, op);
 }
 
 std::vector<Operation> make_registry() {
   const ParamType R = ParamType::Real, I = ParamType::Int, F = ParamType::File;
+  using Bound = Param::Bound;
+  const Bound NonNegative = Bound::NonNegative, Positive = Bound::Positive, UnitInterval = Bound::UnitInterval;
   std::vector<Operation> ops;
   ops.push_back({"translate", {{"dx", R}, {"dy", R}, {"dz", R}}, "move every vertex by (dx, dy, dz)",
                  [](Context& c, const Arguments& a) { translate(c.mesh, vec(a, 0)); }});
@@ -155,7 +188,7 @@ std::vector<Operation> make_registry() {
                  {{"angle", R}, {"px", R}, {"py", R}, {"pz", R}, {"vx", R}, {"vy", R}, {"vz", R}},
                  "rotate by angle radians, counter-clockwise about the line through p with direction v",
                  [](Context& c, const Arguments& a) { rotate(c.mesh, a[0].number, vec(a, 1), vec(a, 4)); }});
-  ops.push_back({"noise", {{"factor", R}},
+  ops.push_back({"noise", {{"factor", R, {}, NonNegative}},
                  "move each vertex randomly, at most factor x its average edge length (direction uniform; see -seed)",
                  [](Context& c, const Arguments& a) { add_noise(c.mesh, a[0].number, c.rng); }});
   ops.push_back({"inflate", {{"factor", R}},
@@ -179,31 +212,30 @@ std::vector<Operation> make_registry() {
                  "every face becomes a fan around its centroid, moved along the face normal by factor x the face's "
                  "average edge length",
                  [](Context& c, const Arguments& a) { star_faces(c.mesh, a[0].number); }});
-  ops.push_back({"splitlongedges", {{"len", R}}, "split edges longer than len x radius, longest first, until none is longer",
+  ops.push_back({"splitlongedges", {{"len", R, {}, Positive}}, "split edges longer than len x radius, longest first, until none is longer",
                  [](Context& c, const Arguments& a) {
-                   const size_t splits = split_long_edges(c.mesh, times_radius(c, a[0].number));
+                   const size_t splits = split_long_edges(c.mesh, times_radius(c, a[0].number, "splitlongedges"));
                    if (c.verbose && c.log) *c.log << "meshpro: -splitlongedges: " << splits << " edges split\n";
                  }});
-  ops.push_back({"collapseshortedges", {{"len", R}},
+  ops.push_back({"collapseshortedges", {{"len", R, {}, NonNegative}},
                  "collapse edges shorter than len x radius to their midpoints, shortest first (collapses that would "
                  "break manifoldness or flip a face are skipped and counted under -v)",
                  [](Context& c, const Arguments& a) {
-                   const CollapseReport r = collapse_short_edges(c.mesh, times_radius(c, a[0].number));
+                   const CollapseReport r = collapse_short_edges(c.mesh, times_radius(c, a[0].number, "collapseshortedges"));
                    if (c.verbose && c.log)
                      *c.log << "meshpro: -collapseshortedges: " << r.collapsed << " edges collapsed, " << r.skipped_nonmanifold
                             << " skipped (would break manifoldness), " << r.skipped_flip << " skipped (would flip a face)\n";
                  }});
-  ops.push_back({"vertexcluster", {{"cell", R}},
+  ops.push_back({"vertexcluster", {{"cell", R, {}, Positive}},
                  "merge the vertices of each grid cell of size cell x radius into their centroid, removing collapsed "
                  "and duplicate faces",
                  [](Context& c, const Arguments& a) {
-                   if (!(a[0].number > 0)) throw UsageError("-vertexcluster: cell must be positive");
-                   const double h = times_radius(c, a[0].number);
+                   const double h = times_radius(c, a[0].number, "vertexcluster");
                    BuildReport report;
                    cluster_vertices(c.mesh, {h, h, h}, &report);
                    log_repairs(c, "vertexcluster", report);
                  }});
-  ops.push_back({"clustervertices", {{"dx", R}, {"dy", R}, {"dz", R}},
+  ops.push_back({"clustervertices", {{"dx", R, {}, Positive}, {"dy", R, {}, Positive}, {"dz", R, {}, Positive}},
                  "vertex clustering on a grid with spacings dx, dy, dz (absolute units)",
                  [](Context& c, const Arguments& a) {
                    BuildReport report;
@@ -215,7 +247,7 @@ std::vector<Operation> make_registry() {
                  [](Context& c, const Arguments& a) { truncate(c.mesh, a[0].number); }});
   ops.push_back({"bevel", {{"t", R}}, "truncate by t (0-0.5), then replace every original edge by a new face",
                  [](Context& c, const Arguments& a) { bevel(c.mesh, a[0].number); }});
-  ops.push_back({"simplify", {{"f", R}},
+  ops.push_back({"simplify", {{"f", R, {}, UnitInterval}},
                  "quadric-error (Garland-Heckbert) decimation to the fraction f (0-1) of the faces, keeping the mesh "
                  "manifold and its boundaries",
                  [](Context& c, const Arguments& a) {
@@ -258,8 +290,8 @@ std::vector<Operation> make_registry() {
                    print_info(c.mesh, *c.report, c.mesh_is_input ? &c.input_repairs : nullptr);
                  },
                  false});
-  ops.push_back({"seed", {{"n", I}}, "seed the random generator for the operations that follow (default 426)",
-                 [](Context& c, const Arguments& a) { c.rng.seed(static_cast<uint64_t>(a[0].number)); }, false,
+  ops.push_back({"seed", {{"n", I, {}, NonNegative}}, "seed the random generator for the operations that follow (default 426)",
+                 [](Context& c, const Arguments& a) { c.rng.seed(static_cast<uint64_t>(a[0].integer)); }, false,
                  Operation::Uses::Nothing});
   ops.push_back({"fixholes", {},
                  "cover every hole with well-shaped triangles: each boundary loop triangulated, refined to its "
@@ -270,12 +302,11 @@ std::vector<Operation> make_registry() {
                                                " triangles and " + std::to_string(r.vertices_added) + " new vertices" +
                                                (r.not_faired ? ", " + std::to_string(r.not_faired) + " patches not faired" : ""));
                  }});
-  ops.push_back({"fixcracks", {{"eps", R}},
+  ops.push_back({"fixcracks", {{"eps", R, {}, Positive}},
                  "merge boundary vertices within eps x radius of one another and insert those within it of a boundary "
                  "edge into it, stitching seams and cracks",
                  [](Context& c, const Arguments& a) {
-                   if (!(a[0].number > 0)) throw UsageError("-fixcracks: eps must be positive");
-                   const CrackReport r = fix_cracks(c.mesh, times_radius(c, a[0].number));
+                   const CrackReport r = fix_cracks(c.mesh, times_radius(c, a[0].number, "fixcracks"));
                    log_line(c, "fixcracks", std::to_string(r.merged_vertices) + " boundary vertices merged, " +
                                                 std::to_string(r.t_junctions) + " T-junctions stitched; boundary loops " +
                                                 std::to_string(r.boundary_loops_before) + " -> " +
@@ -287,6 +318,12 @@ std::vector<Operation> make_registry() {
                  "cut faces along their mutual intersections (exactly) and discard the smaller parts pinched off inside; "
                  "where three faces cross at one point (beyond CGAL 5.5's cutting), remove and refill the crossing regions",
                  [](Context& c, const Arguments&) {
+                   // Faces that meet only at distinct vertices on one point (a seam) do not cross; CGAL's
+                   // own test calls them crossing. A mesh of doubles with no crossings passes untouched.
+                   if (!c.exact_mesh && exact::count_self_intersections(c.mesh) == 0) {
+                     log_line(c, "fixintersections", "no face crosses another; the mesh is unchanged");
+                     return;
+                   }
                    exact::ExactMesh& mesh = exact_working_mesh(c);
                    const exact::SelfIntersectionReport r = exact::fix_self_intersections(mesh);
                    if (r.refilled)
@@ -319,29 +356,26 @@ std::vector<Operation> make_registry() {
                                                              : Context::BooleanMethod::Auto;
                  },
                  false, nothing});
-  ops.push_back({"voxelsize", {{"h", R}},
+  ops.push_back({"voxelsize", {{"h", R, {}, Positive}},
                  "voxel edge of the voxel path, x radius of the working mesh when each voxel operation runs "
                  "(default 0.01)",
                  [](Context& c, const Arguments& a) {
-                   if (!(a[0].number > 0)) throw UsageError("-voxelsize: h must be positive");
                    c.voxel_size = a[0].number;
                  },
                  false, nothing});
-  ops.push_back({"voxeladaptivity", {{"a", R}},
+  ops.push_back({"voxeladaptivity", {{"a", R, {}, UnitInterval}},
                  "adaptivity of the voxel path's surface extraction, 0 (default: uniform quads) to 1 (fewer, larger "
                  "faces in flat regions)",
                  [](Context& c, const Arguments& a) {
-                   if (!(a[0].number >= 0 && a[0].number <= 1)) throw UsageError("-voxeladaptivity: a must be in [0, 1]");
                    c.voxel_adaptivity = a[0].number;
                  },
                  false, nothing});
   ops.push_back({"voxeltriangles", {}, "the voxel operations that follow output triangles instead of quads",
                  [](Context& c, const Arguments&) { c.voxel_triangles = true; }, false, nothing});
-  ops.push_back({"voxelremesh", {{"h", R}},
+  ops.push_back({"voxelremesh", {{"h", R, {}, Positive}},
                  "rebuild the mesh as the isosurface of its own level set (voxel edge h x radius): a watertight, "
                  "manifold copy of a broken mesh",
                  [](Context& c, const Arguments& a) {
-                   if (!(a[0].number > 0)) throw UsageError("-voxelremesh: h must be positive");
                    run_voxel(c, "voxelremesh", a[0].number, [&](const voxel::VoxelSettings& s, voxel::VoxelReport* r) {
                      return voxel::voxel_remesh(c.mesh, s, r);
                    });
@@ -351,7 +385,7 @@ std::vector<Operation> make_registry() {
                  "-voxelsize); sharp edges grow round",
                  [](Context& c, const Arguments& a) {
                    run_voxel(c, "offset", c.voxel_size, [&](const voxel::VoxelSettings& s, voxel::VoxelReport* r) {
-                     return voxel::offset_solid(c.mesh, times_radius(c, a[0].number), s, r);
+                     return voxel::offset_solid(c.mesh, times_radius(c, a[0].number, "offset"), s, r);
                    });
                  }});
   return ops;

@@ -25,11 +25,15 @@ struct Param {
   std::string name;
   ParamType type;
   std::vector<std::string> choices = {};  // the words a Choice parameter accepts
+  // The values a number accepts, checked when the command line is parsed (before any work).
+  enum class Bound { Any, NonNegative, Positive, UnitInterval };
+  Bound bound = Bound::Any;
 };
 
 // One parsed parameter value: a number, or a mesh read from a file parameter.
 struct Argument {
   double number = 0;
+  long long integer = 0;                    // an Int parameter, exactly (number may round it)
   std::string text;                         // the parameter as written (the path, the chosen word)
   std::shared_ptr<const PolygonSoup> soup;  // the file as read, points in file order
   std::shared_ptr<const Mesh> mesh;         // the mesh built from it; both loaded before any work

@@ -297,6 +297,14 @@ void crop(ExactMesh& exact_mesh, double a, double b, double c, double d, bool ca
     }
     weld_equal_points(points, faces);
     build_from_soup(points, faces, result);
+    // The promise: a closed solid. Loops that are not simple in the plane (the input touching
+    // itself there) can leave the cap short of its rim.
+    size_t open_edges = 0;
+    for (auto h : result.halfedges()) open_edges += result.is_border(h);
+    if (open_edges > 0)
+      throw PreconditionError(std::string(op) + ": the capped result would have " + std::to_string(open_edges) +
+                              " boundary edges (the cut's loops touch one another in the plane); try "
+                              "-fixintersections first, or use -crop");
   }
   exact_mesh.impl().mesh = std::move(result);
   if (report) *report = r;

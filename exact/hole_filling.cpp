@@ -6,10 +6,12 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <vector>
 
+#include "approx/errors.h"
 #include "exact/self_intersections.h"
 
 namespace meshpro::exact {
@@ -33,27 +35,55 @@ bool is_planar_loop(const SurfaceMesh& sm, SurfaceMesh::Halfedge_index h) {
 }  // namespace
 
 namespace {
-// Remeshes a patch isotropically at the rim's mean edge length, the rim itself kept: refinement
-// and fairing give the right density, remeshing the well-shaped triangles.
-void remesh_patch(SurfaceMesh& sm, const std::vector<SurfaceMesh::Face_index>& patch) {
-  if (patch.empty()) return;
-  std::vector<bool> in_patch(sm.number_of_faces() + sm.number_of_removed_faces(), false);
-  for (auto f : patch) in_patch[f] = true;
-  auto constrained = sm.add_property_map<SurfaceMesh::Edge_index, bool>("e:meshpro_rim", false).first;
-  double rim_length = 0;
-  size_t rim_edges = 0;
-  for (auto f : patch)
-    for (auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
-      const auto o = sm.opposite(h);
-      if (sm.is_border(o) || !in_patch[sm.face(o)]) {
-        constrained[sm.edge(h)] = true;
-        rim_length += std::sqrt(CGAL::squared_distance(sm.point(sm.source(h)), sm.point(sm.target(h))));
-        ++rim_edges;
+// Remeshes the patches isotropically at their rims' mean edge length, the rims kept: refinement and
+// fairing give the right density, remeshing the well-shaped triangles. Each call of CGAL's remesher
+// costs time in proportion to the whole mesh, so patches of similar density (rim lengths within a
+// factor of 1.5) are remeshed together: a scan with a hundred holes pays a few calls, not a hundred.
+void remesh_patches(SurfaceMesh& sm, const std::vector<std::vector<SurfaceMesh::Face_index>>& patches) {
+  std::vector<bool> patch_face(sm.number_of_faces() + sm.number_of_removed_faces(), false);
+  for (const auto& patch : patches)
+    for (auto f : patch) patch_face[f] = true;
+  // Faces the remeshing of an earlier group made lie inside that group's patches.
+  const auto in_patch = [&](SurfaceMesh::Face_index f) { return f >= patch_face.size() || patch_face[f]; };
+  struct Rim {
+    double mean_length;
+    size_t patch;
+  };
+  std::vector<Rim> rims;
+  for (size_t k = 0; k < patches.size(); ++k) {
+    double length = 0;
+    size_t edges = 0;
+    for (auto f : patches[k])
+      for (auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
+        const auto o = sm.opposite(h);
+        if (sm.is_border(o) || !in_patch(sm.face(o))) {
+          length += std::sqrt(CGAL::squared_distance(sm.point(sm.source(h)), sm.point(sm.target(h))));
+          ++edges;
+        }
       }
+    if (edges > 0 && length > 0) rims.push_back({length / edges, k});
+  }
+  std::sort(rims.begin(), rims.end(), [](const Rim& a, const Rim& b) { return a.mean_length < b.mean_length; });
+  auto constrained = sm.add_property_map<SurfaceMesh::Edge_index, bool>("e:meshpro_rim", false).first;
+  for (size_t first = 0; first < rims.size();) {
+    size_t last = first;
+    while (last + 1 < rims.size() && rims[last + 1].mean_length <= 1.5 * rims[first].mean_length) ++last;
+    std::vector<SurfaceMesh::Face_index> faces;
+    double sum = 0;
+    for (size_t r = first; r <= last; ++r) {
+      const auto& patch = patches[rims[r].patch];
+      faces.insert(faces.end(), patch.begin(), patch.end());
+      sum += rims[r].mean_length;
     }
-  if (rim_edges > 0)
-    PMP::isotropic_remeshing(patch, rim_length / rim_edges, sm,
+    for (auto f : faces)
+      for (auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
+        const auto o = sm.opposite(h);
+        constrained[sm.edge(h)] = sm.is_border(o) || !in_patch(sm.face(o));
+      }
+    PMP::isotropic_remeshing(faces, sum / (last - first + 1), sm,
                              CGAL::parameters::number_of_iterations(5).edge_is_constrained_map(constrained).protect_constraints(true));
+    first = last + 1;
+  }
   sm.remove_property_map(constrained);
 }
 
@@ -94,7 +124,14 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
   auto origin = sm.add_property_map<SurfaceMesh::Face_index, int64_t>("f:meshpro_origin", -1).first;
   for (Index f = 0; f < mesh.num_faces(); ++f)
     mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
-      origin[sm.add_face(vertex[a], vertex[b], vertex[c])] = f;  // our mesh is manifold: every face goes in
+      // Our mesh is manifold, but Surface_mesh can refuse a face added in this order (a vertex whose
+      // fans it cannot join yet): refused, not written through a null index.
+      const auto added = sm.add_face(vertex[a], vertex[b], vertex[c]);
+      if (added == SurfaceMesh::null_face())
+        throw PreconditionError("-fixholes: CGAL's surface mesh refused face " + std::to_string(f) +
+                                " (its corners' fans cannot be joined in file order); -voxelremesh h makes a "
+                                "watertight copy");
+      origin[added] = f;
     });
   // One border halfedge per loop, collected first: filling changes the border.
   std::vector<SurfaceMesh::Halfedge_index> loops;
@@ -105,6 +142,7 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
     for (auto g = h; !seen[g]; g = sm.next(g)) seen[g] = true;
   }
   const size_t original_faces = sm.number_of_faces();
+  std::vector<std::vector<SurfaceMesh::Face_index>> patches;
   for (auto h : loops) {
     std::vector<SurfaceMesh::Face_index> faces;
     std::vector<SurfaceMesh::Vertex_index> added;
@@ -119,8 +157,9 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
     } else {
       report.not_faired += !std::get<0>(PMP::triangulate_refine_and_fair_hole(sm, h, std::back_inserter(faces), std::back_inserter(added)));
     }
-    remesh_patch(sm, faces);
+    if (!faces.empty()) patches.push_back(std::move(faces));
   }
+  remesh_patches(sm, patches);
   sm.collect_garbage();
   report.faces_added = sm.number_of_faces() - original_faces;
   report.vertices_added = sm.number_of_vertices() - mesh.num_vertices();
@@ -138,6 +177,25 @@ HoleFillingReport fill_holes(Mesh& mesh) {
   if (count_self_intersections(filled) > count_self_intersections(mesh)) {
     filled = mesh;
     report = fill(filled, false);
+  }
+  // A patch can meet the rest of the mesh in an edge or a vertex that already had its faces (a rim
+  // through a vertex where two fans meet); rebuilding then splits it apart, which opens new, smaller
+  // loops. Those are filled in turn, unfaired.
+  for (int round = 0; round < 3 && !filled.is_closed(); ++round) {
+    const HoleFillingReport more = fill(filled, false);
+    report.holes += more.holes;
+    report.faces_added += more.faces_added;
+    report.vertices_added += more.vertices_added;
+    report.not_faired += more.holes;
+    ++report.extra_rounds;
+  }
+  if (!filled.is_closed()) {
+    size_t boundary_edges = 0;
+    for (Index e = 0; e < filled.num_edges(); ++e) boundary_edges += filled.is_boundary_edge(e);
+    throw PreconditionError("-fixholes: " + std::to_string(boundary_edges) +
+                            " boundary edges are left after filling every hole four times (rims that pass through "
+                            "vertices shared by several fans, or cross other faces); the result would not be closed. "
+                            "-fixcracks, -fixintersections or -voxelremesh may close this mesh");
   }
   mesh = std::move(filled);
   return report;

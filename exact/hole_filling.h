@@ -16,9 +16,11 @@ struct HoleFillingReport {
   size_t vertices_added = 0;
   size_t planar = 0;      // planar rims: patched in their plane, not faired
   size_t not_faired = 0;  // non-planar patches not faired (the solve failed, or faired patches crossed)
+  size_t extra_rounds = 0;  // fills of the smaller loops that rebuilding the first patches opened
 };
 
-// Fills every hole; the result is closed. A planar rim gets a planar patch (triangulated and
+// Fills every hole; the result is closed, checked: when loops remain after four rounds, throws
+// PreconditionError and leaves the mesh as it was. A planar rim gets a planar patch (triangulated and
 // refined, not faired). Holes with islands fill each loop on its own.
 HoleFillingReport fill_holes(Mesh& mesh);
 

@@ -89,12 +89,39 @@ bool repair_by_refilling(SurfaceMesh& mesh, size_t& replaced_faces, std::string&
 }
 }  // namespace
 
+namespace {
+// Whether a face that crosses another has a corner where two distinct vertices sit at one point (a
+// seam cut open, copies of a split non-manifold vertex). CGAL's autorefinement treats the faces
+// there as crossing and, in this version, can crash on them (a segmentation fault).
+bool crosses_at_coincident_vertices(const SurfaceMesh& mesh) {
+  PointMap<int> copies;
+  for (auto v : mesh.vertices()) ++copies[mesh.point(v)];
+  std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> pairs;
+  PMP::self_intersections(mesh, std::back_inserter(pairs));
+  for (const auto& pair : pairs)
+    for (const auto f : {pair.first, pair.second})
+      for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        if (copies[mesh.point(v)] > 1) return true;
+  return false;
+}
+}  // namespace
+
 SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   SelfIntersectionReport report;
   SurfaceMesh& surface = mesh.impl().mesh;
   const SurfaceMesh input = surface;
+  fan_triangulate(surface);
+  if (mesh.free_of_self_intersections || !PMP::does_self_intersect(surface)) {
+    surface = input;  // nothing to cut: the mesh passes through untouched
+    mesh.free_of_self_intersections = true;
+    return report;
+  }
   std::string refusal;
   try {
+    if (crosses_at_coincident_vertices(surface))
+      throw PreconditionError("-fixintersections: the mesh has distinct vertices at the same point (seams, or copies "
+                              "of split non-manifold vertices) where it crosses itself, which CGAL's autorefinement "
+                              "cannot cut; -fixcracks can weld them first, or -voxelremesh h makes a watertight copy without crossings");
     if (remove_self_intersections(surface)) {
       mesh.free_of_self_intersections = true;
       return report;

@@ -199,4 +199,17 @@ std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& me
   return face_pairs_meeting(mesh, suspect);
 }
 
+size_t count_zero_area_faces(const Mesh& mesh) {
+  size_t flat_faces = 0;
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    bool flat = true;
+    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      const Vec3 &p = mesh.position(a), &q = mesh.position(b), &r = mesh.position(c);
+      flat = flat && CGAL::collinear(Point(p.x, p.y, p.z), Point(q.x, q.y, q.z), Point(r.x, r.y, r.z));
+    });
+    flat_faces += flat;
+  }
+  return flat_faces;
+}
+
 }  // namespace meshpro::exact

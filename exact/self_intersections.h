@@ -19,4 +19,7 @@ std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& me
 // over every pair of neighbours.
 std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh, const std::vector<char>& suspect);
 
+// The number of faces whose fan triangles are all zero-area (collinear corners, exactly).
+size_t count_zero_area_faces(const Mesh& mesh);
+
 }  // namespace meshpro::exact

@@ -43,7 +43,8 @@ out=$(cd "$out" && pwd)
 
 html_escape() { sed -e 's/&/\&amp;/g' -e 's/</\&lt;/g' -e 's/>/\&gt;/g'; }
 trim() { sed -e 's/^[[:space:]]*//' -e 's/[[:space:]]*$//'; }
-counts() { "$meshpro" "$1" /dev/null -info | awk -F': ' '/^(vertices|edges|faces):/ {printf "%s%s %s", sep, $2, $1; sep=", "}' | sed 's/ (isolated: 0)//'; }
+# "8 vertices, 12 edges, 6 faces": the leading count of each of -info's three lines.
+counts() { "$meshpro" "$1" /dev/null -info | sed -n 's/^\(vertices\|edges\|faces\): \([0-9][0-9]*\).*/\2 \1/p' | paste -sd, - | sed 's/,/, /g'; }
 
 # render MESH KEYS IMAGE: one 800 x 800 frame of MESH with the display keys pressed.
 render() {

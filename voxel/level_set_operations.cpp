@@ -3,8 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
+#include <optional>
 
+#include "approx/analysis.h"
 #include "approx/errors.h"
 
 namespace meshpro::voxel {
@@ -68,6 +71,48 @@ struct Operand {
   double exterior = kBand, interior = kBand;  // before any widening
 };
 
+// The extraction attempts, in order: the settings as given, then less and less adaptivity, then
+// uniform extraction at isovalues nudged by these fractions of a voxel (small against the voxel
+// path's own error of a voxel or two at sharp edges).
+constexpr double kIsovalueShifts[] = {0.03, -0.03, 0.1, -0.1, 0.25, -0.25};
+
+// Extracts the surface and hands it to the settings' check, redoing the extraction until a closed
+// surface passes. Returns nullopt when the surface is open (the caller may widen the band); throws
+// PreconditionError naming the last defect when no attempt passes.
+std::optional<Mesh> extract_checked(const LevelSet& level_set, double isovalue, const VoxelSettings& s,
+                                    VoxelReport& report, ExtractionReport& extraction) {
+  std::vector<std::pair<double, double>> attempts;  // (adaptivity, shift in voxels)
+  for (double a = s.adaptivity; a > 0; a = a < 0.01 ? 0 : a / 2) attempts.push_back({a, 0});
+  attempts.push_back({0, 0});
+  if (s.check)
+    for (const double shift : kIsovalueShifts) attempts.push_back({0, shift});
+  report.extractions = 0;
+  std::string defect;
+  for (const auto& [adaptivity, shift] : attempts) {
+    ExtractionOptions options;
+    options.isovalue = isovalue + shift * s.voxel_size;
+    options.adaptivity = adaptivity;
+    options.triangulate = s.triangulate;
+    extraction = ExtractionReport{};
+    Mesh mesh = level_set.extract(options, &extraction);
+    ++report.extractions;
+    report.split_vertices = extraction.split_vertices;
+    report.dropped_slivers = extraction.dropped_slivers;
+    if (extraction.boundary_edges > 0) return std::nullopt;
+    defect = s.check ? s.check(mesh) : "";
+    if (defect.empty()) {
+      report.volume = extraction.volume;
+      report.isovalue_shift = shift;
+      report.adaptivity = adaptivity;
+      return mesh;
+    }
+    if (report.rejected.empty()) report.rejected = defect;
+  }
+  throw PreconditionError(s.operation + ": every isosurface extracted (" + std::to_string(report.extractions) +
+                          ", at isovalues up to a quarter voxel apart) has " + defect +
+                          "; try another -voxelsize");
+}
+
 // Rasterizes the operands, combines them in order with `ops` (one fewer than operands), and
 // extracts the surface at `isovalue`: the one pipeline behind every voxel operation.
 Mesh run_pipeline(const std::vector<Operand>& operands, const std::vector<BooleanOp>& ops, double isovalue,
@@ -96,20 +141,11 @@ Mesh run_pipeline(const std::vector<Operand>& operands, const std::vector<Boolea
       }
     }
     report.active_voxels = result->active_voxels();
-    ExtractionOptions options;
-    options.isovalue = isovalue;
-    options.adaptivity = s.adaptivity;
-    options.triangulate = s.triangulate;
-    ExtractionReport extraction;
-    Mesh mesh = result->extract(options, &extraction);
-    timer.done("extract");
-    report.split_vertices = extraction.split_vertices;
-    report.dropped_slivers = extraction.dropped_slivers;
     report.band_widening = widen;
-    if (extraction.boundary_edges == 0) {
-      report.volume = extraction.volume;
-      return mesh;
-    }
+    ExtractionReport extraction;
+    std::optional<Mesh> mesh = extract_checked(*result, isovalue, s, report, extraction);
+    timer.done("extract");
+    if (mesh) return std::move(*mesh);
     if (!any_open || kBand * widen * 2 > kWidestBand) {
       const std::string why =
           any_open ? "even with a narrow band of " + std::to_string(static_cast<int>(kBand * widen)) +
@@ -143,6 +179,11 @@ std::string VoxelReport::summary() const {
   if (split_vertices) s += "; " + std::to_string(split_vertices) + " pinched vertices split";
   if (dropped_slivers) s += "; " + std::to_string(dropped_slivers) + " sliver shells enclosing no voxel dropped";
   if (band_widening > 1) s += "; narrow band widened " + std::to_string(static_cast<int>(band_widening)) + "x to close holes";
+  if (!rejected.empty()) {
+    s += "; extracted " + std::to_string(extractions) + " times until clean (the first had " + rejected + "), the last";
+    std::snprintf(text, sizeof text, " at isovalue %+.2f voxels, adaptivity %g", isovalue_shift, adaptivity);
+    s += text;
+  }
   std::snprintf(text, sizeof text, "; volume %.9g", volume);
   return s + text;
 }
@@ -150,7 +191,22 @@ std::string VoxelReport::summary() const {
 Mesh voxel_boolean(const Mesh& a, const Mesh& b, BooleanOp op, const VoxelSettings& s, VoxelReport* report) {
   check_settings(s);
   VoxelReport local;
-  return run_pipeline({{&a, "the working mesh"}, {&b, "the operand"}}, {op}, 0, s, report ? *report : local);
+  Mesh result = run_pipeline({{&a, "the working mesh"}, {&b, "the operand"}}, {op}, 0, s, report ? *report : local);
+  // An empty intersection or difference can be the true answer; an empty union of two meshes with
+  // faces never is: both operands were thinner than the voxels.
+  if (op == BooleanOp::Union && result.num_faces() == 0 && a.num_faces() > 0 && b.num_faces() > 0) {
+    const BoundingBox box_a = bounding_box(a), box_b = bounding_box(b);
+    double thinnest = std::numeric_limits<double>::infinity();
+    for (const BoundingBox* box : {&box_a, &box_b})
+      for (int axis = 0; axis < 3; ++axis) thinnest = std::min(thinnest, box->max[axis] - box->min[axis]);
+    char text[96];
+    std::snprintf(text, sizeof text, "%.3g (-voxelsize %.3g)", thinnest / 4, thinnest / 4 / box_a.radius());
+    throw PreconditionError(s.operation + ": the union has no volume at voxel size " + std::to_string(s.voxel_size) +
+                            ": both operands are thinner than about two voxels (walls, or solids smaller than a "
+                            "voxel); a voxel size of at most a quarter of their thinnest wall holds them: at most " +
+                            text + " for their thinnest extent");
+  }
+  return result;
 }
 
 Mesh voxel_remesh(const Mesh& mesh, const VoxelSettings& s, VoxelReport* report) {

@@ -2,6 +2,7 @@
 // Operations through level sets: booleans of solids that the exact path refuses (holes, cracks,
 // self-intersections, overlapping shells), a watertight remesh, and offsetting. Every result is
 // closed, manifold and outward-oriented.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -17,6 +18,11 @@ struct VoxelSettings {
   double adaptivity = 0;     // of the extraction, 0 to 1
   bool triangulate = false;  // triangles instead of quads
   std::string operation;     // e.g. "-union": names the operation in messages and progress
+  // What a result must pass before it is returned: "" when it is acceptable, else what is wrong
+  // (the command line checks for zero-area and crossing faces with exact predicates). A failing
+  // extraction is redone with less adaptivity, then at isovalues nudged by a small fraction of a
+  // voxel, which moves the surface off the grid points and pinches where such faces arise.
+  std::function<std::string(const Mesh&)> check;
 };
 
 struct VoxelReport {
@@ -28,6 +34,10 @@ struct VoxelReport {
   size_t dropped_slivers = 0;     // shells enclosing less than a quarter voxel, dropped
   double band_widening = 1;       // factor the narrow band grew by to close an open input
   double volume = 0;              // of the result mesh
+  size_t extractions = 1;         // surfaces extracted until one passed the check
+  double isovalue_shift = 0;      // of the accepted one, in voxels
+  double adaptivity = 0;          // of the accepted one
+  std::string rejected;           // why the first extraction was redone, if it was
   std::string summary() const;    // one line for -v
 };
 

@@ -108,7 +108,9 @@ TEST(SmoothBilateral, KeepsACubesEdgesSharperThanSmooth) {
   Mesh gaussian = noisy, bilateral = noisy;
   for (int i = 0; i < 5; ++i) smooth(gaussian), smooth_bilateral(bilateral);
   const double g = cube_edge_rounding(gaussian, cube), b = cube_edge_rounding(bilateral, cube);
-  EXPECT_GT(cube_edge_rounding(noisy, cube), 0.0);
+  // Both filters must leave the edges squarer than the noise did, bilateral by far the more.
+  const double noise = cube_edge_rounding(noisy, cube);
+  EXPECT_LT(b, noise) << "bilateral " << b << " rad from square, the noise " << noise;
   EXPECT_LT(b, 0.5 * g) << "bilateral " << b << " rad from square, gaussian " << g;
 }
 

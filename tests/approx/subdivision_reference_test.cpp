@@ -5,6 +5,7 @@
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "approx/io.h"
@@ -79,6 +80,49 @@ TEST(SubdivisionReference, LoopMatchesCgalAndOpenMesh) {
       {read_mesh(testing::mesh_path("cos426/ico.off")), geodesic_sphere(5, 2.0), torus(10, 7, 2, 0.7, true),
        read_mesh(testing::mesh_path("real/clean/bob_small.ply"))},
       loop_subdivision, [](CgalMesh& c) { CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(2)); });
+}
+
+// Open meshes: the boundary rules (edge midpoints; boundary vertices 3/4 and 1/8 of their two
+// boundary neighbours).
+Mesh bumpy_grid(int n) {
+  PolygonSoup soup;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) soup.points.push_back({double(i), double(j), 0.3 * std::sin(i) * std::cos(0.7 * j)});
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+      soup.face_vertices.insert(soup.face_vertices.end(), {a, b, c});
+      soup.close_face();
+      soup.face_vertices.insert(soup.face_vertices.end(), {a, c, d});
+      soup.close_face();
+    }
+  return Mesh::from_soup(soup);
+}
+
+// OpenMesh only: CGAL 5.5's Loop_mask_3 reads past the border of an open mesh (a segmentation
+// fault on the grid below).
+TEST(SubdivisionReference, LoopOnOpenMeshesMatchesOpenMesh) {
+  // The sphere without its northern cap, less the vertices the cap left isolated (OpenMesh moves
+  // an isolated vertex, ours keeps it: not a boundary rule).
+  const PolygonSoup holed = testing::sphere_with_hole(4, 2.2).to_soup();
+  PolygonSoup kept;
+  std::vector<uint32_t> index(holed.points.size(), UINT32_MAX);
+  for (const uint32_t v : holed.face_vertices)
+    if (index[v] == UINT32_MAX) index[v] = static_cast<uint32_t>(kept.points.size()), kept.points.push_back(holed.points[v]);
+  for (const uint32_t v : holed.face_vertices) kept.face_vertices.push_back(index[v]);
+  kept.face_offsets = holed.face_offsets;
+  const Mesh hemisphere = Mesh::from_soup(kept);
+  ASSERT_FALSE(hemisphere.is_closed());
+  for (const Mesh& input : {bumpy_grid(6), hemisphere}) {
+    Mesh ours = input;
+    loop_subdivision(ours);
+    loop_subdivision(ours);
+    OpenMeshTri o = to_openmesh<OpenMeshTri>(input);
+    bench::openmesh_subdivide<OpenMesh::Subdivider::Uniform::LoopT>(o, 2);
+    expect_same_points(ours.positions(), points_of(o), 1e-12);
+    EXPECT_EQ(ours.num_faces(), o.n_faces());
+    EXPECT_FALSE(ours.is_closed());
+  }
 }
 
 TEST(SubdivisionReference, CatmullClarkMatchesCgalAndOpenMesh) {

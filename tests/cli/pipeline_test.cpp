@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -150,8 +151,138 @@ TEST(Pipeline, AnalyzeStoresNormalsAndCurvatureInTheOutput) {
   EXPECT_FALSE(read_mesh(bare).has_normals());  // moved after analysis: the normals are stale
 }
 
-TEST(Pipeline, SeedIsAnIntegerOperation) {
-  EXPECT_EQ(run({mesh_path("cos426/cube.off"), temp("s.off"), "-seed", "7"}).code, 0);
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(Pipeline, TheSameSeedRepeatsNoiseByteForByteAndAnotherChangesIt) {
+  const std::string ico = mesh_path("cos426/ico.off");
+  auto noisy = [&](const std::vector<std::string>& seed, const std::string& name) {
+    std::vector<std::string> args = {ico, temp(name)};
+    args.insert(args.end(), seed.begin(), seed.end());
+    args.insert(args.end(), {"-noise", "0.3"});
+    const Outcome r = run(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return file_bytes(temp(name));
+  };
+  const std::string seven = noisy({"-seed", "7"}, "seed7a.ply"), again = noisy({"-seed", "7"}, "seed7b.ply");
+  const std::string eight = noisy({"-seed", "8"}, "seed8.ply");
+  EXPECT_FALSE(seven.empty());
+  EXPECT_EQ(seven, again);
+  EXPECT_NE(seven, eight);
+  // The default is 426, and a seed beyond 2^53 is held exactly (its neighbour gives other noise).
+  EXPECT_EQ(noisy({}, "default.ply"), noisy({"-seed", "426"}, "seed426.ply"));
+  EXPECT_NE(noisy({"-seed", "9007199254740993"}, "big1.ply"), noisy({"-seed", "9007199254740992"}, "big0.ply"));
+}
+
+TEST(Pipeline, NegativeOrNonIntegerOrHugeSeedsAreUsageErrors) {
+  for (const char* seed : {"-1", "1.5", "99999999999999999999999"}) {
+    SCOPED_TRACE(seed);
+    const Outcome r = run({mesh_path("cos426/cube.off"), temp("s.off"), "-seed", seed});
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("-seed"), std::string::npos) << r.err;
+  }
+}
+
+TEST(Pipeline, ParametersOutOfRangeNameTheOperation) {
+  const Outcome r = run({mesh_path("cos426/cube.off"), temp("c.off"), "-clustervertices", "0", "1", "1"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "meshpro: error: -clustervertices: parameter dx must be positive, got '0'\n");
+}
+
+TEST(Pipeline, LengthsInRadiusUnitsOnAMeshWithNoExtentAreRefusedNamingTheMesh) {
+  const std::string point = temp("point.off");
+  { std::ofstream(point) << "OFF\n3 1 0\n1 1 1\n1 1 1\n1 1 1\n3 0 1 2\n"; }
+  for (const std::vector<std::string>& op : {std::vector<std::string>{"-splitlongedges", "0.1"}, {"-vertexcluster", "0.1"},
+                                             {"-fixcracks", "0.01"}, {"-voxelremesh", "0.05"}}) {
+    SCOPED_TRACE(op[0]);
+    const Outcome r = run({point, temp("p.off"), op[0], op[1]});
+    EXPECT_EQ(r.code, 3) << r.err;
+    EXPECT_NE(r.err.find(op[0] + ": the working mesh has no extent"), std::string::npos) << r.err;
+  }
+}
+
+TEST(Pipeline, InfoReportsTheCubesExactCounts) {
+  const Outcome r = run({mesh_path("cos426/cube.off"), "/dev/null", "-info"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* line : {"vertices: 8 (isolated: 0)\n", "edges: 12 (boundary: 0)\n", "faces: 6 (quads: 6)\n",
+                           "components: 1\n", "closed: yes\n", "manifold: yes\n", "euler characteristic: 2\n",
+                           "genus: 0\n", "self-intersections: 0 face pairs", "area: 6\n", "volume: 1\n"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << " not in:\n" << r.out;
+  EXPECT_EQ(r.out.find("as read"), std::string::npos);
+}
+
+TEST(Pipeline, InfoOnARepairedFileSaysWhatTheFileHad) {
+  // Three triangles on one edge: a non-manifold edge in the file, split on reading.
+  const Outcome r = run({mesh_path("real/nonmanifold/fan3.obj"), "/dev/null", "-info"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("as read: ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("manifold: no in the file (1 edges of more than two faces"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("manifold: yes\n"), std::string::npos) << r.out;
+}
+
+TEST(Pipeline, WithTheMeshOnStandardOutputReportsGoToStandardError) {
+  const Outcome r = run({mesh_path("cos426/cube.off"), "-", "-info"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("OFF", 0), 0u);
+  EXPECT_EQ(r.out.find("vertices:"), std::string::npos) << "the report is mixed into the mesh";
+  EXPECT_NE(r.err.find("vertices: 8"), std::string::npos) << r.err;
+  std::istringstream mesh(r.out);
+  std::string magic;
+  size_t v = 0, f = 0;
+  mesh >> magic >> v >> f;
+  EXPECT_EQ(v, 8u);
+  EXPECT_EQ(f, 6u);
+}
+
+// Soups written as given (no repairs on the way), for inputs a reader has to repair.
+void write_soup_off(const PolygonSoup& soup, const std::string& path) {
+  std::ofstream out(path);
+  out.precision(17);
+  out << "OFF\n" << soup.points.size() << " " << soup.num_faces() << " 0\n";
+  for (const Vec3& p : soup.points) out << p.x << " " << p.y << " " << p.z << "\n";
+  for (size_t f = 0; f < soup.num_faces(); ++f) {
+    out << soup.face_size(f);
+    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k) out << " " << soup.face_vertices[k];
+    out << "\n";
+  }
+}
+
+// The unit cube [x, x + s] x [y, y + s] x [z, z + s] as quads.
+PolygonSoup cube_soup(double x, double y, double z, double s) {
+  PolygonSoup soup = read_mesh(mesh_path("cos426/cube.off")).to_soup();  // [-0.5, 0.5]^3
+  for (Vec3& p : soup.points) p = Vec3{x, y, z} + (p + Vec3{0.5, 0.5, 0.5}) * s;
+  return soup;
+}
+
+PolygonSoup joined(PolygonSoup a, const PolygonSoup& b) {
+  const uint32_t base = static_cast<uint32_t>(a.points.size());
+  a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+  for (size_t f = 0; f < b.num_faces(); ++f) {
+    for (uint32_t k = b.face_offsets[f]; k < b.face_offsets[f + 1]; ++k) a.face_vertices.push_back(base + b.face_vertices[k]);
+    a.close_face();
+  }
+  return a;
+}
+
+TEST(Pipeline, ALibraryExceptionInAnOperationIsOneLineAndExitThree) {
+  // Two cubes touching along an edge, in one file: reading splits the edge's four faces into two
+  // pairs, and CGAL's corefinement with a box across that edge finds the coincident faces crossing
+  // (a Self_intersection_exception our own check does not raise).
+  const std::string cubes = temp("edge_cubes.off"), box = temp("edge_box.off");
+  write_soup_off(joined(cube_soup(0, 0, 0, 1), cube_soup(1, 1, 0, 1)), cubes);
+  write_soup_off(cube_soup(0.5, 0.5, 0.2, 0.6), box);
+  const Outcome exact = run({cubes, temp("u.off"), "-union", box});
+  EXPECT_EQ(exact.code, 3);
+  EXPECT_EQ(exact.err.rfind("meshpro: error: -union: ", 0), 0u) << exact.err;
+  EXPECT_EQ(std::count(exact.err.begin(), exact.err.end(), '\n'), 1) << exact.err;
+  const Outcome automatic = run({cubes, temp("u.off"), "-boolean", "auto", "-union", box});
+  EXPECT_EQ(automatic.code, 0) << automatic.err;
+  EXPECT_NE(automatic.err.find("using the voxel path (-boolean auto)"), std::string::npos) << automatic.err;
+  EXPECT_TRUE(read_mesh(temp("u.off")).is_closed());
 }
 
 TEST(Output, RefusesToOverwriteTheInput) {
@@ -422,6 +553,82 @@ TEST(VoxelPipeline, InterruptingALongVoxelizationLeavesNoOutput) {
     EXPECT_NE(::stat(out.c_str(), &st), 0);
     EXPECT_EQ(::rmdir(folder.c_str()), 0) << "files were left in " << folder;
   }
+}
+
+}  // namespace
+}  // namespace meshpro::cli
+
+namespace meshpro::cli {
+namespace {
+
+TEST(Defects, VoxelResultsHaveNoZeroAreaOrCrossingFaces) {
+  // Two cubes touching along an edge: the isosurface pinches there; OpenVDB's extraction gave
+  // zero-area and crossing faces, which must be extracted again or refused, never written.
+  const std::string cubes = temp("voxel_edge_cubes.off");
+  write_soup_off(joined(cube_soup(0, 0, 0, 1), cube_soup(1, 1, 0, 1)), cubes);
+  for (const bool triangles : {false, true}) {
+    SCOPED_TRACE(triangles ? "triangles" : "quads");
+    std::vector<std::string> args = {cubes, temp("voxel_cubes_out.off")};
+    if (triangles) args.push_back("-voxeltriangles");
+    args.insert(args.end(), {"-voxelremesh", "0.02"});
+    const Outcome r = run(args);
+    ASSERT_EQ(r.code, 0) << r.err;
+    const Mesh out = read_mesh(temp("voxel_cubes_out.off"));
+    EXPECT_TRUE(out.is_closed());
+    EXPECT_EQ(exact::count_zero_area_faces(out), 0u);
+    EXPECT_EQ(exact::count_self_intersections(out), 0u);
+    EXPECT_NEAR(report_mesh(out).volume, 2.0, 0.05);
+  }
+}
+
+TEST(Defects, AnEmptyVoxelUnionIsRefusedNamingAVoxelSizeThatHoldsTheOperands) {
+  // A cube a thousandth of the working mesh's size, and a thin open box (a slab without its top,
+  // signed by its winding number): at the default voxel size both vanish, and an empty union is
+  // never the answer.
+  const std::string slab = temp("thin_slab.off"), speck = temp("speck.off");
+  PolygonSoup s = cube_soup(0, 0, 0, 1);
+  for (Vec3& p : s.points) p.z *= 0.001;
+  s.face_offsets.pop_back();  // the last quad
+  s.face_vertices.resize(s.face_offsets.back());
+  std::remove(temp("empty_union.off").c_str());
+  write_soup_off(s, slab);
+  write_soup_off(cube_soup(0.3, 0.3, 0, 0.001), speck);
+  const Outcome r = run({slab, temp("empty_union.off"), "-boolean", "voxel", "-union", speck});
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("the union has no volume"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("-voxelsize"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::ifstream(temp("empty_union.off")).good());
+}
+
+TEST(Defects, CropCapOfACrossingMeshIsRefusedAtOnceNamingFixIntersections) {
+  const std::string crossing = temp("crossing_cubes.off");
+  write_soup_off(joined(cube_soup(0, 0, 0, 1), cube_soup(0.5, 0.3, 0.2, 1)), crossing);
+  const Outcome r = run({crossing, temp("capped.off"), "-cropcap", "0.2", "0.3", "1", "-0.6"});
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("-fixintersections"), std::string::npos) << r.err;
+  // -crop keeps working on it.
+  EXPECT_EQ(run({crossing, temp("cropped.off"), "-crop", "0.2", "0.3", "1", "-0.6"}).code, 0);
+}
+
+TEST(Defects, FixHolesRefusesWhatItCannotClose) {
+  // Three triangles on one edge: split on reading into three loose triangles, each its own hole
+  // whose only patch is the triangle itself reversed, a duplicate face that cannot stay.
+  const Outcome r = run({mesh_path("real/nonmanifold/fan3.obj"), temp("fan3_filled.off"), "-fixholes"});
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("boundary edges are left"), std::string::npos) << r.err;
+  // Where it succeeds, the written file is closed.
+  ASSERT_EQ(run({mesh_path("real/holes/hole_capsule.off"), temp("capsule_filled.off"), "-fixholes"}).code, 0);
+  EXPECT_TRUE(read_mesh(temp("capsule_filled.off")).is_closed());
+}
+
+TEST(Defects, FixIntersectionsLeavesAMeshWithoutCrossingsAsItIs) {
+  // A Moebius strip, cut along its seam on reading: CGAL's autorefinement crashed on its
+  // coincident seam vertices although nothing crosses.
+  const Outcome r = run({mesh_path("real/nonmanifold/moebius.obj"), temp("moebius.off"), "-fixintersections"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Mesh in = read_mesh(mesh_path("real/nonmanifold/moebius.obj")), out = read_mesh(temp("moebius.off"));
+  EXPECT_EQ(out.num_faces(), in.num_faces());
+  EXPECT_EQ(exact::count_self_intersections(out), 0u);
 }
 
 }  // namespace

@@ -219,7 +219,10 @@ TEST(Session, EveryRegisteredOperationCanBeStartedFromItsParameters) {
   for (const cli::Operation& op : cli::operations()) {
     std::vector<std::string> words;
     for (const cli::Param& p : op.params)
-      words.push_back(p.type == cli::ParamType::Choice ? p.choices.front() : p.type == cli::ParamType::File ? testing::mesh_path("cos426/cube.off") : "0");
+      words.push_back(p.type == cli::ParamType::Choice ? p.choices.front()
+                      : p.type == cli::ParamType::File ? testing::mesh_path("cos426/cube.off")
+                      // the smallest simple word each bound accepts (0 where zero is allowed)
+                      : p.bound == cli::Param::Bound::Positive ? "0.5" : "0");
     Session session(geodesic_sphere(2));
     EXPECT_EQ(session.start(op, words), "") << op.name;
     session.wait();

@@ -28,6 +28,10 @@ for op in "${operations[@]}"; do
   grep -q "images/${op}_0.png" "$out/index.html" || fail "the page does not show -$op's image"
   grep -q "<code>meshpro .* -$op" "$out/index.html" || fail "the page does not show -$op's command line"
 done
+# A caption's counts, as -info gives them for the input of -translate (spot.obj).
+caption="input <code>meshes/real/clean/spot.obj</code><br>2930 vertices, 8784 edges, 5856 faces</figcaption>"
+grep -qF "$caption" "$out/index.html" ||
+  fail "spot.obj's caption is not '2930 vertices, 8784 edges, 5856 faces': $(grep -o 'spot.obj</code><br>[^<]*' "$out/index.html" | head -1)"
 grep -q "acTL" "$out/images/truncate_animation.png" || fail "the animation is not an animated PNG"
 grep -q "truncate_animation.png" "$out/index.html" || fail "the page does not show the animation"
 echo "gallery_test: ${#operations[@]} operations each rendered, animation written"
