@@ -110,7 +110,9 @@ Mesh to_mesh(const SurfaceMesh& sm, const Mesh& original, SurfaceMesh::Property_
     }
     soup.close_face();
   }
-  return Mesh::from_soup(soup);
+  // Vertices keep their identity: copies of a split non-manifold vertex share a point, and merging
+  // them again would undo that split and open the rim it ran through.
+  return Mesh::from_soup(soup, nullptr, /*points_distinct=*/true);
 }
 
 HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
