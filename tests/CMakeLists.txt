@@ -43,7 +43,7 @@ meshpro_test(cli_tests
 add_dependencies(cli_tests meshpro)
 if(MESHPRO_BUILD_VIEWER)
   meshpro_test(viewer_tests
-    SOURCES viewer/controls_test.cpp
+    SOURCES viewer/controls_test.cpp viewer/panel_test.cpp
     LIBS meshview_core)
   # The rendering tests need an OpenGL context: they run under Xvfb with Mesa's software
   # renderer (installed by scripts/setup.sh), one X server per test program. Tests that start

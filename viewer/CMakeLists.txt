@@ -14,6 +14,7 @@ add_library(meshview_core STATIC
   picking.cpp
   renderer.cpp
   session.cpp
+  shading_normals.cpp
   window.cpp
 )
 target_compile_options(meshview_core PRIVATE ${MESHPRO_WARNINGS})

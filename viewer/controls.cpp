@@ -23,11 +23,18 @@ void Controls::resize(int width, int height) {
   height_ = height;
 }
 
+double next_crease_angle(double degrees) {
+  for (const double step : kCreaseAngleSteps)
+    if (step > degrees) return step;
+  return kCreaseAngleSteps[0];
+}
+
 void Controls::on_key(int key, int action, int /*mods*/) {
   if (action != GLFW_PRESS) return;
   switch (key) {  // GLFW reports letters by key, so either case arrives as the same code
     case GLFW_KEY_F: display.faces = !display.faces; break;
     case GLFW_KEY_S: display.smooth = !display.smooth; break;
+    case GLFW_KEY_A: display.crease_degrees = next_crease_angle(display.crease_degrees); break;
     case GLFW_KEY_E: display.edges = !display.edges; break;
     case GLFW_KEY_V: display.vertices = !display.vertices; break;
     case GLFW_KEY_I: display.vertex_ids = !display.vertex_ids; break;

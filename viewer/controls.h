@@ -7,12 +7,15 @@
 #include "viewer/camera.h"
 #include "viewer/picking.h"
 #include "viewer/session.h"
+#include "viewer/shading_normals.h"
 
 namespace meshpro::viewer {
 
 struct DisplayOptions {
   bool faces = true;
   bool smooth = true;  // smooth (vertex normals) or flat (face normals) shading
+  // Smooth shading keeps edges sharper than this flat-sided (180: smooth across every edge).
+  double crease_degrees = kDefaultCreaseDegrees;
   bool edges = false;
   bool vertices = false;
   bool vertex_ids = false;
@@ -21,6 +24,10 @@ struct DisplayOptions {
   bool bounding_box = false;
   bool show_pick = true;
 };
+
+// The crease angles the A key steps through; the last, 180, turns sharp edges off.
+inline constexpr double kCreaseAngleSteps[] = {30, 45, 60, 90, 180};
+double next_crease_angle(double degrees);
 
 class Controls {
  public:

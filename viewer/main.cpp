@@ -36,11 +36,31 @@ using namespace meshpro::viewer;
 
 constexpr int kWindowSize = 800;
 
+const char* const kUsage =
+    "usage: meshview IN [-output_image IMG] [-output_mesh OUT] [-exit_immediately] [-keys LETTERS]\n"
+    "                [-image_size N] [-v]\n"
+    "  IN                 a mesh (.off .ray .obj .ply .stl) or an image read as a height field\n"
+    "  -output_image IMG  write what the window shows to IMG (.png .jpg .ppm) on exit\n"
+    "  -output_mesh OUT   write the working mesh to OUT on exit (and the panel's save path)\n"
+    "  -exit_immediately  open no window loop: write the outputs and exit (no person needed)\n"
+    "  -keys LETTERS      press these keys before the first frame, e.g. -keys EC\n"
+    "  -image_size N      the image is N x N pixels (16 to 8192; default 800)\n"
+    "  -v                 timing of reading, operations and drawing on standard error\n"
+    "  -help              print this and exit\n"
+    "keys:\n"
+    "  F faces   S smooth/flat shading   A sharp-edge angle (30, 45, 60, 90 degrees, off)\n"
+    "  E edges   V vertices   I vertex ids   N normals   C curvature   B bounding box\n"
+    "  P show the pick   space pick the face under the cursor   F1 screenshot (imageN.png)\n"
+    "  Q or Esc quit\n"
+    "mouse:\n"
+    "  left drag rotate   shift+left or middle drag zoom   ctrl+left drag pan   wheel zoom\n"
+    "  right button: the operations menu (every meshpro operation, and undo)\n";
+
 struct Arguments {
   std::string input, output_image, output_mesh;
   std::string keys;  // pressed before the first frame, e.g. "EC": edges and curvature
   int image_size = 800;  // of -output_image, square
-  bool exit_immediately = false, verbose = false;
+  bool exit_immediately = false, verbose = false, help = false;
 };
 
 Arguments parse(int argc, char** argv) {
@@ -51,6 +71,10 @@ Arguments parse(int argc, char** argv) {
       if (i + 1 >= argc) throw UsageError(arg + ": missing " + (arg == "-keys" ? "letters" : "file name"));
       return argv[++i];
     };
+    if (arg == "-help" || arg == "--help" || arg == "-h") {
+      a.help = true;
+      return a;
+    }
     if (arg == "-output_image") a.output_image = value();
     else if (arg == "-output_mesh") a.output_mesh = value();
     else if (arg == "-exit_immediately") a.exit_immediately = true;
@@ -122,6 +146,10 @@ std::vector<uint8_t> render_image(int size, Renderer& renderer, const Session& s
 
 int run(int argc, char** argv) {
   const Arguments args = parse(argc, argv);
+  if (args.help) {
+    std::cout << kUsage;
+    return 0;
+  }
   check_outputs(args);
   const auto t0 = std::chrono::steady_clock::now();
   BuildReport repairs;

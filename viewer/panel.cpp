@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "approx/errors.h"
 #include "cli/registry.h"
@@ -62,6 +63,8 @@ void OperationsPanel::draw(Session& session, Controls& controls) {
     ImGui::Checkbox("faces (F)", &d.faces);
     ImGui::SameLine(160);
     ImGui::Checkbox("smooth (S)", &d.smooth);
+    float crease = static_cast<float>(d.crease_degrees);
+    if (ImGui::SliderFloat("sharp edges (A)", &crease, 0, 180, crease >= 180 ? "off" : "%.0f deg")) d.crease_degrees = crease;
     ImGui::Checkbox("edges (E)", &d.edges);
     ImGui::SameLine(160);
     ImGui::Checkbox("vertices (V)", &d.vertices);
@@ -76,12 +79,15 @@ void OperationsPanel::draw(Session& session, Controls& controls) {
     if (ImGui::Button("reset view")) controls.reframe();
   }
   if (ImGui::CollapsingHeader("operation", ImGuiTreeNodeFlags_DefaultOpen)) {
-    const cli::Operation& op = ops[selected_];
-    if (ImGui::BeginCombo("##operation", ("-" + op.name).c_str())) {
+    if (ImGui::BeginCombo("##operation", ("-" + ops[selected_].name).c_str())) {
       for (size_t k = 0; k < ops.size(); ++k)
         if (ImGui::Selectable(("-" + ops[k].name).c_str(), k == selected_)) selected_ = k;
       ImGui::EndCombo();
     }
+    if (simulated_choice_) selected_ = *std::exchange(simulated_choice_, std::nullopt);
+    // Bound only now: a choice made in the combo this frame changes the operation (and so how many
+    // parameter fields follow) before any field is drawn.
+    const cli::Operation& op = ops[selected_];
     ImGui::TextWrapped("%s", op.help.c_str());
     std::vector<std::string>& words = words_[selected_];
     for (size_t p = 0; p < op.params.size(); ++p) {

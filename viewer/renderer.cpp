@@ -156,23 +156,31 @@ Renderer::~Renderer() {
   glDeleteProgram(line_program_);
 }
 
-void Renderer::upload(const Mesh& mesh) {
+void Renderer::upload(const Mesh& mesh, double crease_degrees) {
   const BoundingBox box = bounding_box(mesh);
   origin_ = box.empty ? Vec3{} : (box.min + box.max) * 0.5;
   vertex_normals_ = vertex_normals(mesh);
   curvature_ = curvature_colours(vertex_gaussian_curvature(mesh));
+  // Render vertices: the mesh's, then copies of the vertices on sharp edges (one per extra group of
+  // faces), so edges and points index the first ones as mesh vertices.
+  const ShadingNormals shading = shading_normals(mesh, crease_degrees);
   std::vector<float> vertices;
-  vertices.reserve(9 * mesh.num_vertices());
-  for (Index v = 0; v < mesh.num_vertices(); ++v) {
+  vertices.reserve(9 * shading.normals.size());
+  for (size_t r = 0; r < shading.normals.size(); ++r) {
+    const Index v = shading.mesh_vertex[r];
     push(vertices, mesh.position(v) - origin_);
-    push(vertices, vertex_normals_[v]);
+    push(vertices, shading.normals[r]);
     const Rgb& c = curvature_.colours[v];
     vertices.insert(vertices.end(), c.begin(), c.end());
   }
   std::vector<GLuint> triangles, edges;
   triangles.reserve(3 * mesh.num_faces());
-  for (Index f = 0; f < mesh.num_faces(); ++f)
-    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) { triangles.insert(triangles.end(), {a, b, c}); });
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    // The same fan as Mesh::for_each_fan_triangle, by corners.
+    const Index h0 = mesh.face_halfedge(f);
+    for (Index h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h))
+      triangles.insert(triangles.end(), {shading.corner[h0], shading.corner[h], shading.corner[mesh.next(h)]});
+  }
   edges.reserve(2 * mesh.num_edges());
   for (Index e = 0; e < mesh.num_edges(); ++e) {
     const Index h = Mesh::edge_halfedge(e);
@@ -205,11 +213,12 @@ void Renderer::upload_normals(const Mesh& mesh) {
 
 void Renderer::draw(const Session& session, const Controls& controls, int width, int height) {
   const Mesh& mesh = session.mesh();
-  if (uploaded_generation_ != session.generation()) {
-    upload(mesh);
-    uploaded_generation_ = session.generation();
-  }
   const DisplayOptions& show = controls.display;
+  if (uploaded_generation_ != session.generation() || uploaded_crease_degrees_ != show.crease_degrees) {
+    upload(mesh, show.crease_degrees);
+    uploaded_generation_ = session.generation();
+    uploaded_crease_degrees_ = show.crease_degrees;
+  }
   glViewport(0, 0, width, height);
   glClearColor(kBackground[0], kBackground[1], kBackground[2], 1);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -32,13 +32,14 @@ class Renderer {
   std::vector<Label> visible_vertex_labels(const Session& session, const Controls& controls, size_t limit) const;
 
  private:
-  void upload(const Mesh& mesh);
+  void upload(const Mesh& mesh, double crease_degrees);
   void upload_normals(const Mesh& mesh);
   unsigned surface_program_ = 0, line_program_ = 0;
   unsigned vao_ = 0, vertex_buffer_ = 0, triangle_buffer_ = 0, edge_buffer_ = 0;
   unsigned line_vao_ = 0, line_buffer_ = 0;  // normals, box and pick, streamed
   size_t triangle_indices_ = 0, edge_indices_ = 0;
   uint64_t uploaded_generation_ = 0;
+  double uploaded_crease_degrees_ = -1;
   Vec3 origin_;  // the mesh's centre: positions are uploaded relative to it, as floats
   std::vector<float> normal_lines_;
   uint64_t normals_generation_ = 0;

@@ -19,6 +19,8 @@
 #include "viewer/controls.h"
 #include "viewer/curvature_colours.h"
 #include "viewer/image_file.h"
+#include "viewer/shading_normals.h"
+#include "approx/analysis.h"
 
 namespace meshpro::viewer {
 namespace {
@@ -288,6 +290,36 @@ TEST(ImageFile, WritesPngJpegAndPpmByExtension) {
   EXPECT_THROW(write_image(dir + "i.gif", w, h, rgb), UsageError);
   EXPECT_THROW(write_image("/nonexistent-folder/i.png", w, h, rgb), OutputError);
   EXPECT_EQ(first_unused_image_name(dir + "no-such-images-here"), dir + "no-such-images-here/image0.png");
+}
+
+TEST(ShadingNormals, ACubeCornerGetsItsThreeFaceNormalsAndASphereOneNormalPerVertex) {
+  const Mesh cube = unit_cube();
+  const ShadingNormals sharp = shading_normals(cube, kDefaultCreaseDegrees);
+  ASSERT_EQ(sharp.normals.size(), 24u);  // 8 corners x 3 faces
+  const std::vector<Vec3> face_n = face_normals(cube);
+  for (Index f = 0; f < cube.num_faces(); ++f)
+    cube.for_each_face_halfedge(f, [&](Index h) {
+      const Index r = sharp.corner[h];
+      EXPECT_EQ(sharp.mesh_vertex[r], cube.to_vertex(h));
+      expect_near(sharp.normals[r], face_n[f], 1e-12);  // flat faces shade flat
+    });
+  const ShadingNormals off = shading_normals(cube, 180);
+  EXPECT_EQ(off.normals.size(), cube.num_vertices());
+  expect_near(off.normals[0], normalized(cube.position(0)), 1e-12);  // the corner's diagonal
+  const Mesh sphere = geodesic_sphere(4);
+  EXPECT_EQ(shading_normals(sphere, kDefaultCreaseDegrees).normals.size(), sphere.num_vertices());
+}
+
+TEST(ShadingNormals, TheAKeyStepsThroughTheCreaseAnglesToOffAndBack) {
+  Session session(unit_cube());
+  std::ostringstream out;
+  Controls c(session, out);
+  std::vector<double> seen;
+  for (int k = 0; k < 5; ++k) {
+    c.on_key(GLFW_KEY_A, GLFW_PRESS, 0);
+    seen.push_back(c.display.crease_degrees);
+  }
+  EXPECT_EQ(seen, (std::vector<double>{45, 60, 90, 180, 30}));
 }
 
 }  // namespace

@@ -204,6 +204,32 @@ TEST_F(RenderTest, EveryDisplayOptionChangesThePicture) {
   }
 }
 
+// The fraction of pixels whose colour differs by more than 8 in some channel.
+double differing_fraction(const Image& a, const Image& b) {
+  size_t differing = 0;
+  for (size_t i = 0; i + 2 < a.rgb.size(); i += 3)
+    for (size_t c = 0; c < 3; ++c)
+      if (std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])) > 8) {
+        ++differing;
+        break;
+      }
+  return static_cast<double>(differing) / (a.rgb.size() / 3);
+}
+
+TEST_F(RenderTest, SmoothShadingKeepsSharpEdgesSharpAndTheKeyTurnsItOff) {
+  Session session(read_mesh(testing::mesh_path("cos426/cube.off")));
+  std::ostringstream out;
+  Controls smooth(session, out, kSize, kSize), flat(session, out, kSize, kSize), blob(session, out, kSize, kSize);
+  flat.on_key(GLFW_KEY_S, GLFW_PRESS, 0);
+  ASSERT_FALSE(flat.display.smooth);
+  // 30, 45, 60, 90, then off: smooth across every edge, the cube a shaded blob.
+  for (int k = 0; k < 4; ++k) blob.on_key(GLFW_KEY_A, GLFW_PRESS, 0);
+  ASSERT_EQ(blob.display.crease_degrees, 180);
+  const Image smooth_image = render(session, smooth), flat_image = render(session, flat), blob_image = render(session, blob);
+  EXPECT_LT(differing_fraction(smooth_image, flat_image), 0.005) << "the cube's faces are not flat under smooth shading";
+  EXPECT_GT(differing_fraction(blob_image, flat_image), 0.05) << "turning sharp edges off changed nothing";
+}
+
 // meshview as a program: the image files it writes, and its refusal without a display.
 struct ProgramRun {
   int exit_code = -1;
@@ -270,6 +296,28 @@ TEST(Meshview, WithoutADisplayItFailsWithOneLineAndExitTwo) {
   EXPECT_EQ(run.err.rfind("meshview: error: cannot open a window: ", 0), 0u) << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+TEST(Meshview, HelpPrintsTheUsageOptionsAndKeysAndExitsZero) {
+  for (const char* flag : {"-help", "--help"}) {
+    SCOPED_TRACE(flag);
+    const std::string out_path = ::testing::TempDir() + "meshview_help.txt";
+    const pid_t child = ::fork();
+    if (child == 0) {
+      if (!std::freopen(out_path.c_str(), "w", stdout)) ::_exit(126);
+      ::execl(MESHVIEW_BINARY, "meshview", flag, static_cast<char*>(nullptr));
+      ::_exit(127);
+    }
+    int status = 0;
+    ::waitpid(child, &status, 0);
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+    std::ifstream in(out_path);
+    std::stringstream text;
+    text << in.rdbuf();
+    for (const char* word : {"usage: meshview IN", "-output_image", "-exit_immediately", "keys:", "curvature", "mouse:"})
+      EXPECT_NE(text.str().find(word), std::string::npos) << word << " not in:\n" << text.str();
+  }
 }
 
 TEST(Meshview, BadArgumentsAndInputsGetTheirExitCodes) {
