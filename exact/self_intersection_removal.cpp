@@ -5,14 +5,26 @@
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
 #include <exception>
+#include <functional>
+#include <sstream>
 #include <iterator>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "approx/errors.h"
+#include "approx/progress.h"
 #include "exact/exact_mesh_impl.h"
 
 namespace meshpro::exact {
@@ -90,6 +102,161 @@ bool repair_by_refilling(SurfaceMesh& mesh, size_t& replaced_faces, std::string&
 }  // namespace
 
 namespace {
+// --- CGAL's cutting in a child process, under a time limit ---
+// CGAL 5.5's autorefinement does not terminate on some inputs (open pieces crossing one another
+// spent minutes in its output builder) and can crash on others; neither may take meshpro down or
+// hang it. The work runs in a forked child, which sends the mesh back exactly (doubles where a
+// point is one, rationals where it was constructed); the parent shows progress and gives up at
+// the limit.
+
+// Seconds the cutting may take: 10 s, and 50 us more per face (60 s for a million faces).
+double cutting_time_limit(const SurfaceMesh& mesh) {
+  if (const char* text = std::getenv("MESHPRO_CUT_SECONDS")) return std::atof(text);  // for tests
+  return 10 + 5e-5 * static_cast<double>(mesh.number_of_faces());
+}
+
+std::string serialize(const SurfaceMesh& mesh) {
+  std::ostringstream out;
+  out << mesh.number_of_vertices() << " " << mesh.number_of_faces() << "\n";
+  std::vector<size_t> index(mesh.number_of_vertices() + mesh.number_of_removed_vertices());
+  size_t next = 0;
+  char text[128];
+  for (auto v : mesh.vertices()) {
+    index[v] = next++;
+    std::array<double, 3> xyz;
+    const Point& p = mesh.point(v);
+    if (known_doubles(p, xyz)) {
+      std::snprintf(text, sizeof text, "d %a %a %a\n", xyz[0], xyz[1], xyz[2]);
+      out << text;
+    } else {
+      out << "q " << CGAL::exact(p.x()) << " " << CGAL::exact(p.y()) << " " << CGAL::exact(p.z()) << "\n";
+    }
+  }
+  for (auto f : mesh.faces()) {
+    out << mesh.degree(f);
+    for (auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh)) out << " " << index[v];
+    out << "\n";
+  }
+  return out.str();
+}
+
+bool deserialize(std::istream& in, SurfaceMesh& mesh) {
+  size_t vertices = 0, faces = 0;
+  if (!(in >> vertices >> faces)) return false;
+  SurfaceMesh out;
+  std::vector<SurfaceMesh::Vertex_index> handle(vertices);
+  for (size_t k = 0; k < vertices; ++k) {
+    std::string kind, c[3];
+    if (!(in >> kind >> c[0] >> c[1] >> c[2])) return false;
+    if (kind == "d") {
+      handle[k] = out.add_vertex(Point(std::strtod(c[0].c_str(), nullptr), std::strtod(c[1].c_str(), nullptr),
+                                       std::strtod(c[2].c_str(), nullptr)));
+    } else {
+      Rational r[3];
+      for (int i = 0; i < 3; ++i)
+        if (!(std::istringstream(c[i]) >> r[i])) return false;
+      handle[k] = out.add_vertex(Point(Kernel::FT(r[0]), Kernel::FT(r[1]), Kernel::FT(r[2])));
+    }
+  }
+  std::vector<SurfaceMesh::Vertex_index> corners;
+  for (size_t f = 0; f < faces; ++f) {
+    size_t degree = 0;
+    if (!(in >> degree)) return false;
+    corners.resize(degree);
+    for (auto& v : corners) {
+      size_t i = 0;
+      if (!(in >> i) || i >= vertices) return false;
+      v = handle[i];
+    }
+    if (out.add_face(corners) == SurfaceMesh::null_face()) return false;
+  }
+  mesh = std::move(out);
+  return true;
+}
+
+bool write_all(int fd, const std::string& data) {
+  for (size_t done = 0; done < data.size();) {
+    const ssize_t n = ::write(fd, data.data() + done, data.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return false;
+    done += static_cast<size_t>(n);
+  }
+  return true;
+}
+
+// Runs work(mesh) in a child. Returns its result and replaces `mesh` by the child's mesh; rethrows
+// a PreconditionError the work threw, and throws std::runtime_error (what CGAL would have thrown)
+// for any other exception; throws PreconditionError when the child crashed or ran out of time.
+bool run_bounded(SurfaceMesh& mesh, const std::string& what, const std::function<bool(SurfaceMesh&)>& work) {
+  const double limit = cutting_time_limit(mesh);
+  int fds[2];
+  if (::pipe(fds) != 0) return work(mesh);  // no pipe to be had: run it here
+  std::fflush(nullptr);
+  const pid_t child = ::fork();
+  if (child < 0) {
+    ::close(fds[0]);
+    ::close(fds[1]);
+    return work(mesh);
+  }
+  if (child == 0) {
+    ::close(fds[0]);
+    std::string message;
+    try {
+      const bool result = work(mesh);
+      message = std::string("OK ") + (result ? "1" : "0") + "\n" + serialize(mesh);
+    } catch (const PreconditionError& e) {
+      message = "PRE " + one_line(e.what()) + "\n";
+    } catch (const std::exception& e) {
+      message = "EXC " + one_line(e.what()) + "\n";
+    }
+    ::_exit(write_all(fds[1], message) ? 0 : 1);
+  }
+  ::close(fds[1]);
+  std::string data;
+  {
+    Progress progress("-fixintersections: " + what);
+    const auto start = std::chrono::steady_clock::now();
+    char buffer[1 << 16];
+    for (;;) {
+      const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (elapsed > limit) {
+        ::kill(child, SIGKILL);
+        ::waitpid(child, nullptr, 0);
+        ::close(fds[0]);
+        char seconds[32];
+        std::snprintf(seconds, sizeof seconds, "%.0f s", limit);
+        throw PreconditionError("-fixintersections: CGAL's " + what + " did not finish within " + seconds +
+                                " (it does not terminate on some inputs, such as open pieces crossing one another)");
+      }
+      progress.update(elapsed / limit);
+      pollfd ready{fds[0], POLLIN, 0};
+      if (::poll(&ready, 1, 200) <= 0) continue;
+      const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
+      if (n > 0) data.append(buffer, static_cast<size_t>(n));
+      else if (n == 0 || errno != EINTR) break;
+    }
+  }
+  ::close(fds[0]);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  std::istringstream in(data);
+  std::string kind;
+  in >> kind;
+  if (kind == "PRE" || kind == "EXC") {
+    std::string message;
+    std::getline(in >> std::ws, message);
+    if (kind == "PRE") throw PreconditionError(message);
+    throw std::runtime_error(message);
+  }
+  int result = 0;
+  if (kind != "OK" || !(in >> result) || !deserialize(in, mesh)) {
+    const std::string how = WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
+                                                : "ended without a result";
+    throw PreconditionError("-fixintersections: CGAL's " + what + " " + how + " (a defect of CGAL 5.5 on this input)");
+  }
+  return result == 1;
+}
+
 // Whether a face that crosses another has a corner where two distinct vertices sit at one point (a
 // seam cut open, copies of a split non-manifold vertex). CGAL's autorefinement treats the faces
 // there as crossing and, in this version, can crash on them (a segmentation fault).
@@ -122,7 +289,7 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
       throw PreconditionError("-fixintersections: the mesh has distinct vertices at the same point (seams, or copies "
                               "of split non-manifold vertices) where it crosses itself, which CGAL's autorefinement "
                               "cannot cut; -fixcracks can weld them first, or -voxelremesh h makes a watertight copy without crossings");
-    if (remove_self_intersections(surface)) {
+    if (run_bounded(surface, "autorefinement", [](SurfaceMesh& m) { return remove_self_intersections(m); })) {
       mesh.free_of_self_intersections = true;
       return report;
     }
@@ -142,7 +309,23 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   // requires that, unchecked in release builds.
   remove_degenerate_triangles(surface);
   std::string failure;
-  if (!repair_by_refilling(surface, report.refilled_faces, failure)) {
+  const size_t faces_before = surface.number_of_faces();
+  bool refilled = false;
+  try {
+    refilled = run_bounded(surface, "local repair", [](SurfaceMesh& m) {
+      size_t replaced = 0;
+      std::string why;
+      if (!repair_by_refilling(m, replaced, why)) throw PreconditionError(why);
+      return true;
+    });
+  } catch (const PreconditionError& e) {
+    failure = e.what();
+    const std::string prefix = "-fixintersections: ";
+    if (failure.rfind(prefix, 0) == 0) failure.erase(0, prefix.size());
+  }
+  if (refilled)
+    report.refilled_faces = faces_before > surface.number_of_faces() ? faces_before - surface.number_of_faces() : 0;
+  if (!refilled) {
     surface = input;
     throw PreconditionError("-fixintersections: " + refusal + ", and " + failure +
                             "; -voxelremesh h makes a watertight copy without crossings");

@@ -621,6 +621,18 @@ TEST(Defects, FixHolesRefusesWhatItCannotClose) {
   EXPECT_TRUE(read_mesh(temp("capsule_filled.off")).is_closed());
 }
 
+TEST(Defects, FixIntersectionsGivesUpAtItsTimeLimitWhereCgalDoesNotTerminate) {
+  // 54 open tubes crossing one another: CGAL's autorefinement ran for minutes without end. The
+  // cutting runs in a child process under a limit (lowered here to keep the test short).
+  ::setenv("MESHPRO_CUT_SECONDS", "2", 1);
+  const Outcome r = run({mesh_path("generated/open_tubes_crossing.off"), temp("tubes.off"), "-fixintersections"});
+  ::unsetenv("MESHPRO_CUT_SECONDS");
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("did not finish within 2 s"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(std::ifstream(temp("tubes.off")).good());
+}
+
 TEST(Defects, FixIntersectionsLeavesAMeshWithoutCrossingsAsItIs) {
   // A Moebius strip, cut along its seam on reading: CGAL's autorefinement crashed on its
   // coincident seam vertices although nothing crosses.
