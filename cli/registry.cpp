@@ -132,43 +132,36 @@ void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
                         std::to_string(r.split_elements) + " vertex copies keep the mesh valid");
 }
 
-void run_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
-  switch (c.boolean_method) {
-    case Context::BooleanMethod::Exact:
-      try {
-        run_exact_boolean(c, a, kind, op);
-      } catch (const PreconditionError& e) {
-        throw PreconditionError(std::string(e.what()) + "; or take the voxel path with -boolean voxel (or auto)");
-      } catch (const Error&) {
-        throw;
-      } catch (const std::bad_alloc&) {
-        throw;
-      } catch (const std::exception& e) {
-        // CGAL's corefinement met what our checks let through (faces touching along coincident edges).
-        throw PreconditionError("-" + op + ": the exact path failed: " + one_line(e.what()) +
-                                "; take the voxel path with -boolean voxel (or auto)");
-      }
-      return;
-    case Context::BooleanMethod::Voxel: run_voxel_boolean(c, a, kind, op); return;
-    case Context::BooleanMethod::Auto: break;
-  }
-  const bool from_doubles = !c.exact_mesh;
-  std::string why;
+// Runs the exact boolean. Returns "" when it succeeded, else why the exact path cannot take these
+// operands: a failed precondition, or an exception CGAL raised on what our checks let through
+// (faces touching along coincident edges). `intact` is false when CGAL may have left an exact
+// working mesh half cut (a working mesh of doubles is always intact: its copy is discarded).
+std::string exact_boolean_refusal(Context& c, const Arguments& a, BooleanOp kind, const std::string& op, bool& intact) {
+  intact = true;
   try {
     run_exact_boolean(c, a, kind, op);
-    return;
+    return "";
   } catch (const PreconditionError& e) {
-    why = e.what();
+    return e.what();
   } catch (const Error&) {
     throw;
   } catch (const std::bad_alloc&) {
     throw;
   } catch (const std::exception& e) {
-    // CGAL noticed a precondition our checks let through (a self-intersection met while cutting).
-    // It may have left the exact working mesh half cut; only a copy of doubles is safe to go on from.
-    why = "-" + op + ": the exact path failed: " + one_line(e.what());
-    if (!from_doubles) throw PreconditionError(why);
+    intact = false;
+    return "-" + op + ": the exact path failed: " + one_line(e.what());
   }
+}
+
+void run_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
+  if (c.boolean_method == Context::BooleanMethod::Voxel) return run_voxel_boolean(c, a, kind, op);
+  const bool from_doubles = !c.exact_mesh;
+  bool intact = true;
+  const std::string why = exact_boolean_refusal(c, a, kind, op, intact);
+  if (why.empty()) return;
+  if (!from_doubles && !intact) throw PreconditionError(why + " (on an exact result, which it may have left half cut)");
+  if (c.boolean_method == Context::BooleanMethod::Exact)
+    throw PreconditionError(why + "; or take the voxel path with -boolean voxel (or auto)");
   // The exact attempt may have fanned or reoriented a copy of doubles we still have.
   if (from_doubles) c.exact_mesh.reset();
   if (c.log) *c.log << "meshpro: warning: " << why << "; using the voxel path (-boolean auto)\n";
