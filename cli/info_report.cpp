@@ -75,4 +75,43 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
   out.precision(old_precision);
 }
 
+void print_info_json(const Mesh& mesh, std::ostream& out, const BuildReport* input_repairs) {
+  const MeshReport r = report_mesh(mesh);
+  const size_t intersections = exact::count_self_intersections(mesh);
+  const auto old_precision = out.precision(17);  // doubles read back exactly
+  const bool manifold_in_file =
+      !input_repairs || (input_repairs->split_nonmanifold_edges == 0 && input_repairs->split_nonmanifold_vertices == 0);
+  auto point = [&](const Vec3& p) { out << "[" << p.x << ", " << p.y << ", " << p.z << "]"; };
+  out << "{\"vertices\": " << r.vertices << ", \"edges\": " << r.edges << ", \"faces\": " << r.faces
+      << ", \"boundary_edges\": " << r.boundary_edges << ", \"boundary_loops\": " << r.boundary_loops
+      << ", \"components\": " << r.components << ", \"closed\": " << (r.closed ? "true" : "false")
+      << ", \"manifold_in_file\": " << (manifold_in_file ? "true" : "false")
+      << ", \"self_intersections\": " << intersections << ", \"euler_characteristic\": " << r.euler_characteristic
+      << ", \"genus\": " << r.genus << ", \"area\": " << r.area << ", \"volume\": ";
+  if (r.closed) out << r.volume;
+  else out << "null";
+  out << ", \"bounding_box\": ";
+  if (r.box.empty) {
+    out << "null";
+  } else {
+    out << "{\"min\": ";
+    point(r.box.min);
+    out << ", \"max\": ";
+    point(r.box.max);
+    out << "}";
+  }
+  if (input_repairs) {
+    const BuildReport& b = *input_repairs;
+    out << ", \"repairs_on_reading\": {\"merged_duplicate_vertices\": " << b.merged_duplicate_vertices
+        << ", \"dropped_degenerate_faces\": " << b.dropped_degenerate_faces
+        << ", \"split_pinched_faces\": " << b.split_pinched_faces
+        << ", \"dropped_duplicate_faces\": " << b.dropped_duplicate_faces << ", \"flipped_faces\": " << b.flipped_faces
+        << ", \"cut_nonorientable_edges\": " << b.cut_nonorientable_edges
+        << ", \"split_nonmanifold_edges\": " << b.split_nonmanifold_edges
+        << ", \"split_nonmanifold_vertices\": " << b.split_nonmanifold_vertices << "}";
+  }
+  out << "}\n";
+  out.precision(old_precision);
+}
+
 }  // namespace meshpro::cli

@@ -283,6 +283,15 @@ std::vector<Operation> make_registry() {
                    print_info(c.mesh, *c.report, c.mesh_is_input ? &c.input_repairs : nullptr);
                  },
                  false});
+  ops.push_back({"infojson", {},
+                 "print -info's facts as one JSON object on one line on standard error (vertices, faces, "
+                 "boundary edges, closed, manifold in the file, exact self-intersections, volume, ...), for scripts",
+                 [](Context& c, const Arguments&) {
+                   // meshpro's log is standard error; the viewer without -v shows it with the reports.
+                   std::ostream* out = c.log ? c.log : c.report;
+                   if (out) print_info_json(c.mesh, *out, c.mesh_is_input ? &c.input_repairs : nullptr);
+                 },
+                 false});
   ops.push_back({"seed", {{"n", I, {}, NonNegative}}, "seed the random generator for the operations that follow (default 426)",
                  [](Context& c, const Arguments& a) { c.rng.seed(static_cast<uint64_t>(a[0].integer)); }, false,
                  Operation::Uses::Nothing});

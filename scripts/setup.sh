@@ -20,6 +20,8 @@ packages=(
   clang libclang-rt-14-dev
   # timing of whole processes in benchmarks
   time
+  # scripts/batch.sh's engine
+  parallel
 )
 
 missing=()

@@ -65,3 +65,5 @@ if(MESHPRO_BUILD_VIEWER)
   # The longest test (about a minute, one process at a time): started first, beside the others.
   set_tests_properties(gallery_quick PROPERTIES LABELS gallery RESOURCE_LOCK xvfb TIMEOUT 600 COST 10000)
 endif()
+add_test(NAME batch_runner COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(batch_runner PROPERTIES LABELS batch)

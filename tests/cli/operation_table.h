@@ -51,6 +51,7 @@ inline const std::map<std::string, Row>& table() {
       {"sweep", {{shapes + "circle_section.off", shapes + "helix_centerline.off"}, Input::Triangles, Closed::Kept}},
       {"analyze", {{}, Input::Triangles, Closed::Kept}},
       {"info", {{}, Input::Triangles, Closed::Kept}},
+      {"infojson", {{}, Input::Triangles, Closed::Kept}},
       {"seed", {{"7"}, Input::Triangles, Closed::Kept}},
       {"fixintersections", {{}, Input::Triangles, Closed::Kept}},
       {"fixholes", {{}, Input::Quads, Closed::Kept}},

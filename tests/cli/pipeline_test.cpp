@@ -215,6 +215,23 @@ TEST(Pipeline, InfoReportsTheCubesExactCounts) {
   EXPECT_EQ(r.out.find("as read"), std::string::npos);
 }
 
+TEST(Pipeline, InfoJsonIsOneObjectOnStandardErrorWithTheCubesFacts) {
+  const Outcome r = run({mesh_path("cos426/cube.off"), "-", "-infojson"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("OFF", 0), 0u);
+  ASSERT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.front(), '{');
+  for (const char* field : {"\"vertices\": 8,", "\"edges\": 12,", "\"faces\": 6,", "\"boundary_edges\": 0,",
+                            "\"closed\": true,", "\"manifold_in_file\": true,", "\"self_intersections\": 0,",
+                            "\"genus\": 0,", "\"area\": 6,", "\"volume\": 1,", "\"max\": [0.5, 0.5, 0.5]"})
+    EXPECT_NE(r.err.find(field), std::string::npos) << field << " not in " << r.err;
+  const Outcome open = run({mesh_path("real/nonmanifold/fan3.obj"), "/dev/null", "-infojson"});
+  ASSERT_EQ(open.code, 0) << open.err;
+  for (const char* field : {"\"closed\": false,", "\"manifold_in_file\": false,", "\"volume\": null,",
+                            "\"split_nonmanifold_edges\": 1,"})
+    EXPECT_NE(open.err.find(field), std::string::npos) << field << " not in " << open.err;
+}
+
 TEST(Pipeline, InfoOnARepairedFileSaysWhatTheFileHad) {
   // Three triangles on one edge: a non-manifold edge in the file, split on reading.
   const Outcome r = run({mesh_path("real/nonmanifold/fan3.obj"), "/dev/null", "-info"});
