@@ -35,20 +35,22 @@ ShadingNormals shading_normals(const Mesh& mesh, double crease_degrees) {
     fan.clear();
     mesh.for_each_outgoing(v, [&](Index h) { fan.push_back(h); });
     const size_t n = fan.size();
-    // Outgoing halfedge h lies between face(h) and the face of its opposite: a group boundary when
-    // either side has no face or the two meet at a sharp angle.
-    const auto is_break = [&](size_t k) {
-      const Index f = mesh.face(fan[k]), g = mesh.face(Mesh::opposite(fan[k]));
+    // Outgoing halfedge fan[k] lies between face(fan[k]) and the face of its opposite, which is
+    // face(fan[k + 1]). A new group starts at face(fan[k]) when the edge before it, fan[k - 1], has
+    // no face on one side or its two faces meet at a sharp angle.
+    const auto break_before = [&](size_t k) {
+      const Index h = fan[(k + n - 1) % n];
+      const Index f = mesh.face(h), g = mesh.face(Mesh::opposite(h));
       return f == kInvalid || g == kInvalid || sharp(f, g);
     };
-    // Start at a break, so each group is one run of consecutive faces (a smooth vertex: anywhere).
+    // Start after a break, so each group is one run of consecutive faces (a smooth vertex: anywhere).
     size_t start = 0;
-    while (start < n && !is_break(start)) ++start;
+    while (start < n && !break_before(start)) ++start;
     if (start == n) start = 0;
     groups.clear();
     for (size_t i = 0; i < n; ++i) {
       const size_t k = (start + i) % n;
-      if (groups.empty() || is_break(k)) groups.emplace_back();
+      if (groups.empty() || break_before(k)) groups.emplace_back();
       const Index f = mesh.face(fan[k]);
       if (f == kInvalid) continue;
       groups.back().sum += area_vectors[f];

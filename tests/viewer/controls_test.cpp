@@ -308,6 +308,13 @@ TEST(ShadingNormals, ACubeCornerGetsItsThreeFaceNormalsAndASphereOneNormalPerVer
   expect_near(off.normals[0], normalized(cube.position(0)), 1e-12);  // the corner's diagonal
   const Mesh sphere = geodesic_sphere(4);
   EXPECT_EQ(shading_normals(sphere, kDefaultCreaseDegrees).normals.size(), sphere.num_vertices());
+  // Faces of several polygons each (a box whose sides are 3 x 3 quads): every corner of every
+  // polygon gets its side's normal, so each side shades flat.
+  const Mesh grid = box_grid(3);
+  const ShadingNormals g = shading_normals(grid, kDefaultCreaseDegrees);
+  const std::vector<Vec3> grid_n = face_normals(grid);
+  for (Index f = 0; f < grid.num_faces(); ++f)
+    grid.for_each_face_halfedge(f, [&](Index h) { expect_near(g.normals[g.corner[h]], grid_n[f], 1e-12); });
 }
 
 TEST(ShadingNormals, TheAKeyStepsThroughTheCreaseAnglesToOffAndBack) {
