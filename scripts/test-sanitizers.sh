@@ -20,7 +20,8 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # tests (seconds in release, many minutes under the sanitizers), and the voxel tests that spend
 # their time inside OpenVDB's rasterizer on large grids. The voxel path's own code (adapter, winding
 # number, extraction, CLI) is still covered here by the level-set, remesh and command-line tests.
-# The sweep (every operation on every shipped mesh, 2,500 meshpro processes) runs in the normal test
-# command: instrumented, it would take most of CI's time.
+# The sweep (every operation on every shipped mesh, 2,500 meshpro processes) and meshstress's 100
+# cases (400 exact booleans) run in the normal test command: instrumented, they would take most of
+# CI's time.
 ctest --output-on-failure -j"$(nproc)" \
-  -E "Sweep\.|BooleanStress.HundredRandomTinyRotationsAndOffsets|BooleanStress.SphereWith|FillHoles.HolesOfThreeToAThousandBoundaryVertices|VoxelBoolean\.|VoxelOffset\.|VoxelRemesh.ClosesABrokenScan|VoxelPipeline.OffsetAndRemesh"
+  -E "Sweep\.|^meshstress$|BooleanStress.HundredRandomTinyRotationsAndOffsets|BooleanStress.SphereWith|FillHoles.HolesOfThreeToAThousandBoundaryVertices|VoxelBoolean\.|VoxelOffset\.|VoxelRemesh.ClosesABrokenScan|VoxelPipeline.OffsetAndRemesh"

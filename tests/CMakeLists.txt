@@ -38,9 +38,9 @@ meshpro_test(voxel_tests
   LIBS meshpro_voxel meshpro_exact CGAL::CGAL)
 add_dependencies(voxel_tests meshpro)  # the memory test measures meshpro's own peak
 meshpro_test(cli_tests
-  SOURCES cli/bad_input_test.cpp cli/large_pipeline_test.cpp cli/malformed_input_test.cpp cli/operations_test.cpp cli/pipeline_test.cpp cli/sweep_test.cpp
+  SOURCES cli/bad_input_test.cpp cli/large_pipeline_test.cpp cli/malformed_input_test.cpp cli/operations_test.cpp cli/pipeline_test.cpp cli/stress_cases_test.cpp cli/sweep_test.cpp
   LIBS meshpro_cli)
-add_dependencies(cli_tests meshpro)
+add_dependencies(cli_tests meshpro meshstress)
 if(MESHPRO_BUILD_VIEWER)
   meshpro_test(viewer_tests
     SOURCES viewer/controls_test.cpp viewer/panel_test.cpp
@@ -67,3 +67,5 @@ if(MESHPRO_BUILD_VIEWER)
 endif()
 add_test(NAME batch_runner COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(batch_runner PROPERTIES LABELS batch)
+add_test(NAME meshstress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/meshstress_test.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(meshstress PROPERTIES LABELS meshstress)

@@ -299,7 +299,7 @@ std::vector<std::string> operation_names() {
 }
 
 INSTANTIATE_TEST_SUITE_P(AllOperations, Sweep, ::testing::ValuesIn(operation_names()),
-                         [](const ::testing::TestParamInfo<std::string>& info) { return info.param; });
+                         [](const ::testing::TestParamInfo<std::string>& param) { return param.param; });
 
 }  // namespace
 }  // namespace meshpro::cli
