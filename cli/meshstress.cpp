@@ -147,22 +147,18 @@ void write_and_check(const Mesh& result, const fs::path& path, Run& run) {
   if (!run.detail.empty()) run.verdict = Verdict::Invalid;
 }
 
-Run run_exact(const Mesh& a, const Mesh& b, const OpSpec& spec, const fs::path& folder) {
+// Runs one boolean: `compute` returns the result (filling what else it knows into the run); the
+// result is written and checked. A refusal is a PreconditionError; any other exception is a defect.
+template <class Compute>
+Run guarded_run(const std::string& method, const OpSpec& spec, const fs::path& file, Compute compute) {
   Run run;
-  run.method = "exact";
+  run.method = method;
   run.op = spec.label;
   const auto t0 = std::chrono::steady_clock::now();
-  const Mesh& first = spec.swapped ? b : a;
-  const Mesh& second = spec.swapped ? a : b;
   try {
-    exact::ExactMesh x(first), y(second);
-    exact::SolidOperand p{&x, "A", &first}, q{&y, "B", &second};
-    exact::checked_boolean(p, q, spec.op);
-    run.exact_volume = exact::exact_volume(x);
-    run.has_exact = true;
-    const Mesh rounded = exact::round_to_mesh(x, spec.label);
+    const Mesh result = compute(run);
     run.seconds = seconds_since(t0);
-    write_and_check(rounded, folder / ("exact_" + spec.file_stem + ".off"), run);
+    write_and_check(result, file, run);
   } catch (const PreconditionError& e) {
     run.verdict = Verdict::Refused;
     run.detail = e.what();
@@ -174,29 +170,28 @@ Run run_exact(const Mesh& a, const Mesh& b, const OpSpec& spec, const fs::path& 
   return run;
 }
 
+Run run_exact(const Mesh& a, const Mesh& b, const OpSpec& spec, const fs::path& folder) {
+  const Mesh& first = spec.swapped ? b : a;
+  const Mesh& second = spec.swapped ? a : b;
+  return guarded_run("exact", spec, folder / ("exact_" + spec.file_stem + ".off"), [&](Run& run) {
+    exact::ExactMesh x(first), y(second);
+    exact::SolidOperand p{&x, "A", &first}, q{&y, "B", &second};
+    exact::checked_boolean(p, q, spec.op);
+    run.exact_volume = exact::exact_volume(x);
+    run.has_exact = true;
+    return exact::round_to_mesh(x, spec.label);
+  });
+}
+
 Run run_voxel(const Mesh& a, const Mesh& b, const OpSpec& spec, const fs::path& folder, double voxel_size,
               const std::string& method = "voxel") {
-  Run run;
-  run.method = method;
-  run.op = spec.label;
-  const auto t0 = std::chrono::steady_clock::now();
   voxel::VoxelSettings s;
   s.voxel_size = voxel_size;
   s.operation = spec.label;
   s.check = cli::voxel_result_defect;
-  try {
-    const Mesh result = spec.swapped ? voxel::voxel_boolean(b, a, spec.op, s) : voxel::voxel_boolean(a, b, spec.op, s);
-    run.seconds = seconds_since(t0);
-    write_and_check(result, folder / (method + "_" + spec.file_stem + ".off"), run);
-  } catch (const PreconditionError& e) {
-    run.verdict = Verdict::Refused;
-    run.detail = e.what();
-  } catch (const std::exception& e) {
-    run.verdict = Verdict::Invalid;
-    run.detail = std::string("an exception escaped: ") + one_line(e.what());
-  }
-  if (run.seconds == 0) run.seconds = seconds_since(t0);
-  return run;
+  return guarded_run(method, spec, folder / (method + "_" + spec.file_stem + ".off"), [&](Run&) {
+    return spec.swapped ? voxel::voxel_boolean(b, a, spec.op, s) : voxel::voxel_boolean(a, b, spec.op, s);
+  });
 }
 
 // The identities on the exact results (exactly) and on the written ones (to 1e-9 of the operands'
