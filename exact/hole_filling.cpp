@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <unordered_set>
 #include <vector>
 
 #include "approx/errors.h"
@@ -124,17 +125,37 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
     vertex[v] = sm.add_vertex(Kernel::Point_3(p.x, p.y, p.z));
   }
   auto origin = sm.add_property_map<SurfaceMesh::Face_index, int64_t>("f:meshpro_origin", -1).first;
-  for (Index f = 0; f < mesh.num_faces(); ++f)
-    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
-      // Our mesh is manifold, but Surface_mesh can refuse a face added in this order (a vertex whose
-      // fans it cannot join yet): refused, not written through a null index.
-      const auto added = sm.add_face(vertex[a], vertex[b], vertex[c]);
+  // CGAL refines triangle meshes only, so polygons are fanned. A fan's diagonal must not be an edge
+  // the mesh already has (a quad whose diagonal joins two vertices that a neighbouring triangle
+  // joins too): Surface_mesh would then refuse a face. Each polygon is fanned from the first corner
+  // whose diagonals are all new.
+  std::unordered_set<uint64_t> edges;
+  const auto key = [](Index u, Index w) { return u < w ? (uint64_t{u} << 32) | w : (uint64_t{w} << 32) | u; };
+  for (Index e = 0; e < mesh.num_edges(); ++e) {
+    const Index h = Mesh::edge_halfedge(e);
+    edges.insert(key(mesh.from_vertex(h), mesh.to_vertex(h)));
+  }
+  std::vector<Index> corners;
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    corners.clear();
+    mesh.for_each_face_halfedge(f, [&](Index h) { corners.push_back(mesh.to_vertex(h)); });
+    const size_t n = corners.size();
+    size_t start = 0;
+    for (; start < n && n > 3; ++start) {
+      bool all_new = true;
+      for (size_t k = 2; k + 1 < n && all_new; ++k) all_new = !edges.count(key(corners[start], corners[(start + k) % n]));
+      if (all_new) break;
+    }
+    if (start == n) start = 0;  // every fan reuses an edge: Surface_mesh will say so below
+    for (size_t k = 1; k + 1 < n; ++k) {
+      const auto added = sm.add_face(vertex[corners[start]], vertex[corners[(start + k) % n]], vertex[corners[(start + k + 1) % n]]);
       if (added == SurfaceMesh::null_face())
         throw PreconditionError("-fixholes: CGAL's surface mesh refused face " + std::to_string(f) +
-                                " (its corners' fans cannot be joined in file order); -voxelremesh h makes a "
-                                "watertight copy");
+                                " (a triangle of it would reuse an edge side another face has, or join fans it cannot "
+                                "relink); -voxelremesh h makes a watertight copy");
       origin[added] = f;
-    });
+    }
+  }
   // One border halfedge per loop, collected first: filling changes the border.
   std::vector<SurfaceMesh::Halfedge_index> loops;
   std::vector<bool> seen(sm.number_of_halfedges(), false);

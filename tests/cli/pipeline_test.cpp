@@ -638,6 +638,19 @@ TEST(Defects, FixHolesRefusesWhatItCannotClose) {
   EXPECT_TRUE(read_mesh(temp("capsule_filled.off")).is_closed());
 }
 
+TEST(Defects, FixHolesFansAQuadAcrossTheDiagonalTheMeshDoesNotHave) {
+  // A quad whose diagonal 0-2 is also an edge of a neighbouring triangle: fanned from corner 0, its
+  // triangle (0, 1, 2) reuses that edge's side and CGAL's surface mesh refuses a face (the old
+  // code then wrote through the null face index).
+  const std::string path = temp("quad_diagonal.off");
+  std::ofstream(path) << "OFF\n5 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1\n4 0 1 2 3\n3 0 3 4\n3 0 4 2\n3 3 2 4\n";
+  const Outcome r = run({path, temp("quad_diagonal_filled.off"), "-fixholes"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const Mesh out = read_mesh(temp("quad_diagonal_filled.off"));
+  EXPECT_TRUE(out.is_closed());
+  EXPECT_EQ(out.num_faces(), 5u);  // the quad kept whole, the triangular hole closed
+}
+
 TEST(Defects, FixIntersectionsGivesUpAtItsTimeLimitWhereCgalDoesNotTerminate) {
   // 54 open tubes crossing one another: CGAL's autorefinement ran for minutes without end. The
   // cutting runs in a child process under a limit (lowered here to keep the test short).
