@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bench_peers.h"
+#include "exact/self_intersections.h"
 #include "voxel/level_set_operations.h"
 
 namespace meshpro::bench {
@@ -22,6 +23,7 @@ void bench_voxel_union(const Options& options, const std::string& input, const M
       voxel::VoxelSettings settings;
       settings.voxel_size = voxel;
       settings.operation = "-union";
+      settings.check = exact::zero_area_or_crossing_defect;  // as meshpro checks every voxel result
       const double t0 = now();
       const Mesh out = voxel::voxel_boolean(a, b, BooleanOp::Union, settings);
       return Sample{seconds_since(t0), out.num_faces()};

@@ -27,6 +27,7 @@
 #include "cli/stress_cases.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
+#include "exact/self_intersections.h"
 #include "voxel/level_set_operations.h"
 
 namespace {
@@ -188,7 +189,7 @@ Run run_voxel(const Mesh& a, const Mesh& b, const OpSpec& spec, const fs::path& 
   voxel::VoxelSettings s;
   s.voxel_size = voxel_size;
   s.operation = spec.label;
-  s.check = cli::voxel_result_defect;
+  s.check = exact::zero_area_or_crossing_defect;
   return guarded_run(method, spec, folder / (method + "_" + spec.file_stem + ".off"), [&](Run&) {
     return spec.swapped ? voxel::voxel_boolean(b, a, spec.op, s) : voxel::voxel_boolean(a, b, spec.op, s);
   });

@@ -100,7 +100,7 @@ void run_voxel(Context& c, const std::string& op, double voxel_size_factor,
   s.adaptivity = c.voxel_adaptivity;
   s.triangulate = c.voxel_triangles;
   s.operation = "-" + op;
-  s.check = voxel_result_defect;
+  s.check = exact::zero_area_or_crossing_defect;
   voxel::VoxelReport r;
   c.mesh = operation(s, &r);
   log_line(c, op, "voxel " + std::to_string(s.voxel_size) + ": " + r.summary());
@@ -388,12 +388,6 @@ std::vector<Operation> make_registry() {
   return ops;
 }
 }  // namespace
-
-std::string voxel_result_defect(const Mesh& mesh) {
-  if (const size_t flat = exact::count_zero_area_faces(mesh)) return std::to_string(flat) + " zero-area faces";
-  if (const size_t crossings = exact::count_self_intersections(mesh)) return std::to_string(crossings) + " crossing face pairs";
-  return "";
-}
 
 void settle_exact_mesh(Context& c) {
   if (!c.exact_mesh) return;

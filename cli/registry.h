@@ -84,10 +84,6 @@ const std::vector<Operation>& operations();
 // it. Nothing to do when there is none.
 void settle_exact_mesh(Context& context);
 
-// What the voxel path's results must be free of, by the exact predicates: "" or the first defect
-// ("12 zero-area faces", "3 crossing face pairs"). The check of every voxel operation.
-std::string voxel_result_defect(const Mesh& mesh);
-
 // Seconds from t0 to now, for -v's timings.
 double seconds_since(std::chrono::steady_clock::time_point t0);
 // The working mesh as an exact mesh, converted from the double one if it is not exact yet.

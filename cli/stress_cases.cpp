@@ -144,9 +144,7 @@ std::string solid_defect(const PolygonSoup& soup) {
   if (repeated) return std::to_string(repeated) + " directed edges used more than once (not oriented, or not edge-manifold)";
   if (unmatched) return std::to_string(unmatched) + " edges without their reverse (not closed)";
   const Mesh mesh = Mesh::from_soup(soup, nullptr, /*points_distinct=*/true);
-  if (const size_t flat = exact::count_zero_area_faces(mesh)) return std::to_string(flat) + " zero-area faces";
-  if (const size_t crossings = exact::count_self_intersections(mesh)) return std::to_string(crossings) + " crossing face pairs";
-  return "";
+  return exact::zero_area_or_crossing_defect(mesh);
 }
 
 }  // namespace meshpro::cli

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <unordered_map>
 #include <unordered_set>
+#include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -27,6 +29,9 @@ using BoxTraits = CGAL::Box_intersection_d::Box_traits_d<Box>;
 // that meet few others, so scanning sooner than CGAL's default of 10 pays: a 327k-face sphere's
 // self-test took 1.0 s at 10 and 0.3-0.47 s at 1000 here.
 constexpr std::ptrdiff_t kScanCutoff = 1000;
+// From this many triangles the whole-mesh search runs on two threads (below it, starting a thread
+// costs more than it saves).
+constexpr size_t kSplitSearchBoxes = 50000;
 
 struct SoupTriangle {
   std::array<Index, 3> v;  // welded point ids: faces that share a point share its id
@@ -166,15 +171,39 @@ std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const 
     boxes.emplace_back(points[t.v[0]].bbox() + points[t.v[1]].bbox() + points[t.v[2]].bbox(), i);
   }
   std::vector<std::pair<Index, Index>> face_pairs;
-  auto on_overlap = [&](const Box& x, const Box& y) {
-    const SoupTriangle& a = triangles[x.info()];
-    const SoupTriangle& b = triangles[y.info()];
-    if (a.face == b.face) return;  // the fan of one polygon, or a suspect face met as itself
-    if (triangles_intersect(points, a, b)) face_pairs.emplace_back(std::min(a.face, b.face), std::max(a.face, b.face));
+  auto collect_into = [&](std::vector<std::pair<Index, Index>>& out) {
+    return [&triangles, &points, &out](const Box& x, const Box& y) {
+      const SoupTriangle& a = triangles[x.info()];
+      const SoupTriangle& b = triangles[y.info()];
+      if (a.face == b.face) return;  // the fan of one polygon, or a suspect face met as itself
+      if (triangles_intersect(points, a, b)) out.emplace_back(std::min(a.face, b.face), std::max(a.face, b.face));
+    };
   };
-  // Sequential: on two cores the parallel version was slower, and starting its threads costs more
-  // than small meshes take.
-  if (suspect.empty()) {
+  auto on_overlap = collect_into(face_pairs);
+  if (suspect.empty() && boxes.size() >= kSplitSearchBoxes && std::thread::hardware_concurrency() > 1) {
+    // Two halves on two threads, split at the median x: boxes starting at or left of it, and boxes
+    // ending right of it. Two overlapping boxes overlap on an interval that starts left of the
+    // split (then both start there) or right of it (then both end there), so every pair is met in
+    // one half; the few straddling the split in both, which the unique below removes. (CGAL's own
+    // parallel search was slower than its sequential one on two cores.)
+    std::vector<double> starts(boxes.size());
+    for (size_t i = 0; i < boxes.size(); ++i) starts[i] = boxes[i].min_coord(0);
+    std::nth_element(starts.begin(), starts.begin() + starts.size() / 2, starts.end());
+    const double split = starts[starts.size() / 2];
+    std::vector<Box> left, right;
+    for (const Box& box : boxes) {
+      if (box.min_coord(0) <= split) left.push_back(box);
+      if (box.max_coord(0) > split) right.push_back(box);
+    }
+    std::vector<std::pair<Index, Index>> right_pairs;
+    std::thread other([&] {
+      CGAL::box_self_intersection_d<CGAL::Sequential_tag>(right.begin(), right.end(), collect_into(right_pairs),
+                                                          BoxTraits(), kScanCutoff);
+    });
+    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(left.begin(), left.end(), on_overlap, BoxTraits(), kScanCutoff);
+    other.join();
+    face_pairs.insert(face_pairs.end(), right_pairs.begin(), right_pairs.end());
+  } else if (suspect.empty()) {
     CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), on_overlap, BoxTraits(), kScanCutoff);
   } else {
     std::vector<Box> suspect_boxes;
@@ -210,6 +239,12 @@ size_t count_zero_area_faces(const Mesh& mesh) {
     flat_faces += flat;
   }
   return flat_faces;
+}
+
+std::string zero_area_or_crossing_defect(const Mesh& mesh) {
+  if (const size_t flat = count_zero_area_faces(mesh)) return std::to_string(flat) + " zero-area faces";
+  if (const size_t crossings = count_self_intersections(mesh)) return std::to_string(crossings) + " crossing face pairs";
+  return "";
 }
 
 }  // namespace meshpro::exact

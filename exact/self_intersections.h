@@ -2,6 +2,7 @@
 // Self-intersection test with exact predicates on the mesh's double coordinates (CGAL's
 // Exact_predicates_inexact_constructions_kernel): no rounding decides whether two faces meet.
 #include <cstddef>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -21,5 +22,8 @@ std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& me
 
 // The number of faces whose fan triangles are all zero-area (collinear corners, exactly).
 size_t count_zero_area_faces(const Mesh& mesh);
+// What a surface must be free of, by the exact predicates: "" or the first defect found ("12
+// zero-area faces", "3 crossing face pairs"). The check of every voxel result.
+std::string zero_area_or_crossing_defect(const Mesh& mesh);
 
 }  // namespace meshpro::exact

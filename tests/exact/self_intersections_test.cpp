@@ -51,6 +51,24 @@ TEST(SelfIntersections, TwoOverlappingSpheresInOneMesh) {
   EXPECT_GT(exact::count_self_intersections(Mesh::from_soup(a)), 20u);
 }
 
+TEST(SelfIntersections, TheTwoThreadSearchOfALargeMeshFindsExactlyTheSequentialPairs) {
+  // 2 x 51,200 triangles, past the size where the whole-mesh search splits at the median x onto two
+  // threads. The crossing curve runs across the split; the suspect search (all faces suspect, one
+  // thread) is the reference.
+  PolygonSoup a = geodesic_sphere(40).to_soup();
+  const PolygonSoup b = geodesic_sphere(40, 1.0, {0.37, 0.1, 0.05}).to_soup();
+  const uint32_t offset = static_cast<uint32_t>(a.points.size());
+  a.points.insert(a.points.end(), b.points.begin(), b.points.end());
+  for (size_t f = 0; f < b.num_faces(); ++f) {
+    for (uint32_t i = b.face_offsets[f]; i < b.face_offsets[f + 1]; ++i) a.face_vertices.push_back(b.face_vertices[i] + offset);
+    a.close_face();
+  }
+  const Mesh mesh = Mesh::from_soup(a);
+  const auto pairs = exact::self_intersecting_face_pairs(mesh);
+  EXPECT_GT(pairs.size(), 400u);
+  EXPECT_EQ(pairs, exact::self_intersecting_face_pairs(mesh, std::vector<char>(mesh.num_faces(), 1)));
+}
+
 TEST(SelfIntersections, TheSuspectSearchFindsExactlyThePairsWithASuspectFace) {
   // 338 crossing pairs. The suspect search looks only at faces near the suspect ones: suspects
   // spread everywhere, a few on the crossing curve (whose partners lie only in their cells), the
