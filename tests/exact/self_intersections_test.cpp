@@ -39,31 +39,28 @@ TEST(SelfIntersections, FacesMeetingAtASplitNonManifoldVertexDoNotCount) {
   EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/nonmanifold/fan3.obj"))), 0u);
 }
 
-TEST(SelfIntersections, TwoOverlappingSpheresInOneMesh) {
-  PolygonSoup a = geodesic_sphere(6).to_soup();
-  const PolygonSoup b = geodesic_sphere(6, 1.0, {0.5, 0.1, 0.05}).to_soup();
-  const uint32_t offset = static_cast<uint32_t>(a.points.size());
+// A unit geodesic sphere and a copy moved by `offset`, in one mesh.
+Mesh overlapping_spheres(int frequency, const Vec3& offset) {
+  PolygonSoup a = geodesic_sphere(frequency).to_soup();
+  const PolygonSoup b = geodesic_sphere(frequency, 1.0, offset).to_soup();
+  const uint32_t base = static_cast<uint32_t>(a.points.size());
   a.points.insert(a.points.end(), b.points.begin(), b.points.end());
   for (size_t f = 0; f < b.num_faces(); ++f) {
-    for (uint32_t i = b.face_offsets[f]; i < b.face_offsets[f + 1]; ++i) a.face_vertices.push_back(b.face_vertices[i] + offset);
+    for (uint32_t i = b.face_offsets[f]; i < b.face_offsets[f + 1]; ++i) a.face_vertices.push_back(b.face_vertices[i] + base);
     a.close_face();
   }
-  EXPECT_GT(exact::count_self_intersections(Mesh::from_soup(a)), 20u);
+  return Mesh::from_soup(a);
+}
+
+TEST(SelfIntersections, TwoOverlappingSpheresInOneMesh) {
+  EXPECT_GT(exact::count_self_intersections(overlapping_spheres(6, {0.5, 0.1, 0.05})), 20u);
 }
 
 TEST(SelfIntersections, TheTwoThreadSearchOfALargeMeshFindsExactlyTheSequentialPairs) {
   // 2 x 51,200 triangles, past the size where the whole-mesh search splits at the median x onto two
   // threads. The crossing curve runs across the split; the suspect search (all faces suspect, one
   // thread) is the reference.
-  PolygonSoup a = geodesic_sphere(40).to_soup();
-  const PolygonSoup b = geodesic_sphere(40, 1.0, {0.37, 0.1, 0.05}).to_soup();
-  const uint32_t offset = static_cast<uint32_t>(a.points.size());
-  a.points.insert(a.points.end(), b.points.begin(), b.points.end());
-  for (size_t f = 0; f < b.num_faces(); ++f) {
-    for (uint32_t i = b.face_offsets[f]; i < b.face_offsets[f + 1]; ++i) a.face_vertices.push_back(b.face_vertices[i] + offset);
-    a.close_face();
-  }
-  const Mesh mesh = Mesh::from_soup(a);
+  const Mesh mesh = overlapping_spheres(40, {0.37, 0.1, 0.05});
   const auto pairs = exact::self_intersecting_face_pairs(mesh);
   EXPECT_GT(pairs.size(), 400u);
   EXPECT_EQ(pairs, exact::self_intersecting_face_pairs(mesh, std::vector<char>(mesh.num_faces(), 1)));
