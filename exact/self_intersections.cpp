@@ -195,6 +195,7 @@ std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const 
       if (box.min_coord(0) <= split) left.push_back(box);
       if (box.max_coord(0) > split) right.push_back(box);
     }
+    std::vector<Box>().swap(boxes);  // the halves hold them now
     std::vector<std::pair<Index, Index>> right_pairs;
     std::thread other([&] {
       CGAL::box_self_intersection_d<CGAL::Sequential_tag>(right.begin(), right.end(), collect_into(right_pairs),
