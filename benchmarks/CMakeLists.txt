@@ -2,7 +2,7 @@
 find_package(OpenMesh CONFIG REQUIRED)
 
 add_library(meshpro_bench_harness STATIC harness.cpp inputs.cpp)
-target_link_libraries(meshpro_bench_harness PUBLIC meshpro_approx)
+target_link_libraries(meshpro_bench_harness PUBLIC meshpro_approx meshpro_process)
 target_compile_options(meshpro_bench_harness PRIVATE ${MESHPRO_WARNINGS})
 
 add_executable(bench_io bench_io.cpp)

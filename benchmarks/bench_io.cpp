@@ -5,7 +5,7 @@
 
 #include <iostream>
 
-#include "approx/io.h"
+#include "approx/io/mesh_io.h"
 #include "harness.h"
 #include "inputs.h"
 #include "peers.h"

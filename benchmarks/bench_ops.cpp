@@ -8,11 +8,12 @@
 #include <iostream>
 #include <random>
 
-#include "approx/filters.h"
-#include "approx/io.h"
-#include "approx/remeshing.h"
-#include "approx/subdivision.h"
-#include "approx/warps.h"
+#include "approx/filters/smooth_sharpen_bilateral.h"
+#include "approx/io/mesh_io.h"
+#include "approx/remeshing/face_split_star.h"
+#include "approx/remeshing/vertex_cluster.h"
+#include "approx/subdivision/loop_catmull_clark.h"
+#include "approx/warps/noise_inflate_twist.h"
 #include "harness.h"
 #include "inputs.h"
 #include "peers.h"
@@ -88,7 +89,7 @@ int main(int argc, char** argv) {
       std::mt19937_64 rng(1);
       add_noise(m, 0.5, rng);
     });
-    ours(options, "splitfaces", input, split_faces);
+    ours(options, "splitfaces", input, [](Mesh& m) { split_faces(m); });
     ours(options, "starfaces", input, [](Mesh& m) { star_faces(m, 0.5); });
     ours(options, "vertexcluster 0.01", input, [](Mesh& m) { cluster_vertices(m, {0.02, 0.02, 0.02}); });
   }

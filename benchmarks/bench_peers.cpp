@@ -15,8 +15,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "approx/io.h"
-#include "approx/primitives.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "bench_peers.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"

@@ -4,7 +4,7 @@
 // compile side by side.
 #include <string>
 
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 #include "harness.h"
 
 namespace meshpro::bench {

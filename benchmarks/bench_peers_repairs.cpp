@@ -8,8 +8,8 @@
 #include <iterator>
 #include <vector>
 
-#include "approx/analysis.h"
-#include "approx/crack_fixing.h"
+#include "approx/analysis/normals_curvature.h"
+#include "approx/repair/fix_cracks.h"
 #include "bench_peers.h"
 #include "exact/crop.h"
 #include "exact/exact_mesh.h"

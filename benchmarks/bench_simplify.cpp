@@ -8,9 +8,9 @@
 
 #include <iostream>
 
-#include "approx/analysis.h"
-#include "approx/io.h"
-#include "approx/simplification.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/io/mesh_io.h"
+#include "approx/remeshing/quadric_simplification.h"
 #include "harness.h"
 #include "inputs.h"
 #include "peers.h"

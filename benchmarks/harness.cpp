@@ -1,6 +1,6 @@
 #include "harness.h"
 
-#include "approx/memory_policy.h"
+#include "cli/memory_policy.h"
 
 #include <malloc.h>
 #include <sys/resource.h>
@@ -18,7 +18,7 @@
 namespace meshpro::bench {
 
 Options parse_options(int argc, char** argv) {
-  // The allocation policy of meshpro's main, for every tool alike (see approx/memory_policy.h).
+  // The allocation policy of meshpro's main, for every tool alike (see cli/memory_policy.h).
   apply_memory_policy(argv, /*huge_pages=*/true);
   Options o;
   for (int i = 1; i < argc; ++i) {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <string>
 
-#include "approx/io.h"
-#include "approx/primitives.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 
 namespace meshpro::bench {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 #include "harness.h"
 
 namespace meshpro::bench {

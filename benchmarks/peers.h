@@ -9,7 +9,7 @@
 
 #include <vector>
 
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 
 namespace meshpro::bench {
 

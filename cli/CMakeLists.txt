@@ -1,6 +1,21 @@
 # The operation registry and pipeline shared by meshpro and meshview, the meshpro program, and meshstress.
+# Process plumbing of the programs (meshpro, meshview, the benchmarks): how they allocate memory.
+add_library(meshpro_process STATIC memory_policy.cpp)
+target_include_directories(meshpro_process PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_options(meshpro_process PRIVATE ${MESHPRO_WARNINGS})
+
 add_library(meshpro_cli STATIC
   info_report.cpp
+  operations/analysis_operations.cpp
+  operations/boolean_crop_operations.cpp
+  operations/filters_operations.cpp
+  operations/operation_support.cpp
+  operations/remeshing_operations.cpp
+  operations/repair_operations.cpp
+  operations/subdivision_operations.cpp
+  operations/surfaces_operations.cpp
+  operations/voxel_operations.cpp
+  operations/warps_operations.cpp
   pipeline.cpp
   registry.cpp
   stress_cases.cpp
@@ -10,7 +25,7 @@ target_link_libraries(meshpro_cli PUBLIC meshpro_approx meshpro_exact meshpro_vo
 
 add_executable(meshpro main.cpp)
 target_compile_options(meshpro PRIVATE ${MESHPRO_WARNINGS})
-target_link_libraries(meshpro PRIVATE meshpro_cli)
+target_link_libraries(meshpro PRIVATE meshpro_cli meshpro_process)
 set_target_properties(meshpro PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # meshstress: seeded near-coplanar boolean cases through the exact and voxel paths, checked exactly.

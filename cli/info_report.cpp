@@ -2,7 +2,7 @@
 
 #include <ostream>
 
-#include "approx/analysis.h"
+#include "approx/analysis/mesh_report.h"
 #include "exact/self_intersections.h"
 
 namespace meshpro::cli {

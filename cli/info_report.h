@@ -2,7 +2,7 @@
 // The -info report: the mesh report of approx/ plus the exact self-intersection count of exact/.
 #include <iosfwd>
 
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 
 namespace meshpro::cli {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "approx/file_io.h"
-#include "approx/memory_policy.h"
+#include "approx/io/file_access.h"
+#include "cli/memory_policy.h"
 #include "cli/pipeline.h"
 
 namespace {

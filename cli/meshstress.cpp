@@ -19,10 +19,10 @@
 #include <string>
 #include <vector>
 
-#include "approx/analysis.h"
-#include "approx/errors.h"
-#include "approx/io.h"
-#include "approx/progress.h"
+#include "approx/analysis/mesh_report.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/common/progress.h"
 #include "cli/registry.h"
 #include "cli/stress_cases.h"
 #include "exact/boolean.h"

@@ -10,8 +10,8 @@
 #include <iomanip>
 #include <ostream>
 
-#include "approx/errors.h"
-#include "approx/io.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
 #include "exact/exact_mesh.h"
 
 namespace meshpro::cli {
@@ -44,8 +44,22 @@ void check_bound(const std::string& op, const Param& p, double v, const std::str
     case Param::Bound::NonNegative: need = v >= 0 ? nullptr : "0 or more"; break;
     case Param::Bound::Positive: need = v > 0 ? nullptr : "positive"; break;
     case Param::Bound::UnitInterval: need = v >= 0 && v <= 1 ? nullptr : "in [0, 1]"; break;
+    case Param::Bound::AtMostHalf: need = v >= 0 && v <= 0.5 ? nullptr : "in [0, 0.5]"; break;
+    case Param::Bound::PositiveAtMostHalf: need = v > 0 && v <= 0.5 ? nullptr : "in (0, 0.5]"; break;
+    case Param::Bound::Count: need = v >= 1 && v <= 1e6 ? nullptr : "from 1 to 1000000"; break;
+    case Param::Bound::NonZeroDirection: return;  // checked with the next two by check_direction
   }
   if (need) throw UsageError("-" + op + ": parameter " + p.name + " must be " + need + ", got '" + token + "'");
+}
+
+// A NonZeroDirection parameter and the two after it must not all be zero.
+void check_direction(const Operation& op, const Arguments& args) {
+  for (size_t k = 0; k + 2 < op.params.size(); ++k) {
+    if (op.params[k].bound != Param::Bound::NonZeroDirection) continue;
+    if (args[k].number == 0 && args[k + 1].number == 0 && args[k + 2].number == 0)
+      throw UsageError("-" + op.name + ": (" + op.params[k].name + " " + op.params[k + 1].name + " " +
+                       op.params[k + 2].name + ") is a direction and must not be zero");
+  }
 }
 
 void check_choice(const std::string& op, const Param& p, const std::string& token) {
@@ -124,6 +138,7 @@ Step parse_step(const Operation& op, const std::vector<std::string>& tokens) {
     else if (p.type == ParamType::Choice) check_choice(op.name, p, value.text);
     step.args.push_back(std::move(value));
   }
+  check_direction(op, step.args);
   return step;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The one registry of operations. `meshpro -help`, the argument parser and the viewer's menu are
-// all generated from it: an operation is added here and nowhere else.
+// all generated from it. An operation is added in one place: the table of its family in
+// cli/operations/ (one file per family, listed in cli/operations/families.h).
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -11,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 
 namespace meshpro::exact {
 class ExactMesh;
@@ -25,8 +26,11 @@ struct Param {
   std::string name;
   ParamType type;
   std::vector<std::string> choices = {};  // the words a Choice parameter accepts
-  // The values a number accepts, checked when the command line is parsed (before any work).
-  enum class Bound { Any, NonNegative, Positive, UnitInterval };
+  // The values a number accepts, checked when the command line is parsed (before any work): the
+  // one place parameters are validated; the library's own checks only guard its preconditions.
+  // NonZeroDirection: this parameter and the next two form a vector that must not be zero.
+  // Count: a whole number from 1 to 1000000.
+  enum class Bound { Any, NonNegative, Positive, UnitInterval, AtMostHalf, PositiveAtMostHalf, Count, NonZeroDirection };
   Bound bound = Bound::Any;
 };
 
@@ -79,6 +83,13 @@ struct Operation {
 };
 
 const std::vector<Operation>& operations();
+
+// The one function through which operations and the pipeline write to the log (standard error in
+// meshpro): "meshpro: -op: text" under -v, or "meshpro: warning: text" always (op empty: no prefix).
+enum class LogLevel { Verbose, Warning };
+void log_line(Context& context, const std::string& op, const std::string& text, LogLevel level = LogLevel::Verbose);
+// What rebuilding the mesh from a soup repaired, under -v ("" when nothing).
+void log_repairs(Context& context, const std::string& op, const BuildReport& report);
 
 // Rounds the exact working mesh into Context::mesh (checked; see exact::round_to_mesh) and drops
 // it. Nothing to do when there is none.

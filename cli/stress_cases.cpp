@@ -5,10 +5,10 @@
 #include <map>
 #include <random>
 
-#include "approx/analysis.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
-#include "approx/transform.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
+#include "approx/warps/translate_scale_rotate.h"
 #include "exact/self_intersections.h"
 
 namespace meshpro::cli {

@@ -16,8 +16,8 @@
 #include <future>
 #include <map>
 
-#include "approx/disjoint_sets.h"
-#include "approx/errors.h"
+#include "approx/mesh/disjoint_sets.h"
+#include "approx/common/errors.h"
 #include "exact/exact_mesh_impl.h"
 #include "exact/self_intersections.h"
 

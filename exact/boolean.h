@@ -2,7 +2,7 @@
 // Booleans of solids by exact corefinement (CGAL's exact kernel): union, intersection, difference.
 #include <string>
 
-#include "approx/boolean_op.h"
+#include "approx/common/boolean_op.h"
 #include "exact/exact_mesh.h"
 
 namespace meshpro::exact {

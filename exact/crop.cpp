@@ -1,5 +1,6 @@
 #include "exact/crop.h"
 
+#include <stdexcept>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -10,7 +11,7 @@
 #include <queue>
 #include <unordered_map>
 
-#include "approx/errors.h"
+#include "approx/common/errors.h"
 #include "exact/exact_mesh_impl.h"
 
 namespace meshpro::exact {
@@ -265,9 +266,9 @@ size_t count_border_loops(const SurfaceMesh& mesh) {
 
 void crop(ExactMesh& exact_mesh, double a, double b, double c, double d, bool cap, CropReport* report) {
   const char* op = cap ? "-cropcap" : "-crop";
-  if (a == 0 && b == 0 && c == 0) throw UsageError(std::string(op) + ": the plane's normal (a, b, c) must not be zero");
+  if (a == 0 && b == 0 && c == 0) throw std::invalid_argument(std::string(op) + ": the plane's normal (a, b, c) must not be zero");
   if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c) || !std::isfinite(d))
-    throw UsageError(std::string(op) + ": a, b, c, d must be finite");
+    throw std::invalid_argument(std::string(op) + ": a, b, c, d must be finite");
   if (cap && !exact_mesh.is_closed())
     throw PreconditionError(std::string(op) +
                             ": the mesh must be closed for its cut to be capped (it has boundary edges; "

@@ -20,7 +20,7 @@ struct CropReport {
 // and by its opposite partitions the faces, each in-plane face going to exactly one side.
 // With `cap`, the mesh must be closed and the cut is closed with a planar cap (a constrained
 // Delaunay triangulation of the cut's loops, holes included): the result is a closed solid.
-// Throws UsageError for a zero normal, PreconditionError for `cap` on an open mesh.
+// Throws std::invalid_argument for a zero normal, PreconditionError for `cap` on an open mesh.
 void crop(ExactMesh& mesh, double a, double b, double c, double d, bool cap, CropReport* report = nullptr);
 
 }  // namespace meshpro::exact

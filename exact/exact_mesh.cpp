@@ -13,9 +13,9 @@
 #include <limits>
 #include <sstream>
 
-#include "approx/analysis.h"
-#include "approx/edge_queue.h"
-#include "approx/errors.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/remeshing/edge_split_collapse.h"
+#include "approx/common/errors.h"
 #include "exact/exact_mesh_impl.h"
 #include "exact/self_intersections.h"
 

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 
 namespace meshpro::exact {
 

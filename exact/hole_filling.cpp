@@ -12,7 +12,7 @@
 #include <unordered_set>
 #include <vector>
 
-#include "approx/errors.h"
+#include "approx/common/errors.h"
 #include "exact/self_intersections.h"
 
 namespace meshpro::exact {

@@ -6,7 +6,7 @@
 // as fairing solves a linear system.
 #include <cstddef>
 
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 
 namespace meshpro::exact {
 

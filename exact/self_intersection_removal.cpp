@@ -23,8 +23,8 @@
 #include <utility>
 #include <vector>
 
-#include "approx/errors.h"
-#include "approx/progress.h"
+#include "approx/common/errors.h"
+#include "approx/common/progress.h"
 #include "exact/exact_mesh_impl.h"
 
 namespace meshpro::exact {

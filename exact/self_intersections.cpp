@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "approx/grid_cells.h"
+#include "approx/mesh/grid_cells.h"
 
 namespace meshpro::exact {
 

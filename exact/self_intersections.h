@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 
 namespace meshpro::exact {
 

@@ -1,7 +1,7 @@
 #pragma once
 // Volumes computed exactly (CGAL's exact kernel on GMP rationals) and rounded once, for checks
 // where the double sum's cancellation error would hide the answer, e.g. volume identities.
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 
 namespace meshpro::exact {
 

@@ -16,13 +16,28 @@ function(meshpro_test name)
 endfunction()
 
 meshpro_test(approx_tests
-  SOURCES approx/analysis_test.cpp approx/filters_test.cpp approx/io_test.cpp approx/mesh_test.cpp
-          approx/crack_fixing_test.cpp approx/edge_queue_test.cpp approx/erosion_test.cpp approx/parametric_test.cpp approx/procedural_test.cpp approx/remeshing_test.cpp approx/subdivision_test.cpp approx/transform_test.cpp approx/warps_test.cpp approx/winding_number_test.cpp
+  SOURCES approx/analysis/analysis_test.cpp
+          approx/analysis/winding_number_test.cpp
+          approx/filters/smooth_sharpen_bilateral_test.cpp
+          approx/io/mesh_io_test.cpp
+          approx/mesh/mesh_editing_test.cpp
+          approx/mesh/mesh_test.cpp
+          approx/remeshing/edge_split_collapse_test.cpp
+          approx/remeshing/face_split_star_test.cpp
+          approx/remeshing/quadric_simplification_test.cpp
+          approx/remeshing/truncate_bevel_test.cpp
+          approx/remeshing/vertex_cluster_test.cpp
+          approx/repair/fix_cracks_test.cpp
+          approx/subdivision/loop_catmull_clark_test.cpp
+          approx/surfaces/bezier_bspline_test.cpp
+          approx/surfaces/revolution_sweep_test.cpp
+          approx/warps/noise_inflate_twist_test.cpp
+          approx/warps/translate_scale_rotate_test.cpp
   LIBS meshpro_approx)
 # Agreement with reference implementations (CGAL, OpenMesh), linked only here and in benchmarks/.
 find_package(OpenMesh CONFIG REQUIRED)
 meshpro_test(reference_tests
-  SOURCES approx/subdivision_reference_test.cpp
+  SOURCES approx/subdivision/loop_catmull_clark_reference_test.cpp
   LIBS meshpro_approx CGAL::CGAL OpenMeshCore OpenMeshTools)
 meshpro_test(exact_tests
   SOURCES exact/boolean_test.cpp exact/crop_test.cpp exact/hole_filling_test.cpp exact/self_intersection_removal_test.cpp exact/self_intersections_test.cpp exact/volume_test.cpp

@@ -11,8 +11,8 @@
 
 #include <cmath>
 
-#include "approx/mesh.h"
-#include "approx/primitives.h"
+#include "approx/mesh/mesh.h"
+#include "approx/surfaces/primitive_shapes.h"
 
 namespace meshpro::testing {
 

@@ -22,7 +22,7 @@ target_link_libraries(meshview_core PUBLIC meshpro_cli PkgConfig::GLFW PkgConfig
 
 add_executable(meshview main.cpp)
 target_compile_options(meshview PRIVATE ${MESHPRO_WARNINGS})
-target_link_libraries(meshview PRIVATE meshview_core)
+target_link_libraries(meshview PRIVATE meshview_core meshpro_process)
 set_target_properties(meshview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 # The gallery (scripts/gallery.sh): its animation is assembled by this small tool.

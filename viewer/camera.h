@@ -3,8 +3,8 @@
 // so the mouse handling can be tested without a display.
 #include <array>
 
-#include "approx/analysis.h"
-#include "approx/vec3.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/mesh/vec3.h"
 
 namespace meshpro::viewer {
 

@@ -5,7 +5,7 @@
 
 #include <ostream>
 
-#include "approx/analysis.h"
+#include "approx/mesh/bounding_box.h"
 
 namespace meshpro::viewer {
 

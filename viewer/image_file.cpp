@@ -6,8 +6,8 @@
 #include <cctype>
 #include <stb_image_write.h>
 
-#include "approx/errors.h"
-#include "approx/file_io.h"
+#include "approx/common/errors.h"
+#include "approx/io/file_access.h"
 
 namespace meshpro::viewer {
 

@@ -18,10 +18,10 @@
 #include <string>
 #include <vector>
 
-#include "approx/errors.h"
-#include "approx/file_io.h"
-#include "approx/io.h"
-#include "approx/memory_policy.h"
+#include "approx/common/errors.h"
+#include "approx/io/file_access.h"
+#include "approx/io/mesh_io.h"
+#include "cli/memory_policy.h"
 #include "cli/pipeline.h"
 #include "viewer/controls.h"
 #include "viewer/image_file.h"

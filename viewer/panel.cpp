@@ -8,7 +8,7 @@
 #include <cstdio>
 #include <utility>
 
-#include "approx/errors.h"
+#include "approx/common/errors.h"
 #include "cli/registry.h"
 
 namespace meshpro::viewer {

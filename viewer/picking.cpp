@@ -3,6 +3,8 @@
 #include <cmath>
 #include <limits>
 
+#include "approx/analysis/normals_curvature.h"
+
 namespace meshpro::viewer {
 
 std::optional<Pick> pick_face(const Mesh& mesh, const Ray& ray) {

@@ -2,7 +2,7 @@
 // Which face lies under the mouse: a ray against every triangle of the faces' fans.
 #include <optional>
 
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 #include "viewer/camera.h"
 
 namespace meshpro::viewer {

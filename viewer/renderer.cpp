@@ -7,7 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "approx/analysis.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/analysis/normals_curvature.h"
 
 namespace meshpro::viewer {
 

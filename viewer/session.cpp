@@ -4,9 +4,9 @@
 #include <iomanip>
 #include <iostream>
 
-#include "approx/errors.h"
-#include "approx/io.h"
-#include "approx/progress.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/common/progress.h"
 #include "cli/pipeline.h"
 
 namespace meshpro::viewer {

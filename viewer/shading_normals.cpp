@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "approx/analysis.h"
+#include "approx/analysis/normals_curvature.h"
 
 namespace meshpro::viewer {
 

@@ -5,7 +5,7 @@
 // faces stay flat); a finely tessellated sphere gets one per vertex (smooth).
 #include <vector>
 
-#include "approx/mesh.h"
+#include "approx/mesh/mesh.h"
 
 namespace meshpro::viewer {
 

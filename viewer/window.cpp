@@ -9,7 +9,7 @@
 
 #include <string>
 
-#include "approx/errors.h"
+#include "approx/common/errors.h"
 
 namespace meshpro::viewer {
 

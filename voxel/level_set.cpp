@@ -21,10 +21,12 @@
 #include <optional>
 #include <vector>
 
-#include "approx/analysis.h"
-#include "approx/errors.h"
-#include "approx/progress.h"
-#include "approx/winding_number.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/analysis/normals_curvature.h"
+#include "approx/analysis/components.h"
+#include "approx/common/errors.h"
+#include "approx/common/progress.h"
+#include "approx/analysis/winding_number.h"
 
 namespace meshpro::voxel {
 

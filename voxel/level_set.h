@@ -5,8 +5,8 @@
 #include <memory>
 #include <string>
 
-#include "approx/boolean_op.h"
-#include "approx/mesh.h"
+#include "approx/common/boolean_op.h"
+#include "approx/mesh/mesh.h"
 
 namespace meshpro::voxel {
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <optional>
 
-#include "approx/analysis.h"
-#include "approx/errors.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/common/errors.h"
 
 namespace meshpro::voxel {
 

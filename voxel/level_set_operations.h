@@ -7,8 +7,8 @@
 #include <utility>
 #include <vector>
 
-#include "approx/boolean_op.h"
-#include "approx/mesh.h"
+#include "approx/common/boolean_op.h"
+#include "approx/mesh/mesh.h"
 #include "voxel/level_set.h"
 
 namespace meshpro::voxel {

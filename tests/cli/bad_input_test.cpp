@@ -6,8 +6,8 @@
 
 #include <sstream>
 
-#include "approx/errors.h"
-#include "approx/io.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
 #include "cli/operation_table.h"
 #include "cli/pipeline.h"
 #include "cli/registry.h"

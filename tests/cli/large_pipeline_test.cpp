@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "approx/analysis.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
+#include "approx/analysis/components.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "test_support.h"
 
 namespace meshpro {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "approx/file_io.h"
+#include "approx/io/file_access.h"
 #include "test_support.h"
 
 namespace meshpro {

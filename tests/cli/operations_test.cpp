@@ -6,9 +6,9 @@
 #include <map>
 #include <sstream>
 
-#include "approx/analysis.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
+#include "approx/analysis/mesh_report.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "cli/pipeline.h"
 #include "cli/registry.h"
 #include "cli/operation_table.h"

@@ -12,10 +12,11 @@
 #include <fstream>
 #include <sstream>
 
-#include "approx/analysis.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
-#include "approx/transform.h"
+#include "approx/analysis/components.h"
+#include "approx/analysis/mesh_report.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
+#include "approx/warps/translate_scale_rotate.h"
 #include "cli/pipeline.h"
 #include "cli/registry.h"
 #include "exact/self_intersections.h"

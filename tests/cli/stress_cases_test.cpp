@@ -5,8 +5,8 @@
 #include <array>
 #include <set>
 
-#include "approx/io.h"
-#include "approx/primitives.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "cli/stress_cases.h"
 #include "test_support.h"
 

@@ -18,9 +18,9 @@
 #include <sstream>
 #include <thread>
 
-#include "approx/analysis.h"
-#include "approx/errors.h"
-#include "approx/io.h"
+#include "approx/mesh/mesh.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
 #include "cli/operation_table.h"
 #include "cli/registry.h"
 #include "exact/self_intersections.h"

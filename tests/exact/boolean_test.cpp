@@ -5,12 +5,12 @@
 #include <cmath>
 #include <random>
 
-#include "approx/analysis.h"
-#include "approx/errors.h"
-#include "approx/io.h"
-#include "approx/parametric.h"
-#include "approx/primitives.h"
-#include "approx/transform.h"
+#include "approx/mesh/mesh_append.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
+#include "approx/warps/translate_scale_rotate.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "exact/self_intersections.h"

@@ -1,9 +1,9 @@
 // Exact cropping and capping: exact volumes, planes through vertices and edges, in-plane faces.
 #include <gtest/gtest.h>
 
-#include "approx/errors.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "exact/crop.h"
 #include "exact/exact_mesh.h"
 #include "exact/self_intersections.h"
@@ -87,7 +87,7 @@ TEST(Crop, OpenMeshCropsButDoesNotCap) {
   ASSERT_FALSE(open.is_closed());
   EXPECT_GT(cropped(open, 0, 0, 1, 0, false).num_faces(), 0u);
   EXPECT_THROW(cropped(open, 0, 0, 1, 0, true), PreconditionError);
-  EXPECT_THROW(cropped(unit_cube(), 0, 0, 0, 1, false), UsageError);
+  EXPECT_THROW(cropped(unit_cube(), 0, 0, 0, 1, false), std::invalid_argument);
 }
 
 }  // namespace

@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "approx/analysis.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
+#include "approx/analysis/normals_curvature.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "exact/hole_filling.h"
 #include "exact/self_intersections.h"
 #include "test_support.h"

@@ -2,11 +2,11 @@
 // union, with no exact self-intersection left.
 #include <gtest/gtest.h>
 
-#include "approx/analysis.h"
-#include "approx/errors.h"
-#include "approx/io.h"
-#include "approx/parametric.h"
-#include "approx/primitives.h"
+#include "approx/mesh/mesh_append.h"
+#include "approx/analysis/mesh_report.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "exact/boolean.h"
 #include "exact/self_intersection_removal.h"
 #include "exact/self_intersections.h"

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <vector>
 
-#include "approx/analysis.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
-#include "approx/transform.h"
+#include "approx/analysis/normals_curvature.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
+#include "approx/warps/translate_scale_rotate.h"
 #include "exact/self_intersections.h"
 #include "test_support.h"
 

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "approx/analysis.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
-#include "approx/transform.h"
+#include "approx/analysis/mesh_report.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
+#include "approx/warps/translate_scale_rotate.h"
 #include "exact/volume.h"
 #include "test_support.h"
 

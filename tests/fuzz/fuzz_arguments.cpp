@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "approx/errors.h"
+#include "approx/common/errors.h"
 #include "cli/pipeline.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* bytes, size_t size) {

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <string_view>
 
-#include "approx/errors.h"
-#include "approx/io.h"
-#include "approx/mesh.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/mesh/mesh.h"
 
 namespace {
 meshpro::PolygonSoup parse(std::string_view data) {

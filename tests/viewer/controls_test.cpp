@@ -11,16 +11,17 @@
 #include <fstream>
 #include <sstream>
 
-#include "approx/errors.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "cli/registry.h"
 #include "test_support.h"
 #include "viewer/controls.h"
 #include "viewer/curvature_colours.h"
 #include "viewer/image_file.h"
 #include "viewer/shading_normals.h"
-#include "approx/analysis.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/analysis/normals_curvature.h"
 
 namespace meshpro::viewer {
 namespace {
@@ -215,6 +216,17 @@ TEST(Session, SettingsAndReportsKeepTheirEffect) {
   EXPECT_EQ(session.undo_depth(), 0u);  // a report changes nothing to undo
 }
 
+// The smallest simple word each bound accepts (0 where zero is allowed).
+std::string simplest_accepted_word(cli::Param::Bound bound) {
+  switch (bound) {
+    case cli::Param::Bound::Positive:
+    case cli::Param::Bound::PositiveAtMostHalf: return "0.5";
+    case cli::Param::Bound::Count: return "2";
+    case cli::Param::Bound::NonZeroDirection: return "1";
+    default: return "0";
+  }
+}
+
 TEST(Session, EveryRegisteredOperationCanBeStartedFromItsParameters) {
   // The panel offers the registry; each operation's parameter list must be one the session can
   // start with words of the right kinds (the panel's fields hold words).
@@ -223,8 +235,7 @@ TEST(Session, EveryRegisteredOperationCanBeStartedFromItsParameters) {
     for (const cli::Param& p : op.params)
       words.push_back(p.type == cli::ParamType::Choice ? p.choices.front()
                       : p.type == cli::ParamType::File ? testing::mesh_path("cos426/cube.off")
-                      // the smallest simple word each bound accepts (0 where zero is allowed)
-                      : p.bound == cli::Param::Bound::Positive ? "0.5" : "0");
+                                                       : simplest_accepted_word(p.bound));
     Session session(geodesic_sphere(2));
     EXPECT_EQ(session.start(op, words), "") << op.name;
     session.wait();

@@ -7,7 +7,7 @@
 #include <sstream>
 #include <thread>
 
-#include "approx/io.h"
+#include "approx/io/mesh_io.h"
 #include "cli/operation_table.h"
 #include "cli/registry.h"
 #include "test_support.h"

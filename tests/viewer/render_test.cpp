@@ -13,10 +13,10 @@
 #include <memory>
 #include <sstream>
 
-#include "approx/analysis.h"
-#include "approx/errors.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
+#include "approx/analysis/normals_curvature.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "test_support.h"
 #include "viewer/controls.h"
 #include "viewer/renderer.h"

@@ -20,8 +20,9 @@
 #include <string>
 #include <vector>
 
-#include "approx/analysis.h"
-#include "approx/io.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/analysis/normals_curvature.h"
+#include "approx/io/mesh_io.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "test_support.h"

@@ -8,11 +8,12 @@
 #include <string>
 #include <vector>
 
-#include "approx/analysis.h"
-#include "approx/errors.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
-#include "approx/transform.h"
+#include "approx/analysis/components.h"
+#include "approx/analysis/mesh_report.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
+#include "approx/warps/translate_scale_rotate.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "test_support.h"

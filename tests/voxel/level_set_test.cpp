@@ -4,10 +4,10 @@
 #include <cmath>
 #include <vector>
 
-#include "approx/analysis.h"
-#include "approx/errors.h"
-#include "approx/io.h"
-#include "approx/primitives.h"
+#include "approx/analysis/mesh_report.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "test_support.h"
 #include "voxel/level_set.h"
 

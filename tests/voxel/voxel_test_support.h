@@ -3,7 +3,7 @@
 // and the command line's default voxel.
 #include <gtest/gtest.h>
 
-#include "approx/analysis.h"
+#include "approx/analysis/mesh_report.h"
 #include "exact/self_intersections.h"
 #include "test_support.h"
 #include "voxel/level_set_operations.h"

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "approx/errors.h"
-#include "approx/file_io.h"
+#include "approx/common/errors.h"
+#include "approx/io/file_access.h"
 
 namespace {
 using meshpro::InputError;

@@ -1,0 +1,23 @@
+#pragma once
+// A polygon soup: what every reader produces and what the mesh is built from.
+#include <cstdint>
+#include <vector>
+
+#include "approx/mesh/vec3.h"
+
+namespace meshpro {
+
+struct PolygonSoup {
+  std::vector<Vec3> points;
+  // Face f uses face_vertices[face_offsets[f] .. face_offsets[f+1]).
+  std::vector<uint32_t> face_offsets{0};
+  std::vector<uint32_t> face_vertices;
+  // Per-point normals as given by the file (empty when the file has none).
+  std::vector<Vec3> normals;
+
+  size_t num_faces() const { return face_offsets.size() - 1; }
+  uint32_t face_size(size_t f) const { return face_offsets[f + 1] - face_offsets[f]; }
+  void close_face() { face_offsets.push_back(static_cast<uint32_t>(face_vertices.size())); }
+};
+
+}  // namespace meshpro

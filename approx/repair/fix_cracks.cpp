@@ -1,0 +1,129 @@
+#include "approx/repair/fix_cracks.h"
+
+#include <stdexcept>
+#include <algorithm>
+#include <numeric>
+#include <unordered_map>
+#include <vector>
+
+#include "approx/mesh/bounding_box.h"
+#include "approx/analysis/components.h"
+#include "approx/mesh/disjoint_sets.h"
+#include "approx/common/errors.h"
+#include "approx/mesh/grid_cells.h"
+
+namespace meshpro {
+
+namespace {
+double squared_distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b, double* t_out) {
+  const Vec3 ab = b - a;
+  const double length2 = dot(ab, ab);
+  const double t = length2 > 0 ? dot(p - a, ab) / length2 : 0;
+  *t_out = t;
+  const Vec3 closest = a + ab * std::clamp(t, 0.0, 1.0);
+  return dot(p - closest, p - closest);
+}
+}  // namespace
+
+CrackReport fix_cracks(Mesh& mesh, double tolerance) {
+  if (!(tolerance > 0) || !std::isfinite(tolerance)) throw std::invalid_argument("-fixcracks: eps must be positive");
+  CrackReport report;
+  report.boundary_loops_before = count_boundary_loops(mesh);
+  if (report.boundary_loops_before == 0) {
+    report.boundary_loops_after = 0;
+    return report;
+  }
+  const double tolerance2 = tolerance * tolerance;
+  const BoundingBox box = bounding_box(mesh);
+  const Vec3 spacing{tolerance, tolerance, tolerance};
+
+  std::vector<Index> boundary;
+  for (Index v = 0; v < mesh.num_vertices(); ++v)
+    if (!mesh.is_isolated(v) && mesh.is_boundary_vertex(v)) boundary.push_back(v);
+
+  // 1. Merge boundary vertices within the tolerance (transitively).
+  DisjointSets sets(mesh.num_vertices());
+  std::unordered_map<GridCell, std::vector<Index>, GridCellHash> cells;
+  for (Index v : boundary) cells[grid_cell(mesh.position(v) - box.min, spacing)].push_back(v);
+  for (Index v : boundary) {
+    const GridCell c = grid_cell(mesh.position(v) - box.min, spacing);
+    for (int dx = -1; dx <= 1; ++dx)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dz = -1; dz <= 1; ++dz) {
+          const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == cells.end()) continue;
+          for (Index w : it->second)
+            if (w > v && dot(mesh.position(w) - mesh.position(v), mesh.position(w) - mesh.position(v)) <= tolerance2)
+              sets.unite(v, w);
+        }
+  }
+  for (Index v : boundary) report.merged_vertices += sets.find(v) != v;
+
+  // 2. T-junctions: a boundary vertex on a boundary edge (within the tolerance, away from its
+  //    ends) is inserted into the face along that edge.
+  std::vector<Index> representatives;
+  for (Index v : boundary)
+    if (sets.find(v) == v) representatives.push_back(v);
+  // Cells about a boundary edge long: an edge then spans a few cells, whatever the tolerance.
+  double edge_length_sum = 0;
+  size_t edge_count = 0;
+  for (Index h = 0; h < mesh.num_halfedges(); ++h)
+    if (mesh.is_boundary_halfedge(h)) edge_length_sum += distance(mesh.position(mesh.from_vertex(h)), mesh.position(mesh.to_vertex(h))), ++edge_count;
+  const double edge_cell = std::max(tolerance, edge_length_sum / std::max<size_t>(edge_count, 1));
+  const Vec3 edge_spacing{edge_cell, edge_cell, edge_cell};
+  std::unordered_map<GridCell, std::vector<Index>, GridCellHash> rep_cells;
+  for (Index v : representatives) rep_cells[grid_cell(mesh.position(v) - box.min, edge_spacing)].push_back(v);
+  // Insertions per interior halfedge g (the face side of a boundary edge): (parameter from g's
+  // start, vertex).
+  std::unordered_map<Index, std::vector<std::pair<double, Index>>> insertions;
+  constexpr int64_t kMaxCellsPerEdge = 4096;  // longer edges than that are not searched for T-junctions
+  for (Index h = 0; h < mesh.num_halfedges(); ++h) {
+    if (!mesh.is_boundary_halfedge(h)) continue;
+    const Index g = Mesh::opposite(h);
+    const Index a = sets.find(mesh.from_vertex(g)), b = sets.find(mesh.to_vertex(g));
+    if (a == b) continue;
+    const Vec3 &pa = mesh.position(a), &pb = mesh.position(b);
+    const GridCell lo = grid_cell(Vec3{std::min(pa.x, pb.x), std::min(pa.y, pb.y), std::min(pa.z, pb.z)} - box.min, edge_spacing);
+    const GridCell hi = grid_cell(Vec3{std::max(pa.x, pb.x), std::max(pa.y, pb.y), std::max(pa.z, pb.z)} - box.min, edge_spacing);
+    if ((hi[0] - lo[0] + 3) * (hi[1] - lo[1] + 3) * (hi[2] - lo[2] + 3) > kMaxCellsPerEdge) continue;
+    for (int64_t x = lo[0] - 1; x <= hi[0] + 1; ++x)
+      for (int64_t y = lo[1] - 1; y <= hi[1] + 1; ++y)
+        for (int64_t z = lo[2] - 1; z <= hi[2] + 1; ++z) {
+          const auto it = rep_cells.find({x, y, z});
+          if (it == rep_cells.end()) continue;
+          for (Index v : it->second) {
+            if (v == a || v == b) continue;
+            const Vec3& p = mesh.position(v);
+            double t = 0;
+            if (squared_distance_to_segment(p, pa, pb, &t) > tolerance2 || t <= 0 || t >= 1) continue;
+            if (dot(p - pa, p - pa) <= tolerance2 || dot(p - pb, p - pb) <= tolerance2) continue;
+            insertions[g].emplace_back(t, v);
+          }
+        }
+  }
+
+  // 3. Rebuild from a soup of the merged vertices.
+  PolygonSoup soup;
+  std::vector<uint32_t> index(mesh.num_vertices(), UINT32_MAX);
+  auto point = [&](Index v) {
+    v = sets.find(v);
+    if (index[v] == UINT32_MAX) index[v] = static_cast<uint32_t>(soup.points.size()), soup.points.push_back(mesh.position(v));
+    return index[v];
+  };
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    mesh.for_each_face_halfedge(f, [&](Index g) {
+      const auto it = insertions.find(g);
+      if (it != insertions.end()) {
+        std::sort(it->second.begin(), it->second.end());
+        for (const auto& [t, v] : it->second) soup.face_vertices.push_back(point(v)), ++report.t_junctions;
+      }
+      soup.face_vertices.push_back(point(mesh.to_vertex(g)));
+    });
+    soup.close_face();
+  }
+  mesh = Mesh::from_soup(soup, &report.rebuild);
+  report.boundary_loops_after = count_boundary_loops(mesh);
+  return report;
+}
+
+}  // namespace meshpro

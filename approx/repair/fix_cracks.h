@@ -1,0 +1,23 @@
+#pragma once
+// Stitching cracks: boundary vertices within a tolerance are merged, boundary vertices lying on a
+// boundary edge within it are inserted into that edge (T-junctions), and the mesh is rebuilt, so
+// a mesh cut into pieces along seams becomes one surface. No new coordinates are made: merged
+// vertices take the position of one of them.
+#include <cstddef>
+
+#include "approx/mesh/mesh.h"
+
+namespace meshpro {
+
+struct CrackReport {
+  size_t merged_vertices = 0;      // boundary vertices merged into another one
+  size_t t_junctions = 0;          // boundary vertices inserted into a boundary edge
+  size_t boundary_loops_before = 0;
+  size_t boundary_loops_after = 0;
+  BuildReport rebuild;             // what rebuilding the stitched mesh repaired
+};
+
+// `tolerance` is absolute and must be positive (std::invalid_argument otherwise).
+CrackReport fix_cracks(Mesh& mesh, double tolerance);
+
+}  // namespace meshpro

@@ -1,0 +1,125 @@
+// The registry's entries for booleans and crops, exact (exact/) or through level sets after -boolean voxel (voxel/).
+#include "cli/operations/families.h"
+
+#include "approx/common/boolean_op.h"
+#include "approx/common/errors.h"
+#include "exact/boolean.h"
+#include "exact/crop.h"
+#include "exact/exact_mesh.h"
+#include "exact/self_intersections.h"
+#include "cli/operations/operation_support.h"
+
+namespace meshpro::cli {
+
+namespace {
+
+void run_crop(Context& c, const Arguments& a, bool cap) {
+  const bool from_doubles = !c.exact_mesh;
+  exact::ExactMesh& mesh = exact_working_mesh(c);
+  // Known to be free of self-intersections, rounding the cut must not create any.
+  size_t crossings = 0;
+  if (from_doubles) mesh.free_of_self_intersections = (crossings = exact::count_self_intersections(c.mesh)) == 0;
+  // A cap needs the cut's loops to be simple curves in the plane; faces that cross each other make
+  // loops that cross, and the cap's triangulation of them is not a surface.
+  if (cap && !mesh.free_of_self_intersections)
+    throw PreconditionError("-cropcap: the mesh intersects itself" +
+                            (crossings ? " (" + std::to_string(crossings) + " crossing face pairs)" : std::string()) +
+                            ", so the cut's loops can cross and no cap closes them; remove the crossings with "
+                            "-fixintersections first, or use -crop");
+  exact::CropReport r;
+  exact::crop(mesh, a[0].number, a[1].number, a[2].number, a[3].number, cap, &r);
+  std::string text = std::to_string(r.clipped_faces) + " faces clipped, " + std::to_string(r.in_plane_kept) +
+                     " in-plane faces kept (facing the negative side), " + std::to_string(r.in_plane_dropped) + " dropped";
+  if (cap) text += "; cap: " + std::to_string(r.cap_loops) + " loops, " + std::to_string(r.cap_faces) + " triangles";
+  log_line(c, cap ? "cropcap" : "crop", text);
+}
+
+void run_voxel_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
+  run_voxel(c, op, c.voxel_size, [&](const voxel::VoxelSettings& s, voxel::VoxelReport* r) {
+    return voxel::voxel_boolean(c.mesh, *a[0].mesh, kind, s, r);
+  });
+}
+
+void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
+  const bool from_doubles = !c.exact_mesh;
+  exact::ExactMesh& mesh = exact_working_mesh(c);
+  exact::ExactMesh other(*a[0].mesh);
+  exact::SolidOperand first{&mesh, "the working mesh", from_doubles ? &c.mesh : nullptr};
+  exact::SolidOperand second{&other, a[0].text, a[0].mesh.get()};
+  exact::BooleanReport r;
+  exact::checked_boolean(first, second, kind, &r);
+  if (first.reoriented) log_line(c, op, "the working mesh was inside-out; reoriented to bound its volume");
+  if (second.reoriented) log_line(c, op, a[0].text + " was inside-out; reoriented to bound its volume");
+  if (r.non_manifold_result)
+    log_line(c, op, "the result is non-manifold (the solids touch along edges or at vertices): " +
+                        std::to_string(r.split_elements) + " vertex copies keep the mesh valid");
+}
+
+// Runs the exact boolean. Returns "" when it succeeded, else why the exact path cannot take these
+// operands: a failed precondition, or an exception CGAL raised on what our checks let through
+// (faces touching along coincident edges). `intact` is false when CGAL may have left an exact
+// working mesh half cut (a working mesh of doubles is always intact: its copy is discarded).
+std::string exact_boolean_refusal(Context& c, const Arguments& a, BooleanOp kind, const std::string& op, bool& intact) {
+  intact = true;
+  try {
+    run_exact_boolean(c, a, kind, op);
+    return "";
+  } catch (const PreconditionError& e) {
+    return e.what();
+  } catch (const Error&) {
+    throw;
+  } catch (const std::bad_alloc&) {
+    throw;
+  } catch (const std::exception& e) {
+    intact = false;
+    return "-" + op + ": the exact path failed: " + one_line(e.what());
+  }
+}
+
+void run_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
+  if (c.boolean_method == Context::BooleanMethod::Voxel) return run_voxel_boolean(c, a, kind, op);
+  const bool from_doubles = !c.exact_mesh;
+  bool intact = true;
+  const std::string why = exact_boolean_refusal(c, a, kind, op, intact);
+  if (why.empty()) return;
+  if (!from_doubles && !intact) throw PreconditionError(why + " (on an exact result, which it may have left half cut)");
+  if (c.boolean_method == Context::BooleanMethod::Exact)
+    throw PreconditionError(why + "; or take the voxel path with -boolean voxel (or auto)");
+  // The exact attempt may have fanned or reoriented a copy of doubles we still have.
+  if (from_doubles) c.exact_mesh.reset();
+  log_line(c, op, why + "; using the voxel path (-boolean auto)", LogLevel::Warning);
+  run_voxel_boolean(c, a, kind, op);
+}
+
+}  // namespace
+
+std::vector<Operation> boolean_crop_operations() {
+  const std::string method_note = " (exact corefinement, or level sets after -boolean voxel)";
+  return {
+      {"intersect", {file("file")}, "boolean intersection with the solid in file" + method_note,
+                     [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Intersection, "intersect"); }, true, Operation::Uses::Exact},
+      {"subtract", {file("file")}, "boolean difference: the working solid minus the solid in file" + method_note,
+                     [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Difference, "subtract"); }, true, Operation::Uses::Exact},
+      {"union", {file("file")}, "boolean union with the solid in file" + method_note,
+                     [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Union, "union"); }, true, Operation::Uses::Exact},
+      {"crop", {real("a", Bound::NonZeroDirection), real("b"), real("c"), real("d")},
+                     "keep the part on the positive side of the plane ax + by + cz + d = 0, clipping exactly (a face in "
+                     "the plane is kept when it faces the negative side)",
+                     [](Context& c, const Arguments& a) { run_crop(c, a, false); }, true, Operation::Uses::Exact},
+      {"cropcap", {real("a", Bound::NonZeroDirection), real("b"), real("c"), real("d")},
+                     "-crop, then close a closed input with the planar cap: the result is a closed solid",
+                     [](Context& c, const Arguments& a) { run_crop(c, a, true); }, true, Operation::Uses::Exact},
+      {"boolean", {choice("method", {"exact", "voxel", "auto"})},
+                     "method of the booleans that follow: exact (default; needs closed solids free of self-intersections), "
+                     "voxel (level sets: takes holes, cracks, self-intersections; rounds sharp edges), or auto (exact "
+                     "when both operands allow it, else voxel with a warning)",
+                     [](Context& c, const Arguments& a) {
+                       c.boolean_method = a[0].text == "exact"   ? Context::BooleanMethod::Exact
+                                          : a[0].text == "voxel" ? Context::BooleanMethod::Voxel
+                                                                 : Context::BooleanMethod::Auto;
+                     },
+                     false, Operation::Uses::Nothing},
+  };
+}
+
+}  // namespace meshpro::cli

@@ -1,0 +1,209 @@
+// Building the mesh from polygon soups: what is repaired, what is counted, and that the result
+// always satisfies the structure's invariants.
+#include <gtest/gtest.h>
+
+#include "approx/analysis/components.h"
+#include "approx/analysis/mesh_report.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/mesh/mesh.h"
+#include "approx/surfaces/primitive_shapes.h"
+
+#include <limits>
+#include "test_support.h"
+
+namespace meshpro {
+namespace {
+
+using testing::is_valid;
+using testing::mesh_path;
+using testing::soup_of;
+
+const std::vector<Vec3> kTetra = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+
+TEST(MeshBuild, TetrahedronIsClosedWithExactCounts) {
+  BuildReport r;
+  const Mesh m = Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}), &r);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(m.num_vertices(), 4u);
+  EXPECT_EQ(m.num_edges(), 6u);
+  EXPECT_EQ(m.num_faces(), 4u);
+  EXPECT_TRUE(m.is_closed());
+  EXPECT_FALSE(r.any_repair());
+  for (Index v = 0; v < 4; ++v) EXPECT_EQ(m.valence(v), 3u);
+}
+
+// The fast path builds exactly what the repairing builder builds when nothing needs repair.
+TEST(ClosedManifoldBuild, AgreesWithTheRepairingBuilderOnCleanSoups) {
+  for (const Mesh& reference : {Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}})), geodesic_sphere(12),
+                                read_mesh(mesh_path("cos426/cube.off")), torus(12, 8, 1.0, 0.3, false)}) {
+    const PolygonSoup soup = reference.to_soup();
+    const std::optional<Mesh> fast = Mesh::from_closed_manifold_soup(soup);
+    ASSERT_TRUE(fast.has_value());
+    EXPECT_TRUE(is_valid(*fast));
+    EXPECT_TRUE(fast->is_closed());
+    EXPECT_EQ(fast->num_vertices(), reference.num_vertices());
+    EXPECT_EQ(fast->num_edges(), reference.num_edges());
+    EXPECT_EQ(fast->num_faces(), reference.num_faces());
+    const PolygonSoup back = fast->to_soup();
+    EXPECT_EQ(back.face_vertices, soup.face_vertices);  // faces and their vertex order kept
+    EXPECT_EQ(back.points, soup.points);
+    for (Index v = 0; v < fast->num_vertices(); ++v) EXPECT_EQ(fast->valence(v), reference.valence(v));
+  }
+}
+
+TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
+  const auto refused = [](const PolygonSoup& soup) { return !Mesh::from_closed_manifold_soup(soup).has_value(); };
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}})));                        // open
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 3, 2}})));             // one face flipped
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {1, 2, 3}})));  // a face twice
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 3, 2}, {1, 2, 3}})));          // a repeated corner
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 9}})));             // index out of range
+  EXPECT_TRUE(refused(soup_of(kTetra, {})));
+  // Two tetrahedra sharing one vertex: closed and oriented, but the vertex has two fans.
+  std::vector<Vec3> two = kTetra;
+  for (const Vec3& p : kTetra) two.push_back(p * -1.0);
+  PolygonSoup pinched = soup_of(two, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 6, 5}, {0, 5, 7}, {0, 7, 6}, {5, 6, 7}});
+  EXPECT_TRUE(Mesh::from_soup(pinched).num_vertices() == 8u);  // the repairing builder splits it
+  EXPECT_TRUE(refused(pinched));
+  PolygonSoup infinite = soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
+  infinite.points[3].z = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(refused(infinite));
+}
+
+TEST(MeshBuild, KeepsFaceVertexOrder) {
+  const Mesh m = Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}));
+  const PolygonSoup back = m.to_soup();
+  EXPECT_EQ(back.face_vertices, (std::vector<uint32_t>{0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3}));
+}
+
+TEST(MeshBuild, MergesExactDuplicateVerticesAndCountsThem) {
+  // Two triangles of a square, each with its own copy of the shared diagonal.
+  BuildReport r;
+  const Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {3, 4, 5}}), &r);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(r.merged_duplicate_vertices, 2u);
+  EXPECT_EQ(m.num_vertices(), 4u);
+  EXPECT_EQ(m.num_edges(), 5u);
+  EXPECT_EQ(count_boundary_loops(m), 1u);
+}
+
+TEST(MeshBuild, MinusZeroAndZeroAreOnePoint) {
+  BuildReport r;
+  Mesh::from_soup(soup_of({{0, 0, 0}, {-0.0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 2, 3}, {1, 3, 2}}), &r);
+  EXPECT_EQ(r.merged_duplicate_vertices, 1u);
+}
+
+TEST(MeshBuild, DropsDegenerateFaces) {
+  BuildReport r;
+  const Mesh m = Mesh::from_soup(soup_of(kTetra, {{0, 1, 2}, {0, 0, 1}, {3, 3, 3}, {1, 2}}), &r);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(m.num_faces(), 1u);
+  EXPECT_EQ(r.dropped_degenerate_faces, 3u);
+}
+
+TEST(MeshBuild, SplitsAPolygonThatVisitsAVertexTwice) {
+  // 0 1 2 0 3 4: a bow tie through vertex 0.
+  BuildReport r;
+  const Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}}, {{0, 1, 2, 0, 3, 4}}), &r);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(r.split_pinched_faces, 1u);
+  EXPECT_EQ(m.num_faces(), 2u);
+}
+
+TEST(MeshBuild, DropsDuplicateFaces) {
+  BuildReport r;
+  const Mesh m = Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {2, 1, 0}, {3, 1, 2}}), &r);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(r.dropped_duplicate_faces, 2u);
+  EXPECT_EQ(m.num_faces(), 4u);
+  EXPECT_TRUE(m.is_closed());
+}
+
+TEST(MeshBuild, FlipsFacesToAConsistentOrientation) {
+  BuildReport r;
+  // The last face is listed inward.
+  const Mesh m = Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {3, 2, 1}}), &r);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(r.flipped_faces, 1u);
+  EXPECT_TRUE(m.is_closed());
+  EXPECT_GT(report_mesh(m).volume, 0);
+}
+
+TEST(MeshBuild, CutsTheMoebiusStripWhereNoOrientationExists) {
+  BuildReport r;
+  const Mesh m = read_mesh(mesh_path("real/nonmanifold/moebius.obj"), &r);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_GT(r.cut_nonorientable_edges, 0u);
+  EXPECT_EQ(m.num_faces(), 224u);
+}
+
+TEST(MeshBuild, SplitsANonManifoldEdge) {
+  BuildReport r;
+  const Mesh m = read_mesh(mesh_path("real/nonmanifold/fan3.obj"), &r);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(r.split_nonmanifold_edges, 1u);
+  EXPECT_EQ(m.num_faces(), 3u);
+}
+
+TEST(MeshBuild, SplitsANonManifoldVertexIntoTwoClosedComponents) {
+  BuildReport r;
+  const Mesh m = read_mesh(mesh_path("real/nonmanifold/hourglass_ico.obj"), &r);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(r.split_nonmanifold_vertices, 1u);
+  EXPECT_EQ(m.num_vertices(), 24u);
+  EXPECT_TRUE(m.is_closed());
+  EXPECT_EQ(count_components(m), 2u);
+}
+
+TEST(MeshBuild, WeldsTheCrackedCubeIntoOneClosedSurface) {
+  BuildReport r;
+  const Mesh m = read_mesh(mesh_path("real/cracks/cubevt.obj"), &r);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(r.merged_duplicate_vertices, 16u);
+  EXPECT_TRUE(m.is_closed());
+  EXPECT_EQ(m.num_vertices() - m.num_edges() + m.num_faces(), 2u);
+}
+
+TEST(MeshBuild, KeepsIsolatedVertices) {
+  const Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {5, 5, 5}}, {{0, 1, 2}}));
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(m.num_vertices(), 4u);
+  EXPECT_TRUE(m.is_isolated(3));
+}
+
+// Regression, found by fuzz_off: a soup with points and no faces made the edge pairing do pointer
+// arithmetic on an empty buffer (undefined behaviour; reported by the sanitizer test run).
+TEST(MeshBuild, PointsWithoutFacesBuildCleanly) {
+  const Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {}));
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(m.num_vertices(), 3u);
+  EXPECT_EQ(m.num_faces(), 0u);
+}
+
+TEST(MeshBuild, RejectsIndicesOutOfRangeAndNonFiniteCoordinates) {
+  EXPECT_THROW(Mesh::from_soup(soup_of(kTetra, {{0, 1, 7}})), InputError);
+  EXPECT_THROW(Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {0, std::nan(""), 0}}, {{0, 1, 2}})), InputError);
+}
+
+// Every shipped mesh, however broken, becomes a structurally valid mesh.
+TEST(MeshBuild, EveryShippedMeshBuildsValid) {
+  for (const char* f : {"cos426/cube.off", "cos426/dodeca.off", "real/clean/spot.obj", "real/clean/bob_small.ply",
+                        "real/holes/hole_capsule.off", "real/cracks/cgal_incidence_3.off", "real/cracks/cgal_deg_border.off",
+                        "real/cracks/cgal_nm_cubes.off", "real/nonmanifold/cgal_nm_vertices_real.off",
+                        "real/nonmanifold/cgal_many_umbrellas.off", "real/nonmanifold/joined_tetrahedra.obj",
+                        "real/selfintersect/openscad-nonmanifold-crash.obj", "real/selfintersect/bad-stl-wing.stl",
+                        "real/degenerate/cgal_degtri_nullface.off", "real/degenerate/cgal_caps_and_needles.off",
+                        "real/degenerate/cgal_all_degen.off", "real/degenerate/cgal_degtri_on_border.off",
+                        "real/degenerate/cgal_overlapping_triangles.off", "real/degenerate/issue1580-zero-area-triangle.stl",
+                        "real/degenerate/adns2610_dev_circuit_inv.stl", "real/polygon/fandisk_quads.off",
+                        "real/polygon/dodecahedron_poly.obj", "real/polygon/cgal_incompatible_orientation.off",
+                        "real/polygon/wallhole.obj"}) {
+    SCOPED_TRACE(f);
+    const Mesh m = read_mesh(mesh_path(f));
+    EXPECT_TRUE(is_valid(m));
+  }
+}
+
+}  // namespace
+}  // namespace meshpro

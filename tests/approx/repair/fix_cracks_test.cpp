@@ -1,0 +1,98 @@
+// Stitching cracks: seams with duplicated, jittered vertices and T-junctions close up.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "approx/mesh/bounding_box.h"
+#include "approx/analysis/normals_curvature.h"
+#include "approx/analysis/components.h"
+#include "approx/repair/fix_cracks.h"
+#include "approx/common/errors.h"
+#include "approx/io/mesh_io.h"
+#include "approx/surfaces/primitive_shapes.h"
+#include "test_support.h"
+
+namespace meshpro {
+namespace {
+using meshpro::testing::is_valid;
+using meshpro::testing::mesh_path;
+using meshpro::testing::soup_of;
+
+// The sphere cut into its 8 octants (by face centroid); each piece gets its own copies of the
+// seam vertices, moved randomly by at most `jitter`.
+Mesh cut_into_octants(const Mesh& sphere, double jitter) {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> offset(-jitter / 2, jitter / 2);  // per axis: |move| < jitter
+  PolygonSoup soup;
+  std::vector<std::array<uint32_t, 8>> copy(sphere.num_vertices());
+  for (auto& c : copy) c.fill(UINT32_MAX);
+  for (Index f = 0; f < sphere.num_faces(); ++f) {
+    const Vec3 c = face_centroid(sphere, f);
+    const int piece = (c.x > 0) + 2 * (c.y > 0) + 4 * (c.z > 0);
+    sphere.for_each_face_halfedge(f, [&](Index h) {
+      const Index v = sphere.to_vertex(h);
+      if (copy[v][piece] == UINT32_MAX) {
+        copy[v][piece] = static_cast<uint32_t>(soup.points.size());
+        soup.points.push_back(sphere.position(v) + Vec3{offset(rng), offset(rng), offset(rng)});
+      }
+      soup.face_vertices.push_back(copy[v][piece]);
+    });
+    soup.close_face();
+  }
+  return Mesh::from_soup(soup);
+}
+
+TEST(FixCracks, SphereCutAlongSeamsComesBackClosed) {
+  const Mesh sphere = geodesic_sphere(8);
+  for (double jitter : {1e-9, 1e-6, 1e-4}) {
+    SCOPED_TRACE(jitter);
+    Mesh pieces = cut_into_octants(sphere, jitter);
+    ASSERT_GT(count_boundary_loops(pieces), 1u);
+    const CrackReport r = fix_cracks(pieces, 1e-3);
+    EXPECT_TRUE(is_valid(pieces));
+    EXPECT_TRUE(pieces.is_closed());
+    EXPECT_EQ(r.boundary_loops_after, 0u);
+    EXPECT_EQ(pieces.num_vertices(), sphere.num_vertices());
+    EXPECT_EQ(static_cast<long>(pieces.num_vertices()) - static_cast<long>(pieces.num_edges()) + static_cast<long>(pieces.num_faces()), 2);
+  }
+}
+
+TEST(FixCracks, TJunctionIsStitched) {
+  // One quad above the x axis; below it, two quads whose shared corner (0.5, 0) lies on the
+  // upper quad's edge: a T-junction, with a gap of 1e-7.
+  Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                    {0, -1e-7, 0}, {0.5, -1e-7, 0}, {1, -1e-7, 0}, {0, -1, 0}, {0.5, -1, 0}, {1, -1, 0}},
+                                   {{0, 1, 2, 3}, {7, 8, 5, 4}, {8, 9, 6, 5}}));
+  ASSERT_EQ(count_boundary_loops(m), 2u);
+  const CrackReport r = fix_cracks(m, 1e-6);
+  EXPECT_EQ(r.t_junctions, 1u);
+  EXPECT_EQ(r.merged_vertices, 2u);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(count_boundary_loops(m), 1u);
+  EXPECT_EQ(m.num_vertices(), 8u);
+  EXPECT_EQ(m.num_edges(), 10u);  // the upper quad became a pentagon sharing both lower edges
+}
+
+TEST(FixCracks, ToleranceBelowTheGapLeavesItOpen) {
+  const Mesh sphere = geodesic_sphere(6);
+  Mesh pieces = cut_into_octants(sphere, 1e-3);
+  const size_t loops = count_boundary_loops(pieces);
+  fix_cracks(pieces, 1e-6);
+  EXPECT_EQ(count_boundary_loops(pieces), loops);
+  EXPECT_THROW(fix_cracks(pieces, 0), std::invalid_argument);
+}
+
+TEST(FixCracks, ShippedCrackMeshesStayValidAndDoNotOpen) {
+  for (const char* path : {"real/cracks/cgal_incidence_3.off", "real/cracks/cgal_deg_border.off", "real/cracks/cgal_nm_cubes.off",
+                           "real/cracks/cubevt.obj"}) {
+    SCOPED_TRACE(path);
+    Mesh m = read_mesh(mesh_path(path));
+    const size_t before = count_boundary_loops(m);
+    fix_cracks(m, 1e-6 * bounding_box(m).radius());
+    EXPECT_TRUE(is_valid(m));
+    EXPECT_LE(count_boundary_loops(m), before);
+  }
+}
+
+}  // namespace
+}  // namespace meshpro
