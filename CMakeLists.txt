@@ -30,7 +30,7 @@ endif()
 if(MESHPRO_SANITIZE)
   # UBSan without the checks AddressSanitizer already makes (null, object-size, pointer-overflow)
   # or that x86 and this code do not need (alignment, vptr: no polymorphic downcasts of ours):
-  # with them, GCC took 230 s instead of 96 s for exact/boolean.cpp, and CI went past its time.
+  # with them, GCC took more than twice as long on the exact-kernel files, and CI went past its time.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr,alignment,null,object-size,pointer-overflow
                       -fno-omit-frame-pointer)
   add_compile_definitions(MESHPRO_SANITIZED=1)

@@ -10,6 +10,7 @@
 
 #include "approx/filters/smooth_sharpen_bilateral.h"
 #include "approx/io/mesh_io.h"
+#include "approx/remeshing/edge_split_collapse.h"
 #include "approx/remeshing/face_split_star.h"
 #include "approx/remeshing/vertex_cluster.h"
 #include "approx/subdivision/loop_catmull_clark.h"
@@ -31,6 +32,13 @@ void ours(const Options& options, const std::string& operation, const Input& inp
     op(m);
     return Sample{seconds_since(t0), m.num_faces()};
   });
+}
+
+double mean_edge_length(const Mesh& m) {
+  double sum = 0;
+  for (Index e = 0; e < m.num_edges(); ++e)
+    sum += distance(m.position(m.from_vertex(Mesh::edge_halfedge(e))), m.position(m.to_vertex(Mesh::edge_halfedge(e))));
+  return m.num_edges() ? sum / m.num_edges() : 0;
 }
 
 // One subdivision step by us, CGAL (`cgal`, e.g. Loop_subdivision) and OpenMesh (`Subdivider`).
@@ -91,6 +99,11 @@ int main(int argc, char** argv) {
     });
     ours(options, "splitfaces", input, [](Mesh& m) { split_faces(m); });
     ours(options, "starfaces", input, [](Mesh& m) { star_faces(m, 0.5); });
+    // The connectivity-editing operations, at lengths relative to the mesh's own edges so that every
+    // size does comparable work: most edges split, or a good part collapsed.
+    ours(options, "splitlongedges 0.9 mean", input, [](Mesh& m) { split_long_edges(m, 0.9 * mean_edge_length(m)); });
+    ours(options, "collapseshortedges 1.1 mean", input,
+         [](Mesh& m) { collapse_short_edges(m, 1.1 * mean_edge_length(m)); });
     ours(options, "vertexcluster 0.01", input, [](Mesh& m) { cluster_vertices(m, {0.02, 0.02, 0.02}); });
   }
   for (const Input& input : standard_inputs(options, InputKind::Quads))

@@ -1,8 +1,8 @@
 #pragma once
 // How meshpro's programs (and the benchmarks, for every tool alike) allocate memory. A mesh
 // pipeline frees and reallocates buffers of the same large sizes over and over, and on virtual
-// machines every fresh 4 KB page costs a fault of several microseconds: measured here, a
-// 1.3M-face -loop -smooth spent over half its time in page faults.
+// machines every fresh 4 KB page costs a fault of several microseconds, which large pipelines pay
+// on every buffer they grow.
 #include <cstddef>
 
 namespace meshpro {
@@ -11,10 +11,8 @@ namespace meshpro {
 // `huge_pages`, and unless the user already set glibc.malloc.hugetlb in GLIBC_TUNABLES, it also
 // restarts the program once with that tunable at 1, so glibc backs the heap with transparent huge
 // pages: the tunable is read only at start-up, so the restart is an exec of the same program with
-// the same arguments (same process id). It costs one more start-up (80 ms for meshpro), so callers
-// ask for it only when the work is large. If the exec fails the program carries on as it is.
-// Measured on this machine kind: -loop -smooth on 1.3M faces 4.4 -> 2.6 s, an exact union of two
-// 200k-face spheres 3.5 -> 2.8 s; no change on 20k faces.
+// the same arguments (same process id). It costs one more start-up, so callers ask for it only
+// when the work is large. If the exec fails the program carries on as it is.
 void apply_memory_policy(char** argv, bool huge_pages);
 
 // The total size of the arguments that name regular files: how large the work will be, roughly.

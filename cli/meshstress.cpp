@@ -134,10 +134,6 @@ std::vector<OpSpec> op_specs(const std::vector<std::string>& ops) {
   return specs;
 }
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // Writes the result and checks the file as written.
 void write_and_check(const Mesh& result, const fs::path& path, Run& run) {
   write_mesh(result, path.string());
@@ -158,7 +154,7 @@ Run guarded_run(const std::string& method, const OpSpec& spec, const fs::path& f
   const auto t0 = std::chrono::steady_clock::now();
   try {
     const Mesh result = compute(run);
-    run.seconds = seconds_since(t0);
+    run.seconds = cli::seconds_since(t0);
     write_and_check(result, file, run);
   } catch (const PreconditionError& e) {
     run.verdict = Verdict::Refused;
@@ -167,7 +163,7 @@ Run guarded_run(const std::string& method, const OpSpec& spec, const fs::path& f
     run.verdict = Verdict::Invalid;
     run.detail = std::string("an exception escaped: ") + one_line(e.what());
   }
-  if (run.seconds == 0) run.seconds = seconds_since(t0);
+  if (run.seconds == 0) run.seconds = cli::seconds_since(t0);
   return run;
 }
 
@@ -288,7 +284,7 @@ int run(int argc, char** argv) {
         if (r.verdict == Verdict::Refused && out.verdict == Verdict::Valid)
           out.verdict = Verdict::Refused, out.detail = r.method + " " + r.op + ": " + r.detail;
       }
-      out.seconds = seconds_since(t0);
+      out.seconds = cli::seconds_since(t0);
       outcomes.push_back(std::move(out));
     }
   }

@@ -194,9 +194,7 @@ void run_steps(Context& context, const std::vector<Step>& steps) {
       context.mesh_is_input = false;
       if (!context.exact_mesh) check_finite(context.mesh, step.op->name);
     }
-    if (context.verbose && context.log)
-      *context.log << "meshpro: -" << step.op->name << ": " << std::fixed << std::setprecision(3) << seconds_since(t0)
-                   << " s -> " << counts(context) << std::defaultfloat << "\n";
+    log_line(context, step.op->name, elapsed_text(t0) + " -> " + counts(context));
   }
   settle_exact_mesh(context);
 }
@@ -216,19 +214,15 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
     context.log = &err;
     auto t0 = std::chrono::steady_clock::now();
     context.mesh = read_mesh(inv.input, &context.input_repairs);
-    if (inv.verbose) {
-      err << "meshpro: read " << inv.input << ": " << std::fixed << std::setprecision(3) << seconds_since(t0) << " s -> "
-          << mesh_counts(context.mesh) << std::defaultfloat << "\n";
-      if (context.input_repairs.any_repair()) err << "meshpro: " << inv.input << ": repaired: " << context.input_repairs.summary() << "\n";
-    }
+    log_line(context, "", "read " + inv.input + ": " + elapsed_text(t0) + " -> " + mesh_counts(context.mesh));
+    if (context.input_repairs.any_repair())
+      log_line(context, "", inv.input + ": repaired: " + context.input_repairs.summary());
     load_file_arguments(inv);
     run_steps(context, inv.steps);
     t0 = std::chrono::steady_clock::now();
     if (inv.output == "-") out << format_off(context.mesh) << std::flush;
     else write_mesh(context.mesh, inv.output);
-    if (inv.verbose)
-      err << "meshpro: wrote " << (inv.output == "-" ? "standard output" : inv.output) << ": " << std::fixed << std::setprecision(3)
-          << seconds_since(t0) << " s" << std::defaultfloat << "\n";
+    log_line(context, "", "wrote " + (inv.output == "-" ? std::string("standard output") : inv.output) + ": " + elapsed_text(t0));
     return 0;
   } catch (const Error& e) {
     out.flush();

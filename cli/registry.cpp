@@ -46,14 +46,19 @@ void settle_exact_mesh(Context& c) {
   c.mesh = exact::round_to_mesh(*c.exact_mesh, c.exact_producer, &report);
   c.exact_mesh.reset();
   // Checking what rounding broke can take long on results with many constructed points: say so.
-  char seconds[32];
-  std::snprintf(seconds, sizeof seconds, "%.3f s", seconds_since(start));
   const std::string summary = report.summary();
-  log_line(c, c.exact_producer, "rounding to double, checked exactly: " + std::string(seconds) + (summary.empty() ? "" : ", " + summary));
+  log_line(c, c.exact_producer,
+           "rounding to double, checked exactly: " + elapsed_text(start) + (summary.empty() ? "" : ", " + summary));
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string elapsed_text(std::chrono::steady_clock::time_point t0) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f s", seconds_since(t0));
+  return text;
 }
 
 exact::ExactMesh& exact_working_mesh(Context& c) {

@@ -95,8 +95,9 @@ void log_repairs(Context& context, const std::string& op, const BuildReport& rep
 // it. Nothing to do when there is none.
 void settle_exact_mesh(Context& context);
 
-// Seconds from t0 to now, for -v's timings.
+// Seconds from t0 to now, for -v's timings, and the same as text ("0.123 s").
 double seconds_since(std::chrono::steady_clock::time_point t0);
+std::string elapsed_text(std::chrono::steady_clock::time_point t0);
 // The working mesh as an exact mesh, converted from the double one if it is not exact yet.
 exact::ExactMesh& exact_working_mesh(Context& context);
 const Operation* find_operation(std::string_view name);  // name without '-'; nullptr if unknown

@@ -26,8 +26,8 @@ using Segment = Kernel::Segment_3;
 using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
 using BoxTraits = CGAL::Box_intersection_d::Box_traits_d<Box>;
 // Below this many boxes CGAL's segment tree stops splitting and scans. Mesh faces are small boxes
-// that meet few others, so scanning sooner than CGAL's default of 10 pays: a 327k-face sphere's
-// self-test took 1.0 s at 10 and 0.3-0.47 s at 1000 here.
+// that meet few others, so scanning much sooner than CGAL's default of 10 pays (the -info rows of
+// benchmarks/RESULTS.md time this search).
 constexpr std::ptrdiff_t kScanCutoff = 1000;
 // From this many triangles the whole-mesh search runs on two threads (below it, starting a thread
 // costs more than it saves).

@@ -18,6 +18,8 @@ packages=(
   libopenmesh-dev
   # fuzzing (libFuzzer) and sanitizers
   clang libclang-rt-14-dev
+  # the format check of every source file (scripts/check-format.sh)
+  clang-format-14
   # timing of whole processes in benchmarks
   time
   # scripts/batch.sh's engine

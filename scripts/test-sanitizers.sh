@@ -3,9 +3,9 @@
 # build-sanitize/), benchmarks and the viewer excluded (Mesa's and X11's own allocations would
 # drown the leak checker, and the build must fit CI's time): run by .ci/run after the normal
 # test command. Line tables only (-g1): the reports still name file and line, and full debug
-# information doubled the build of the exact-kernel files (exact/boolean.cpp: 350 s against 164 s).
-# UBSan leaves out five checks (CMakeLists.txt says which and why): with them, GCC took 230 s
-# instead of 96 s for exact/boolean.cpp and 241 s instead of 101 s for voxel/level_set.cpp.
+# information doubled the build of the exact-kernel files. UBSan leaves out five checks
+# (CMakeLists.txt says which and why): with them, GCC took more than twice as long on the
+# exact-kernel and OpenVDB files.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh

@@ -16,7 +16,8 @@ function(meshpro_test name)
 endfunction()
 
 meshpro_test(approx_tests
-  SOURCES approx/analysis/analysis_test.cpp
+  SOURCES approx/common/progress_errors_test.cpp
+          approx/analysis/analysis_test.cpp
           approx/analysis/winding_number_test.cpp
           approx/filters/smooth_sharpen_bilateral_test.cpp
           approx/io/mesh_io_test.cpp
@@ -53,7 +54,7 @@ meshpro_test(voxel_tests
   LIBS meshpro_voxel meshpro_exact CGAL::CGAL)
 add_dependencies(voxel_tests meshpro)  # the memory test measures meshpro's own peak
 meshpro_test(cli_tests
-  SOURCES cli/bad_input_test.cpp cli/large_pipeline_test.cpp cli/malformed_input_test.cpp cli/operations_test.cpp cli/pipeline_test.cpp cli/stress_cases_test.cpp cli/sweep_test.cpp
+  SOURCES cli/bad_input_test.cpp cli/help_usage_test.cpp cli/large_pipeline_test.cpp cli/malformed_input_test.cpp cli/operations_test.cpp cli/pipeline_test.cpp cli/stress_cases_test.cpp cli/sweep_test.cpp
   LIBS meshpro_cli)
 add_dependencies(cli_tests meshpro meshstress)
 if(MESHPRO_BUILD_VIEWER)
@@ -80,6 +81,8 @@ if(MESHPRO_BUILD_VIEWER)
   # The longest test (about a minute, one process at a time): started first, beside the others.
   set_tests_properties(gallery_quick PROPERTIES LABELS gallery RESOURCE_LOCK xvfb TIMEOUT 600 COST 10000)
 endif()
+add_test(NAME layout COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layout_test.sh)
+set_tests_properties(layout PROPERTIES LABELS layout)
 add_test(NAME batch_runner COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/batch_test.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(batch_runner PROPERTIES LABELS batch)
 add_test(NAME meshstress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/meshstress_test.sh ${PROJECT_BINARY_DIR})

@@ -351,10 +351,9 @@ Mesh LevelSet::extract(const ExtractionOptions& options, ExtractionReport* repor
 double estimated_level_set_bytes(const Mesh& mesh, double voxel_size, double band_voxels) {
   double area = 0;
   for (Index f = 0; f < mesh.num_faces(); ++f) area += face_area(mesh, f);
-  // Measured: a voxel boolean of two 200k-face spheres peaks at 76-82 bytes per voxel of this
-  // estimate (rasterizing, combining, and the extracted mesh), at voxel edges r/115 and r/231, and
-  // at about 118 with the exact check of the extracted mesh (its welded points, triangles and boxes
-  // live beside the grids).
+  // What a voxel boolean peaks at per voxel of this estimate: the grids while rasterizing and
+  // combining, then the extracted mesh and its exact check beside them. The figure has headroom
+  // over the peaks seen; VoxelBoolean.MemoryEstimateBoundsThePeakOfALargeDefaultCase keeps it there.
   constexpr double kBytesPerActiveVoxel = 140;
   const double active = area / (voxel_size * voxel_size) * std::max(band_voxels, 1.0);
   return active * kBytesPerActiveVoxel + 16.0 * mesh.num_faces();

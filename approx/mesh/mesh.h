@@ -19,6 +19,8 @@
 
 namespace meshpro {
 
+class MeshFromSoup;
+
 using Index = uint32_t;
 inline constexpr Index kInvalid = 0xFFFFFFFFu;
 
@@ -171,6 +173,7 @@ class Mesh {
   void set_vertex_curvature(std::vector<double> curvature);
 
  private:
+  friend class MeshFromSoup;  // the repairing build (mesh_from_soup.cpp)
   std::vector<Vec3> positions_;
   std::vector<Index> vertex_halfedge_;
   std::vector<Index> to_vertex_, next_, prev_, face_;

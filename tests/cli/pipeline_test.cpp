@@ -20,82 +20,16 @@
 #include "cli/pipeline.h"
 #include "cli/registry.h"
 #include "exact/self_intersections.h"
+#include "cli_test_support.h"
 #include "test_support.h"
 
 namespace meshpro::cli {
 namespace {
 
 using meshpro::testing::mesh_path;
-
-struct Outcome {
-  int code;
-  std::string out, err;
-};
-
-Outcome run(std::vector<std::string> args) {
-  std::ostringstream out, err;
-  const int code = run_meshpro(args, out, err);
-  return {code, out.str(), err.str()};
-}
-
-std::string temp(const std::string& name) { return ::testing::TempDir() + "meshpro_cli_" + name; }
-
-TEST(Help, ListsEveryRegisteredOperationWithItsParameters) {
-  const Outcome r = run({"-help"});
-  EXPECT_EQ(r.code, 0);
-  for (const Operation& op : operations()) {
-    std::string head = "-" + op.name;
-    if (!op.params.empty()) head += " " + parameter_list(op);
-    EXPECT_NE(r.out.find(head), std::string::npos) << head;
-  }
-}
-
-TEST(Help, TheReadmeTableIsTheRegistrysTable) {
-  std::ifstream in(std::string(MESHPRO_TEST_DATA) + "/../../README.md");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string readme = buffer.str();
-  const std::string begin = "<!-- operations:begin -->\n", end = "<!-- operations:end -->";
-  const size_t b = readme.find(begin), e = readme.find(end);
-  ASSERT_NE(b, std::string::npos);
-  ASSERT_NE(e, std::string::npos);
-  EXPECT_EQ(readme.substr(b + begin.size(), e - b - begin.size()), markdown_table())
-      << "regenerate the README table with: build/meshpro -help markdown";
-  EXPECT_EQ(run({"-help", "markdown"}).out, markdown_table());
-}
-
-TEST(Help, TheOriginalParameterOrderIsKept) {
-  EXPECT_EQ(parameter_list(*find_operation("rotate")), "angle px py pz vx vy vz");
-  EXPECT_EQ(parameter_list(*find_operation("translate")), "dx dy dz");
-  EXPECT_EQ(parameter_list(*find_operation("scale")), "sx sy sz");
-}
-
-TEST(Usage, ErrorsAreOneLineWithExitCodeOne) {
-  const std::string in = mesh_path("cos426/cube.off"), out = temp("u.off");
-  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {in, out, "-frobnicate"},            // unknown op
-           {in, out, "-translate", "1", "2"},   // missing parameter
-           {in, out, "-translate", "1", "x", "3"},  // not a number
-           {in, out, "-translate", "1", "nan", "3"},  // not finite
-           {in, out, "-scale", "1", "2", "3e"},  // trailing junk
-           {in, out, "-seed", "1.5"},           // not an integer
-           {in},                                // no OUT
-           {in, out, "extra"},                  // too many files
-           {in, out, "-rotate", "1", "0", "0", "0", "0", "0", "0"}}) {  // zero axis
-    const Outcome r = run(args);
-    EXPECT_EQ(r.code, 1) << r.err;
-    EXPECT_EQ(r.err.rfind("meshpro: error: ", 0), 0u) << r.err;
-    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  }
-}
-
-TEST(Usage, NegativeNumbersAreParametersNotOperations) {
-  const std::string out = temp("neg.off");
-  const Outcome r = run({mesh_path("cos426/cube.off"), out, "-translate", "-1", "-2.5", "-3e-1"});
-  ASSERT_EQ(r.code, 0) << r.err;
-  const Mesh m = read_mesh(out);
-  EXPECT_EQ(m.position(0), Vec3(-1.5, -3.0, 0.5 - 0.3));
-}
+using testing::Outcome;
+using testing::run;
+using testing::temp;
 
 TEST(Pipeline, AppliesOperationsInOrder) {
   const std::string out = temp("order.off");
