@@ -1,8 +1,8 @@
 // Reading, writing and building meshes: meshpro against CGAL and OpenMesh on the same files.
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
-#include <OpenMesh/Core/IO/MeshIO.hh>
 
+#include <OpenMesh/Core/IO/MeshIO.hh>
 #include <iostream>
 
 #include "approx/io/mesh_io.h"
@@ -88,7 +88,9 @@ void bench_build(const Options& options, const Input& input) {
     std::vector<CgalKernel::Point_3> points;
     for (const Vec3& p : soup.points) points.emplace_back(p.x, p.y, p.z);
     std::vector<std::vector<size_t>> polygons(faces);
-    for (size_t f = 0; f < faces; ++f) polygons[f].assign(soup.face_vertices.begin() + soup.face_offsets[f], soup.face_vertices.begin() + soup.face_offsets[f + 1]);
+    for (size_t f = 0; f < faces; ++f)
+      polygons[f].assign(soup.face_vertices.begin() + soup.face_offsets[f],
+                         soup.face_vertices.begin() + soup.face_offsets[f + 1]);
     CgalMesh m;
     const double t0 = now();
     CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, polygons, m);
@@ -104,7 +106,8 @@ void bench_build(const Options& options, const Input& input) {
     std::vector<OpenMeshPoly::VertexHandle> face;
     for (size_t f = 0; f < faces; ++f) {
       face.clear();
-      for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i) face.push_back(vh[soup.face_vertices[i]]);
+      for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i)
+        face.push_back(vh[soup.face_vertices[i]]);
       m.add_face(face);
     }
     return Sample{seconds_since(t0), m.n_faces()};
@@ -115,7 +118,8 @@ void bench_build(const Options& options, const Input& input) {
 
 int main(int argc, char** argv) {
   const Options options = parse_options(argc, argv);
-  std::cout << "bench_io: " << (options.quick ? "quick" : "full") << " mode, " << options.repetitions << " repetitions\n";
+  std::cout << "bench_io: " << (options.quick ? "quick" : "full") << " mode, " << options.repetitions
+            << " repetitions\n";
   for (const Input& input : standard_inputs(options)) {
     bench_build(options, input);
     bench_formats(options, input);

@@ -2,9 +2,9 @@
 // Subdivision_method_3 and OpenMesh's subdividers and smoother, plus our other operations alone
 // (no peer offers them) for their speed and scaling.
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
-
 #include <iostream>
 #include <random>
 
@@ -25,7 +25,8 @@ using namespace meshpro::bench;
 namespace {
 
 // Times one of our operations on a fresh copy of the input.
-void ours(const Options& options, const std::string& operation, const Input& input, const std::function<void(Mesh&)>& op) {
+void ours(const Options& options, const std::string& operation, const Input& input,
+          const std::function<void(Mesh&)>& op) {
   measure(options, operation, input.name, input.faces, "meshpro", [&] {
     Mesh m = read_mesh(input.ply);
     const double t0 = now();
@@ -60,7 +61,9 @@ void bench_subdivision(const Options& options, const std::string& operation, con
   });
 }
 
-void cgal_loop(CgalMesh& c) { CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(1)); }
+void cgal_loop(CgalMesh& c) {
+  CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(1));
+}
 void cgal_catmull_clark(CgalMesh& c) {
   CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(1));
 }
@@ -86,9 +89,11 @@ void bench_smooth(const Options& options, const Input& input) {
 
 int main(int argc, char** argv) {
   const Options options = parse_options(argc, argv);
-  std::cout << "bench_ops: " << (options.quick ? "quick" : "full") << " mode, " << options.repetitions << " repetitions\n";
+  std::cout << "bench_ops: " << (options.quick ? "quick" : "full") << " mode, " << options.repetitions
+            << " repetitions\n";
   for (const Input& input : standard_inputs(options, InputKind::Triangles)) {
-    bench_subdivision<OpenMesh::Subdivider::Uniform::LoopT, OpenMeshTri>(options, "loop", input, loop_subdivision, cgal_loop);
+    bench_subdivision<OpenMesh::Subdivider::Uniform::LoopT, OpenMeshTri>(options, "loop", input, loop_subdivision,
+                                                                         cgal_loop);
     bench_smooth(options, input);
     ours(options, "sharpen", input, sharpen);
     ours(options, "smoothbilateral", input, smooth_bilateral);
@@ -107,7 +112,7 @@ int main(int argc, char** argv) {
     ours(options, "vertexcluster 0.01", input, [](Mesh& m) { cluster_vertices(m, {0.02, 0.02, 0.02}); });
   }
   for (const Input& input : standard_inputs(options, InputKind::Quads))
-    bench_subdivision<OpenMesh::Subdivider::Uniform::CatmullClarkT, OpenMeshPoly>(options, "catmull-clark", input, catmull_clark_subdivision,
-                                                                                  cgal_catmull_clark);
+    bench_subdivision<OpenMesh::Subdivider::Uniform::CatmullClarkT, OpenMeshPoly>(
+        options, "catmull-clark", input, catmull_clark_subdivision, cgal_catmull_clark);
   return 0;
 }

@@ -2,6 +2,8 @@
 // called directly on the same inputs, and meshpro's voxel union against OpenVDB's pipeline. This
 // file holds the exact union against CGAL's corefinement and Nef polyhedra, and the driver; the
 // voxel union and the repairs are in bench_peers_voxel.cpp and bench_peers_repairs.cpp.
+#include "bench_peers.h"
+
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Nef_polyhedron_3.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
@@ -17,7 +19,6 @@
 
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
-#include "bench_peers.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "harness.h"
@@ -138,7 +139,8 @@ int main(int argc, char** argv) {
   using namespace meshpro;
   using namespace meshpro::bench;
   const Options options = parse_options(argc, argv);
-  std::cout << "bench_peers: " << (options.quick ? "quick" : "full") << " mode, " << options.repetitions << " repetitions\n";
+  std::cout << "bench_peers: " << (options.quick ? "quick" : "full") << " mode, " << options.repetitions
+            << " repetitions\n";
   struct SpherePair {
     std::string name;
     int frequency;

@@ -65,7 +65,8 @@ void bench_repairs(const Options& options, const std::string& input, const Mesh&
         const Index v = sphere.to_vertex(h);
         if (!lower) return soup.face_vertices.push_back(v);
         // Moved by 1e-9 so that reading does not weld the copies back.
-        if (copy[v] == UINT32_MAX) copy[v] = static_cast<uint32_t>(soup.points.size()), soup.points.push_back(soup.points[v] + Vec3{1e-9, 0, 0});
+        if (copy[v] == UINT32_MAX)
+          copy[v] = static_cast<uint32_t>(soup.points.size()), soup.points.push_back(soup.points[v] + Vec3{1e-9, 0, 0});
         soup.face_vertices.push_back(copy[v]);
       });
       soup.close_face();

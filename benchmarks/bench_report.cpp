@@ -63,7 +63,9 @@ int main(int argc, char** argv) {
     table[key][r.tool] = r;
     if (r.tool != "meshpro" && std::find(peers.begin(), peers.end(), r.tool) == peers.end()) peers.push_back(r.tool);
   }
-  auto cell = [](const Row* r) { return !r ? std::string("") : r->status != "ok" ? r->status : fmt("%.4f", r->seconds); };
+  auto cell = [](const Row* r) {
+    return !r ? std::string("") : r->status != "ok" ? r->status : fmt("%.4f", r->seconds);
+  };
 
   std::cout << "| operation | input | faces | meshpro (s) |";
   for (const auto& p : peers) std::cout << ' ' << p << " (s) | " << p << " / meshpro |";
@@ -81,7 +83,8 @@ int main(int argc, char** argv) {
     for (const auto& p : peers) {
       const Row* peer = tools.count(p) ? &tools.at(p) : nullptr;
       std::string ratio;
-      if (peer && ours && peer->status == "ok" && ours->status == "ok" && ours->seconds > 0) ratio = fmt("%.2f", peer->seconds / ours->seconds);
+      if (peer && ours && peer->status == "ok" && ours->status == "ok" && ours->seconds > 0)
+        ratio = fmt("%.2f", peer->seconds / ours->seconds);
       std::cout << ' ' << cell(peer) << " | " << ratio << " |";
       memory += " / " + (peer ? fmt("%.0f", peer->peak_mb) : std::string("-"));
     }
@@ -107,8 +110,8 @@ int main(int argc, char** argv) {
     const Row* b = s.back();
     if (a->seconds <= 0 || b->input_faces <= a->input_faces) continue;
     const double k = std::log(b->seconds / a->seconds) / std::log(double(b->input_faces) / double(a->input_faces));
-    std::cout << "| " << key.first << " | " << key.second << " | " << a->input_faces << ", " << fmt("%.4f", a->seconds) << " | "
-              << b->input_faces << ", " << fmt("%.4f", b->seconds) << " | " << fmt("%.2f", k) << " |\n";
+    std::cout << "| " << key.first << " | " << key.second << " | " << a->input_faces << ", " << fmt("%.4f", a->seconds)
+              << " | " << b->input_faces << ", " << fmt("%.4f", b->seconds) << " | " << fmt("%.2f", k) << " |\n";
   }
   bool any_quality = false;
   for (const Row& r : rows) any_quality = any_quality || r.quality >= 0;
@@ -117,8 +120,8 @@ int main(int argc, char** argv) {
                  "| operation | input | tool | output faces | Hausdorff / radius |\n|---|---|---|---|---|\n";
     for (const Row& r : rows)
       if (r.quality >= 0)
-        std::cout << "| " << r.operation << " | " << r.input << " | " << r.tool << " | " << r.output_faces << " | " << fmt("%.5f", r.quality)
-                  << " |\n";
+        std::cout << "| " << r.operation << " | " << r.input << " | " << r.tool << " | " << r.output_faces << " | "
+                  << fmt("%.5f", r.quality) << " |\n";
   }
   return 0;
 }

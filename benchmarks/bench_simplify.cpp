@@ -8,8 +8,8 @@
 
 #include <iostream>
 
-#include "approx/mesh/bounding_box.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/bounding_box.h"
 #include "approx/remeshing/quadric_simplification.h"
 #include "harness.h"
 #include "inputs.h"
@@ -32,7 +32,8 @@ double hausdorff_over_radius(const CgalMesh& a, const CgalMesh& b, double radius
 
 int main(int argc, char** argv) {
   const Options options = parse_options(argc, argv);
-  std::cout << "bench_simplify: " << (options.quick ? "quick" : "full") << " mode, " << options.repetitions << " repetitions\n";
+  std::cout << "bench_simplify: " << (options.quick ? "quick" : "full") << " mode, " << options.repetitions
+            << " repetitions\n";
   const double fraction = 0.1;
   for (const Input& input : standard_inputs(options)) {
     const std::string op = "simplify 10%";
@@ -46,7 +47,8 @@ int main(int argc, char** argv) {
       const double t0 = now();
       simplify(m, fraction);
       const double seconds = seconds_since(t0);
-      return Sample{seconds, m.num_faces(), hausdorff_over_radius(to_cgal(original), to_cgal(m), bounding_box(original).radius())};
+      return Sample{seconds, m.num_faces(),
+                    hausdorff_over_radius(to_cgal(original), to_cgal(m), bounding_box(original).radius())};
     });
     measure(options, op, input.name, input.faces, "CGAL", [&] {
       const Mesh original = read_mesh(input.ply);
@@ -55,7 +57,8 @@ int main(int argc, char** argv) {
       SMS::Count_stop_predicate<CgalMesh> stop(target_edges);  // CGAL 5.5 stops on edge counts
       SMS::GarlandHeckbert_plane_policies<CgalMesh, CgalKernel> policies(c);
       const double t0 = now();
-      SMS::edge_collapse(c, stop, CGAL::parameters::get_cost(policies.get_cost()).get_placement(policies.get_placement()));
+      SMS::edge_collapse(c, stop,
+                         CGAL::parameters::get_cost(policies.get_cost()).get_placement(policies.get_placement()));
       const double seconds = seconds_since(t0);
       c.collect_garbage();
       return Sample{seconds, c.number_of_faces(), hausdorff_over_radius(reference, c, bounding_box(original).radius())};

@@ -1,7 +1,5 @@
 #include "harness.h"
 
-#include "cli/memory_policy.h"
-
 #include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -15,6 +13,8 @@
 #include <iostream>
 #include <stdexcept>
 
+#include "cli/memory_policy.h"
+
 namespace meshpro::bench {
 
 Options parse_options(int argc, char** argv) {
@@ -27,13 +27,20 @@ Options parse_options(int argc, char** argv) {
       if (i + 1 >= argc) throw std::runtime_error(a + " needs a value");
       return argv[++i];
     };
-    if (a == "--quick") o.quick = true;
-    else if (a == "--reps") o.repetitions = std::stoi(value());
-    else if (a == "--csv") o.csv_path = value();
-    else if (a == "--work") o.work_dir = value();
-    else if (a == "--shared") o.shared_meshes = value();
-    else if (a == "--only") o.only = value();
-    else throw std::runtime_error("unknown option " + a);
+    if (a == "--quick")
+      o.quick = true;
+    else if (a == "--reps")
+      o.repetitions = std::stoi(value());
+    else if (a == "--csv")
+      o.csv_path = value();
+    else if (a == "--work")
+      o.work_dir = value();
+    else if (a == "--shared")
+      o.shared_meshes = value();
+    else if (a == "--only")
+      o.only = value();
+    else
+      throw std::runtime_error("unknown option " + a);
   }
   if (o.quick) o.repetitions = std::min(o.repetitions, 2);
   if (o.work_dir.empty()) o.work_dir = "/tmp";
@@ -47,7 +54,8 @@ void measure(const Options& options, const std::string& operation, const std::st
              const std::string& tool, const std::function<Sample()>& run) {
   if ((operation + " | " + input).find(options.only) == std::string::npos) return;
   for (const std::string* field : {&operation, &input, &tool})
-    if (field->find(',') != std::string::npos) throw std::runtime_error("benchmark names may not contain commas (CSV): " + *field);
+    if (field->find(',') != std::string::npos)
+      throw std::runtime_error("benchmark names may not contain commas (CSV): " + *field);
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
   std::cout.flush();
@@ -65,7 +73,8 @@ void measure(const Options& options, const std::string& operation, const std::st
     std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.seconds < b.seconds; });
     const Sample median = samples[samples.size() / 2];
     char line[128];
-    const int n = std::snprintf(line, sizeof line, "%.9g %zu %.9g\n", median.seconds, median.output_faces, median.quality);
+    const int n =
+        std::snprintf(line, sizeof line, "%.9g %zu %.9g\n", median.seconds, median.output_faces, median.quality);
     if (::write(fds[1], line, static_cast<size_t>(n)) != n) ::_exit(4);
     ::_exit(0);
   }
@@ -81,16 +90,17 @@ void measure(const Options& options, const std::string& operation, const std::st
   double seconds = 0, quality = -1;
   size_t faces = 0;
   std::string verdict = "ok";
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || std::sscanf(reply.c_str(), "%lf %zu %lf", &seconds, &faces, &quality) != 3)
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
+      std::sscanf(reply.c_str(), "%lf %zu %lf", &seconds, &faces, &quality) != 3)
     verdict = WIFSIGNALED(status) ? "crashed" : "failed";
   const double peak_mb = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
-  std::printf("  %-28s %-22s %-9s %10.4f s %8.1f MB  %s\n", operation.c_str(), input.c_str(), tool.c_str(), seconds, peak_mb,
-              verdict.c_str());
+  std::printf("  %-28s %-22s %-9s %10.4f s %8.1f MB  %s\n", operation.c_str(), input.c_str(), tool.c_str(), seconds,
+              peak_mb, verdict.c_str());
   std::fflush(stdout);
   if (!options.csv_path.empty()) {
     std::ofstream csv(options.csv_path, std::ios::app);
-    csv << operation << ',' << input << ',' << input_faces << ',' << tool << ',' << seconds << ',' << peak_mb << ',' << faces << ','
-        << options.repetitions << ',' << verdict << ',';
+    csv << operation << ',' << input << ',' << input_faces << ',' << tool << ',' << seconds << ',' << peak_mb << ','
+        << faces << ',' << options.repetitions << ',' << verdict << ',';
     if (quality >= 0) csv << quality;
     csv << '\n';
   }

@@ -9,12 +9,12 @@
 namespace meshpro::bench {
 
 struct Options {
-  bool quick = false;        // small inputs and few repetitions: keeps the benchmarks running in ctest
+  bool quick = false;  // small inputs and few repetitions: keeps the benchmarks running in ctest
   int repetitions = 5;
-  std::string csv_path;      // rows are appended here
-  std::string work_dir;      // scratch files (inputs written in each format)
-  std::string shared_meshes; // ../shared/meshes/real when present, else ""
-  std::string only;          // run only the cases whose "operation | input" contains this
+  std::string csv_path;       // rows are appended here
+  std::string work_dir;       // scratch files (inputs written in each format)
+  std::string shared_meshes;  // ../shared/meshes/real when present, else ""
+  std::string only;           // run only the cases whose "operation | input" contains this
 };
 // Parses --quick, --reps N, --csv PATH, --work DIR, --shared DIR, --only TEXT.
 Options parse_options(int argc, char** argv);

@@ -29,8 +29,10 @@ Input save(const Options& options, const std::string& name, const Mesh& mesh) {
 std::vector<Input> standard_inputs(const Options& options, InputKind kind) {
   std::vector<Input> inputs;
   const std::vector<std::pair<std::string, int>> sizes =
-      kind == InputKind::Triangles ? std::vector<std::pair<std::string, int>>{{"sphere-20k", 32}, {"sphere-200k", 100}, {"sphere-1.3M", 256}}
-                                   : std::vector<std::pair<std::string, int>>{{"quadsphere-20k", 58}, {"quadsphere-200k", 183}, {"quadsphere-1.3M", 466}};
+      kind == InputKind::Triangles
+          ? std::vector<std::pair<std::string, int>>{{"sphere-20k", 32}, {"sphere-200k", 100}, {"sphere-1.3M", 256}}
+          : std::vector<std::pair<std::string, int>>{
+                {"quadsphere-20k", 58}, {"quadsphere-200k", 183}, {"quadsphere-1.3M", 466}};
   for (const auto& [name, n] : sizes) {
     inputs.push_back(save(options, name, kind == InputKind::Triangles ? geodesic_sphere(n) : quad_sphere(n)));
     if (options.quick) break;
@@ -40,8 +42,8 @@ std::vector<Input> standard_inputs(const Options& options, InputKind kind) {
     // Catmull-Clark) and the large scans.
     const std::vector<const char*> files =
         kind == InputKind::Triangles
-            ? std::vector<const char*>{"clean/spot.obj", "clean/fandisk.obj", "clean/bunny_watertight.off", "big/armadillo_loop1.ply",
-                                       "big/stanford-bunny_mid2.ply"}
+            ? std::vector<const char*>{"clean/spot.obj", "clean/fandisk.obj", "clean/bunny_watertight.off",
+                                       "big/armadillo_loop1.ply", "big/stanford-bunny_mid2.ply"}
             : std::vector<const char*>{"polygon/horse_quad.obj", "polygon/fandisk_quads.off"};
     for (const char* file : files) {
       const std::string path = options.shared_meshes + "/" + file;

@@ -10,11 +10,16 @@ namespace meshpro::cli {
 namespace {
 const char* degree_name(size_t n) {
   switch (n) {
-    case 3: return "triangles";
-    case 4: return "quads";
-    case 5: return "pentagons";
-    case 6: return "hexagons";
-    default: return nullptr;
+    case 3:
+      return "triangles";
+    case 4:
+      return "quads";
+    case 5:
+      return "pentagons";
+    case 6:
+      return "hexagons";
+    default:
+      return nullptr;
   }
 }
 }  // namespace
@@ -24,7 +29,8 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
   const size_t intersections = exact::count_self_intersections(mesh);
   const auto old_precision = out.precision(10);
   if (input_repairs && input_repairs->any_repair())
-    out << "as read: " << input_repairs->summary() << " (the file as given; every count below is after these repairs)\n";
+    out << "as read: " << input_repairs->summary()
+        << " (the file as given; every count below is after these repairs)\n";
   out << "vertices: " << r.vertices << " (isolated: " << r.isolated_vertices << ")\n";
   out << "edges: " << r.edges << " (boundary: " << r.boundary_edges << ")\n";
   out << "faces: " << r.faces;
@@ -34,8 +40,10 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
     for (const auto& [degree, count] : r.faces_by_degree) {
       if (!first) out << ", ";
       first = false;
-      if (const char* name = degree_name(degree)) out << name << ": " << count;
-      else out << degree << "-gons: " << count;
+      if (const char* name = degree_name(degree))
+        out << name << ": " << count;
+      else
+        out << degree << "-gons: " << count;
     }
     out << ")";
   }
@@ -49,7 +57,8 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
   out << "closed: " << (r.closed ? "yes" : "no") << (file_closed_differs ? " (after the repairs)" : "") << "\n";
   if (file && (file->split_nonmanifold_edges || file->split_nonmanifold_vertices)) {
     out << "manifold: no in the file (" << file->split_nonmanifold_edges << " edges of more than two faces, "
-        << file->split_nonmanifold_vertices << " vertex copies for vertices with several fans); yes after the repairs\n";
+        << file->split_nonmanifold_vertices
+        << " vertex copies for vertices with several fans); yes after the repairs\n";
   } else {
     out << "manifold: yes\n";
   }
@@ -64,11 +73,13 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
   out << "self-intersections: " << intersections << " face pairs (exact predicates"
       << (file && file->dropped_duplicate_faces ? "; duplicate faces of the file not counted" : "") << ")\n";
   out << "area: " << r.area << "\n";
-  if (r.closed) out << "volume: " << r.volume << "\n";
-  else out << "volume: undefined (not closed)\n";
+  if (r.closed)
+    out << "volume: " << r.volume << "\n";
+  else
+    out << "volume: undefined (not closed)\n";
   if (!r.box.empty) {
-    out << "bounding box: [" << r.box.min.x << ", " << r.box.min.y << ", " << r.box.min.z << "] - [" << r.box.max.x << ", "
-        << r.box.max.y << ", " << r.box.max.z << "] (radius " << r.box.radius() << ")\n";
+    out << "bounding box: [" << r.box.min.x << ", " << r.box.min.y << ", " << r.box.min.z << "] - [" << r.box.max.x
+        << ", " << r.box.max.y << ", " << r.box.max.z << "] (radius " << r.box.radius() << ")\n";
   }
   out << "edge length: min " << r.min_edge << ", mean " << r.mean_edge << ", max " << r.max_edge << "\n";
   out << "gaussian curvature: min " << r.min_curvature << ", max " << r.max_curvature << "\n";
@@ -88,8 +99,10 @@ void print_info_json(const Mesh& mesh, std::ostream& out, const BuildReport* inp
       << ", \"manifold_in_file\": " << (manifold_in_file ? "true" : "false")
       << ", \"self_intersections\": " << intersections << ", \"euler_characteristic\": " << r.euler_characteristic
       << ", \"genus\": " << r.genus << ", \"area\": " << r.area << ", \"volume\": ";
-  if (r.closed) out << r.volume;
-  else out << "null";
+  if (r.closed)
+    out << r.volume;
+  else
+    out << "null";
   out << ", \"bounding_box\": ";
   if (r.box.empty) {
     out << "null";

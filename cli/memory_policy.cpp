@@ -16,12 +16,15 @@ void apply_memory_policy(char** argv, bool huge_pages) {
   const char* existing = std::getenv("GLIBC_TUNABLES");
   const std::string tunables = existing ? existing : "";
   if (tunables.find("glibc.malloc.hugetlb") != std::string::npos) return;  // set: by us, or the user's choice
-  const std::string with_huge_pages = tunables.empty() ? "glibc.malloc.hugetlb=1" : tunables + ":glibc.malloc.hugetlb=1";
+  const std::string with_huge_pages =
+      tunables.empty() ? "glibc.malloc.hugetlb=1" : tunables + ":glibc.malloc.hugetlb=1";
   if (::setenv("GLIBC_TUNABLES", with_huge_pages.c_str(), 1) != 0) return;
   ::execv("/proc/self/exe", argv);
   // Only reached when the exec failed (no /proc): go on as we are, with the environment as it was.
-  if (existing) ::setenv("GLIBC_TUNABLES", existing, 1);
-  else ::unsetenv("GLIBC_TUNABLES");
+  if (existing)
+    ::setenv("GLIBC_TUNABLES", existing, 1);
+  else
+    ::unsetenv("GLIBC_TUNABLES");
 }
 
 size_t file_argument_bytes(int argc, char** argv) {

@@ -21,8 +21,8 @@
 
 #include "approx/analysis/mesh_report.h"
 #include "approx/common/errors.h"
-#include "approx/io/mesh_io.h"
 #include "approx/common/progress.h"
+#include "approx/io/mesh_io.h"
 #include "cli/registry.h"
 #include "cli/stress_cases.h"
 #include "exact/boolean.h"
@@ -35,7 +35,9 @@ using namespace meshpro;
 namespace fs = std::filesystem;
 
 enum class Verdict { Valid, Refused, Invalid };
-const char* verdict_name(Verdict v) { return v == Verdict::Valid ? "valid" : v == Verdict::Refused ? "refused" : "invalid"; }
+const char* verdict_name(Verdict v) {
+  return v == Verdict::Valid ? "valid" : v == Verdict::Refused ? "refused" : "invalid";
+}
 
 struct Options {
   std::string out_dir;
@@ -46,15 +48,17 @@ struct Options {
 };
 
 [[noreturn]] void usage(const std::string& why) {
-  throw UsageError(why + " (usage: meshstress OUT_DIR [-cases N] [-seed S] [-method exact|voxel|auto|all] "
-                         "[-ops union,intersect,subtract])");
+  throw UsageError(why +
+                   " (usage: meshstress OUT_DIR [-cases N] [-seed S] [-method exact|voxel|auto|all] "
+                   "[-ops union,intersect,subtract])");
 }
 
 unsigned long long parse_count(const std::string& flag, const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const unsigned long long v = std::strtoull(text.c_str(), &end, 10);
-  if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE) usage(flag + " needs a whole number, got '" + text + "'");
+  if (text.empty() || text[0] == '-' || *end != '\0' || errno == ERANGE)
+    usage(flag + " needs a whole number, got '" + text + "'");
   return v;
 }
 
@@ -73,14 +77,18 @@ Options parse(int argc, char** argv) {
       o.seed = parse_count(arg, value());
     } else if (arg == "-method") {
       const std::string m = value();
-      if (m == "all") o.methods = {"exact", "voxel", "auto"};
-      else if (m == "exact" || m == "voxel" || m == "auto") o.methods = {m};
-      else usage("-method must be exact, voxel, auto or all, got '" + m + "'");
+      if (m == "all")
+        o.methods = {"exact", "voxel", "auto"};
+      else if (m == "exact" || m == "voxel" || m == "auto")
+        o.methods = {m};
+      else
+        usage("-method must be exact, voxel, auto or all, got '" + m + "'");
     } else if (arg == "-ops") {
       o.ops.clear();
       std::stringstream list(value());
       for (std::string op; std::getline(list, op, ',');) {
-        if (op != "union" && op != "intersect" && op != "subtract") usage("-ops takes union, intersect and subtract, got '" + op + "'");
+        if (op != "union" && op != "intersect" && op != "subtract")
+          usage("-ops takes union, intersect and subtract, got '" + op + "'");
         o.ops.push_back(op);
       }
     } else if (arg.size() > 1 && arg[0] == '-') {
@@ -100,9 +108,9 @@ struct Run {
   std::string method, op;  // op: "union", "intersect", "A - B", "B - A"
   std::string file;        // result file name in the case's folder ("" when refused or failed)
   Verdict verdict = Verdict::Valid;
-  std::string detail;      // the refusal, or the defect
+  std::string detail;  // the refusal, or the defect
   double seconds = 0;
-  double volume = 0;       // of the result as written
+  double volume = 0;  // of the result as written
   bool has_exact = false;
   exact::ExactScalar exact_volume;
 };
@@ -211,9 +219,12 @@ std::string identity_defect(const std::vector<Run>& runs, const std::string& met
       defect += (defect.empty() ? "" : "; ") + s.str();
     }
   };
-  if (has("union") && has("intersect")) check("vol(A u B) + vol(A n B) = vol(A) + vol(B)", *valid["union"], *valid["intersect"], va + vb, da + db);
-  if (has("A - B") && has("intersect")) check("vol(A - B) + vol(A n B) = vol(A)", *valid["A - B"], *valid["intersect"], va, da);
-  if (has("B - A") && has("intersect")) check("vol(B - A) + vol(A n B) = vol(B)", *valid["B - A"], *valid["intersect"], vb, db);
+  if (has("union") && has("intersect"))
+    check("vol(A u B) + vol(A n B) = vol(A) + vol(B)", *valid["union"], *valid["intersect"], va + vb, da + db);
+  if (has("A - B") && has("intersect"))
+    check("vol(A - B) + vol(A n B) = vol(A)", *valid["A - B"], *valid["intersect"], va, da);
+  if (has("B - A") && has("intersect"))
+    check("vol(B - A) + vol(A n B) = vol(B)", *valid["B - A"], *valid["intersect"], vb, db);
   return defect;
 }
 
@@ -228,7 +239,8 @@ std::string command_line(const std::string& meshpro, const fs::path& folder, con
   const bool swapped = run.op == "B - A";
   const std::string op = run.op == "union" ? "-union" : run.op == "intersect" ? "-intersect" : "-subtract";
   const std::string method = run.method == "exact" ? "" : " -boolean " + run.method;
-  const std::string first = (folder / (swapped ? "B.off" : "A.off")).string(), second = (folder / (swapped ? "A.off" : "B.off")).string();
+  const std::string first = (folder / (swapped ? "B.off" : "A.off")).string(),
+                    second = (folder / (swapped ? "A.off" : "B.off")).string();
   const std::string out = (folder / (run.file.empty() ? run.method + "_result.off" : run.file)).string();
   return meshpro + " " + first + " " + out + method + " " + op + " " + second;
 }
@@ -260,7 +272,8 @@ int run(int argc, char** argv) {
       write_mesh(c.b, (folder / "B.off").string());
       // The operands as written, exactly: what meshpro reads back.
       const Mesh a = read_mesh((folder / "A.off").string()), b = read_mesh((folder / "B.off").string());
-      const exact::ExactScalar va = exact::exact_volume(exact::ExactMesh(a)), vb = exact::exact_volume(exact::ExactMesh(b));
+      const exact::ExactScalar va = exact::exact_volume(exact::ExactMesh(a)),
+                               vb = exact::exact_volume(exact::ExactMesh(b));
       const double da = report_mesh(a).volume, db = report_mesh(b).volume;
       const double voxel_size = 0.01 * bounding_box(a).radius();
       for (const std::string& method : o.methods)
@@ -310,10 +323,14 @@ int run(int argc, char** argv) {
       family_shown[c.family] = true;
       std::string shown = "A.off";
       for (const Run& r : c.runs)
-        if (!r.file.empty()) { shown = r.file; break; }
+        if (!r.file.empty()) {
+          shown = r.file;
+          break;
+        }
       const fs::path image = images / (c.name + ".png");
-      const std::string command = meshview + " '" + (results / c.name / shown).string() + "' -keys E -image_size 200 -output_image '" +
-                                  image.string() + "' -exit_immediately > /dev/null 2>&1";
+      const std::string command = meshview + " '" + (results / c.name / shown).string() +
+                                  "' -keys E -image_size 200 -output_image '" + image.string() +
+                                  "' -exit_immediately > /dev/null 2>&1";
       if (std::system(command.c_str()) == 0) image_of[c.name] = "images/" + image.filename().string();
     }
   }
@@ -335,11 +352,13 @@ int run(int argc, char** argv) {
     size_t n = 0, v = 0, r = 0, i = 0;
     double t = 0;
     for (const CaseResult& c : outcomes)
-      if (c.family == f) ++n, t += c.seconds, (c.verdict == Verdict::Valid ? v : c.verdict == Verdict::Refused ? r : i) += 1;
-    md << "| " << f << " | " << n << " | " << v << " | " << r << " | " << i << " | " << std::fixed << std::setprecision(2) << t
-       << std::defaultfloat << " |\n";
+      if (c.family == f)
+        ++n, t += c.seconds, (c.verdict == Verdict::Valid ? v : c.verdict == Verdict::Refused ? r : i) += 1;
+    md << "| " << f << " | " << n << " | " << v << " | " << r << " | " << i << " | " << std::fixed
+       << std::setprecision(2) << t << std::defaultfloat << " |\n";
   }
-  md << "\n## Every case\n\nInputs and results are under `results/CASE/`; each line of a case redoes one run by hand.\n";
+  md << "\n## Every case\n\nInputs and results are under `results/CASE/`; each line of a case redoes one run by "
+        "hand.\n";
   for (const std::string& f : families) {
     md << "\n### " << f << "\n\n| case | verdict | detail |\n|---|---|---|\n";
     for (const CaseResult& c : outcomes)
@@ -367,14 +386,15 @@ int run(int argc, char** argv) {
   html << "<!DOCTYPE html><html><head><meta charset=\"utf-8\"><title>meshstress</title><style>"
           "body{font-family:sans-serif} figure{display:inline-block;margin:6px;width:210px;vertical-align:top} "
           "figcaption{font-size:0.8em} .invalid{color:#b00} .refused{color:#a60}</style></head><body>\n"
-       << "<h1>meshstress</h1><p>" << cases.size() << " cases, " << valid << " valid, " << refused << " refused, " << invalid
-       << " invalid; the tables and command lines are in <a href=\"report.md\">report.md</a>.</p>\n";
+       << "<h1>meshstress</h1><p>" << cases.size() << " cases, " << valid << " valid, " << refused << " refused, "
+       << invalid << " invalid; the tables and command lines are in <a href=\"report.md\">report.md</a>.</p>\n";
   if (!can_render) html << "<p>No images: meshview needs a display (run under xvfb-run).</p>\n";
   for (const CaseResult& c : outcomes) {
     const auto image = image_of.find(c.name);
     if (image == image_of.end()) continue;
-    html << "<figure><img src=\"" << image->second << "\" width=\"200\"><figcaption class=\"" << verdict_name(c.verdict) << "\">"
-         << html_escape(c.name) << ": " << verdict_name(c.verdict) << "<br>" << html_escape(c.detail) << "</figcaption></figure>\n";
+    html << "<figure><img src=\"" << image->second << "\" width=\"200\"><figcaption class=\"" << verdict_name(c.verdict)
+         << "\">" << html_escape(c.name) << ": " << verdict_name(c.verdict) << "<br>" << html_escape(c.detail)
+         << "</figcaption></figure>\n";
   }
   html << "</body></html>\n";
 

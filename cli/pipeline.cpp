@@ -40,14 +40,28 @@ long long parse_int(const std::string& op, const Param& p, const std::string& to
 void check_bound(const std::string& op, const Param& p, double v, const std::string& token) {
   const char* need = nullptr;
   switch (p.bound) {
-    case Param::Bound::Any: return;
-    case Param::Bound::NonNegative: need = v >= 0 ? nullptr : "0 or more"; break;
-    case Param::Bound::Positive: need = v > 0 ? nullptr : "positive"; break;
-    case Param::Bound::UnitInterval: need = v >= 0 && v <= 1 ? nullptr : "in [0, 1]"; break;
-    case Param::Bound::AtMostHalf: need = v >= 0 && v <= 0.5 ? nullptr : "in [0, 0.5]"; break;
-    case Param::Bound::PositiveAtMostHalf: need = v > 0 && v <= 0.5 ? nullptr : "in (0, 0.5]"; break;
-    case Param::Bound::Count: need = v >= 1 && v <= 1e6 ? nullptr : "from 1 to 1000000"; break;
-    case Param::Bound::NonZeroDirection: return;  // checked with the next two by check_direction
+    case Param::Bound::Any:
+      return;
+    case Param::Bound::NonNegative:
+      need = v >= 0 ? nullptr : "0 or more";
+      break;
+    case Param::Bound::Positive:
+      need = v > 0 ? nullptr : "positive";
+      break;
+    case Param::Bound::UnitInterval:
+      need = v >= 0 && v <= 1 ? nullptr : "in [0, 1]";
+      break;
+    case Param::Bound::AtMostHalf:
+      need = v >= 0 && v <= 0.5 ? nullptr : "in [0, 0.5]";
+      break;
+    case Param::Bound::PositiveAtMostHalf:
+      need = v > 0 && v <= 0.5 ? nullptr : "in (0, 0.5]";
+      break;
+    case Param::Bound::Count:
+      need = v >= 1 && v <= 1e6 ? nullptr : "from 1 to 1000000";
+      break;
+    case Param::Bound::NonZeroDirection:
+      return;  // checked with the next two by check_direction
   }
   if (need) throw UsageError("-" + op + ": parameter " + p.name + " must be " + need + ", got '" + token + "'");
 }
@@ -71,8 +85,9 @@ void check_choice(const std::string& op, const Param& p, const std::string& toke
   throw UsageError("-" + op + ": parameter " + p.name + " must be one of " + words + ", got '" + token + "'");
 }
 
-
-std::string counts(const Context& c) { return c.exact_mesh ? mesh_counts(*c.exact_mesh) + " (exact)" : mesh_counts(c.mesh); }
+std::string counts(const Context& c) {
+  return c.exact_mesh ? mesh_counts(*c.exact_mesh) + " (exact)" : mesh_counts(c.mesh);
+}
 
 // Throws PreconditionError when an operation produced a NaN or infinite coordinate.
 void check_finite(const Mesh& mesh, const std::string& op) {
@@ -124,7 +139,8 @@ Step parse_step(const Operation& op, const std::vector<std::string>& tokens) {
   for (size_t k = 0; k < op.params.size(); ++k) {
     const Param& p = op.params[k];
     if (k >= tokens.size())
-      throw UsageError("-" + op.name + ": missing parameter " + p.name + " (usage: -" + op.name + " " + parameter_list(op) + ")");
+      throw UsageError("-" + op.name + ": missing parameter " + p.name + " (usage: -" + op.name + " " +
+                       parameter_list(op) + ")");
     Argument value;
     value.text = tokens[k];
     if (p.type == ParamType::Real) {
@@ -134,8 +150,8 @@ Step parse_step(const Operation& op, const std::vector<std::string>& tokens) {
       value.integer = parse_int(op.name, p, value.text);
       value.number = static_cast<double>(value.integer);
       check_bound(op.name, p, value.number, value.text);  // exact: a bound is 0 or 1
-    }
-    else if (p.type == ParamType::Choice) check_choice(op.name, p, value.text);
+    } else if (p.type == ParamType::Choice)
+      check_choice(op.name, p, value.text);
     step.args.push_back(std::move(value));
   }
   check_direction(op, step.args);
@@ -152,7 +168,10 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
       if (i < args.size() && args[i] == "markdown") inv.help_markdown = true, ++i;
       continue;
     }
-    if (a == "-v") { inv.verbose = true; continue; }
+    if (a == "-v") {
+      inv.verbose = true;
+      continue;
+    }
     if (a.size() > 1 && a[0] == '-') {
       const Operation* op = find_operation(std::string_view(a).substr(1));
       if (!op) throw UsageError("unknown operation '" + a + "' (meshpro -help lists them)");
@@ -164,8 +183,10 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
     positional.push_back(a);
   }
   if (inv.help) return inv;
-  if (positional.size() < 2) throw UsageError("expected IN and OUT mesh files (usage: meshpro IN OUT [-op [param ...]] ...; meshpro -help)");
-  if (positional.size() > 2) throw UsageError("unexpected argument '" + positional[2] + "' (only IN and OUT are given without a leading '-')");
+  if (positional.size() < 2)
+    throw UsageError("expected IN and OUT mesh files (usage: meshpro IN OUT [-op [param ...]] ...; meshpro -help)");
+  if (positional.size() > 2)
+    throw UsageError("unexpected argument '" + positional[2] + "' (only IN and OUT are given without a leading '-')");
   inv.input = positional[0];
   inv.output = positional[1];
   return inv;
@@ -220,9 +241,12 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
     load_file_arguments(inv);
     run_steps(context, inv.steps);
     t0 = std::chrono::steady_clock::now();
-    if (inv.output == "-") out << format_off(context.mesh) << std::flush;
-    else write_mesh(context.mesh, inv.output);
-    log_line(context, "", "wrote " + (inv.output == "-" ? std::string("standard output") : inv.output) + ": " + elapsed_text(t0));
+    if (inv.output == "-")
+      out << format_off(context.mesh) << std::flush;
+    else
+      write_mesh(context.mesh, inv.output);
+    log_line(context, "",
+             "wrote " + (inv.output == "-" ? std::string("standard output") : inv.output) + ": " + elapsed_text(t0));
     return 0;
   } catch (const Error& e) {
     out.flush();

@@ -16,9 +16,9 @@ namespace {
 // The families in the order of -help; each is one table in cli/operations/.
 std::vector<Operation> make_registry() {
   std::vector<Operation> ops;
-  for (auto family : {warps_operations, filters_operations, remeshing_operations, subdivision_operations,
-                      surfaces_operations, analysis_operations, repair_operations, boolean_crop_operations,
-                      voxel_operations}) {
+  for (auto family :
+       {warps_operations, filters_operations, remeshing_operations, subdivision_operations, surfaces_operations,
+        analysis_operations, repair_operations, boolean_crop_operations, voxel_operations}) {
     std::vector<Operation> members = family();
     ops.insert(ops.end(), std::make_move_iterator(members.begin()), std::make_move_iterator(members.end()));
   }
@@ -117,8 +117,12 @@ std::string help_text() {
     out << "  " << head << std::string(width + 2 - head.size(), ' ') << op.help << "\n";
   }
   out << "\nflags:\n"
-         "  -help" << std::string(width - 3, ' ') << "print this list (-help markdown: as the README's table)\n"
-         "  -v" << std::string(width, ' ') << "print per-operation timing and mesh counts on standard error\n"
+         "  -help"
+      << std::string(width - 3, ' ')
+      << "print this list (-help markdown: as the README's table)\n"
+         "  -v"
+      << std::string(width, ' ')
+      << "print per-operation timing and mesh counts on standard error\n"
          "\nexit codes: 0 success, 1 usage, 2 unreadable or malformed input, 3 an operation's precondition "
          "failed, 4 output could not be written\n";
   return out.str();

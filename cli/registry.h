@@ -30,7 +30,16 @@ struct Param {
   // one place parameters are validated; the library's own checks only guard its preconditions.
   // NonZeroDirection: this parameter and the next two form a vector that must not be zero.
   // Count: a whole number from 1 to 1000000.
-  enum class Bound { Any, NonNegative, Positive, UnitInterval, AtMostHalf, PositiveAtMostHalf, Count, NonZeroDirection };
+  enum class Bound {
+    Any,
+    NonNegative,
+    Positive,
+    UnitInterval,
+    AtMostHalf,
+    PositiveAtMostHalf,
+    Count,
+    NonZeroDirection
+  };
   Bound bound = Bound::Any;
 };
 

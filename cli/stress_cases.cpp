@@ -5,8 +5,8 @@
 #include <map>
 #include <random>
 
-#include "approx/mesh/bounding_box.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/bounding_box.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
 #include "exact/self_intersections.h"
@@ -40,7 +40,8 @@ void add_named_cases(std::vector<StressCase>& cases) {
     for (int k = 3; k <= 15; ++k) {
       Mesh b = cube;
       rotate(b, std::pow(10.0, -k), centre, axis.axis);
-      cases.push_back({std::string("cube rotated about ") + axis.name, "rotate_" + std::string(axis.name) + "_" + exponent_name(k), cube, b});
+      cases.push_back({std::string("cube rotated about ") + axis.name,
+                       "rotate_" + std::string(axis.name) + "_" + exponent_name(k), cube, b});
     }
   for (const int ulps : {1, 2, 10}) {
     Mesh b = cube;
@@ -63,7 +64,8 @@ void add_named_cases(std::vector<StressCase>& cases) {
     cases.push_back({"sphere and a copy rotated about its centre", "sphere_rotated_" + exponent_name(k), sphere, b});
   }
   cases.push_back({"nested and touching from inside", "nested", cube, box({0.25, 0.25, 0.25}, {0.75, 0.75, 0.75})});
-  cases.push_back({"nested and touching from inside", "touching_inside_face", cube, box({0, 0.25, 0.25}, {0.5, 0.75, 0.75})});
+  cases.push_back(
+      {"nested and touching from inside", "touching_inside_face", cube, box({0, 0.25, 0.25}, {0.5, 0.75, 0.75})});
   cases.push_back({"nested and touching from inside", "touching_inside_corner", cube, box({0, 0, 0}, {0.5, 0.5, 0.5})});
 }
 
@@ -141,7 +143,8 @@ std::string solid_defect(const PolygonSoup& soup) {
     const auto reverse = directed.find({edge.second, edge.first});
     unmatched += reverse == directed.end() || reverse->second != uses;
   }
-  if (repeated) return std::to_string(repeated) + " directed edges used more than once (not oriented, or not edge-manifold)";
+  if (repeated)
+    return std::to_string(repeated) + " directed edges used more than once (not oriented, or not edge-manifold)";
   if (unmatched) return std::to_string(unmatched) + " edges without their reverse (not closed)";
   const Mesh mesh = Mesh::from_soup(soup, nullptr, /*points_distinct=*/true);
   return exact::zero_area_or_crossing_defect(mesh);

@@ -16,8 +16,8 @@
 #include <future>
 #include <map>
 
-#include "approx/mesh/disjoint_sets.h"
 #include "approx/common/errors.h"
+#include "approx/mesh/disjoint_sets.h"
 #include "exact/exact_mesh_impl.h"
 #include "exact/self_intersections.h"
 
@@ -32,9 +32,12 @@ using Vector = Kernel::Vector_3;
 
 const char* op_name(BooleanOp op) {
   switch (op) {
-    case BooleanOp::Union: return "-union";
-    case BooleanOp::Intersection: return "-intersect";
-    case BooleanOp::Difference: return "-subtract";
+    case BooleanOp::Union:
+      return "-union";
+    case BooleanOp::Intersection:
+      return "-intersect";
+    case BooleanOp::Difference:
+      return "-subtract";
   }
   return "";
 }
@@ -55,7 +58,8 @@ std::vector<Location> classify_faces(const SurfaceMesh& mesh, const SurfaceMesh&
                                      SurfaceMesh::Property_map<EdgeIndex, bool> constrained) {
   std::vector<size_t> patch(mesh.number_of_faces());
   auto patch_map = CGAL::make_property_map(patch);
-  const size_t num_patches = PMP::connected_components(mesh, patch_map, PMP::parameters::edge_is_constrained_map(constrained));
+  const size_t num_patches =
+      PMP::connected_components(mesh, patch_map, PMP::parameters::edge_is_constrained_map(constrained));
   std::vector<FaceIndex> representative(num_patches, SurfaceMesh::null_face());
   for (auto f : mesh.faces())
     if (representative[patch[f]] == SurfaceMesh::null_face()) representative[patch[f]] = f;
@@ -68,9 +72,15 @@ std::vector<Location> classify_faces(const SurfaceMesh& mesh, const SurfaceMesh&
     const auto t = triangle(mesh, representative[p]);
     probe[p] = CGAL::centroid(*t[0], *t[1], *t[2]);
     switch (side_of_other(probe[p])) {
-      case CGAL::ON_BOUNDED_SIDE: patch_location[p] = Location::Inside; break;
-      case CGAL::ON_UNBOUNDED_SIDE: patch_location[p] = Location::Outside; break;
-      case CGAL::ON_BOUNDARY: on_surface.push_back(p); break;
+      case CGAL::ON_BOUNDED_SIDE:
+        patch_location[p] = Location::Inside;
+        break;
+      case CGAL::ON_UNBOUNDED_SIDE:
+        patch_location[p] = Location::Outside;
+        break;
+      case CGAL::ON_BOUNDARY:
+        on_surface.push_back(p);
+        break;
     }
   }
   // A patch on the other surface: compare its orientation with the other face containing its
@@ -84,15 +94,16 @@ std::vector<Location> classify_faces(const SurfaceMesh& mesh, const SurfaceMesh&
       faces.emplace_back(t[0]->bbox() + t[1]->bbox() + t[2]->bbox(), size_t(f));
     }
     std::vector<bool> decided(num_patches, false);
-    CGAL::box_intersection_d(probes.begin(), probes.end(), faces.begin(), faces.end(), [&](const Box& pb, const Box& fb) {
-      const size_t p = pb.info();
-      if (decided[p]) return;
-      const auto t = triangle(other, FaceIndex(static_cast<SurfaceMesh::size_type>(fb.info())));
-      if (!Kernel::Triangle_3(*t[0], *t[1], *t[2]).has_on(probe[p])) return;
-      const bool same = CGAL::sign(normal(t) * normal(triangle(mesh, representative[p]))) == CGAL::POSITIVE;
-      patch_location[p] = same ? Location::SameSide : Location::OppositeSide;
-      decided[p] = true;
-    });
+    CGAL::box_intersection_d(
+        probes.begin(), probes.end(), faces.begin(), faces.end(), [&](const Box& pb, const Box& fb) {
+          const size_t p = pb.info();
+          if (decided[p]) return;
+          const auto t = triangle(other, FaceIndex(static_cast<SurfaceMesh::size_type>(fb.info())));
+          if (!Kernel::Triangle_3(*t[0], *t[1], *t[2]).has_on(probe[p])) return;
+          const bool same = CGAL::sign(normal(t) * normal(triangle(mesh, representative[p]))) == CGAL::POSITIVE;
+          patch_location[p] = same ? Location::SameSide : Location::OppositeSide;
+          decided[p] = true;
+        });
   }
   std::vector<Location> location(mesh.number_of_faces());
   for (auto f : mesh.faces()) location[f] = patch_location[patch[f]];
@@ -123,7 +134,8 @@ struct AboutAxis {
 // edge the faces are paired radially, each face with its neighbour across the solid's inside,
 // and every vertex gets one copy per fan of faces joined through edges. Returns false when the
 // soup is not of that kind (an odd or unbalanced edge, faces at one angle), leaving `out` alone.
-bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std::vector<size_t>>& faces, SurfaceMesh& out) {
+bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std::vector<size_t>>& faces,
+                         SurfaceMesh& out) {
   // Each face's directed edges, grouped by undirected edge.
   std::map<std::pair<size_t, size_t>, std::vector<std::pair<size_t, int>>> edge_faces;  // -> (face, corner)
   for (size_t f = 0; f < faces.size(); ++f) {
@@ -153,10 +165,13 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std
     // Around the axis u -> v: a face running v -> u has the inside counter-clockwise of it, up to
     // the next face, which must run u -> v.
     const Vector axis = points[v] - points[u];
-    auto third = [&](const std::pair<size_t, int>& c) { return points[faces[c.first][(c.second + 2) % 3]] - points[u]; };
+    auto third = [&](const std::pair<size_t, int>& c) {
+      return points[faces[c.first][(c.second + 2) % 3]] - points[u];
+    };
     const AboutAxis order{axis, third(incident[0])};
     std::vector<std::pair<size_t, int>> sorted = incident;
-    std::sort(sorted.begin(), sorted.end(), [&](const auto& a, const auto& b) { return order.less(third(a), third(b)); });
+    std::sort(sorted.begin(), sorted.end(),
+              [&](const auto& a, const auto& b) { return order.less(third(a), third(b)); });
     for (size_t i = 0; i < sorted.size(); ++i) {
       const auto& next = sorted[(i + 1) % sorted.size()];
       if (!order.less(third(sorted[i]), third(next)) && i + 1 < sorted.size()) return false;  // two faces at one angle
@@ -197,9 +212,12 @@ bool general_boolean(const SurfaceMesh& a_in, const SurfaceMesh& b_in, BooleanOp
   // Which faces the result keeps. Where the surfaces coincide, a's copy stands for both.
   auto keep_from_a = [op](Location l) {
     switch (op) {
-      case BooleanOp::Union: return l == Location::Outside || l == Location::SameSide;
-      case BooleanOp::Intersection: return l == Location::Inside || l == Location::SameSide;
-      case BooleanOp::Difference: return l == Location::Outside || l == Location::OppositeSide;
+      case BooleanOp::Union:
+        return l == Location::Outside || l == Location::SameSide;
+      case BooleanOp::Intersection:
+        return l == Location::Inside || l == Location::SameSide;
+      case BooleanOp::Difference:
+        return l == Location::Outside || l == Location::OppositeSide;
     }
     return false;
   };
@@ -258,7 +276,8 @@ int volume_sign(const SurfaceMesh& mesh) {
     const double ax = c[0], ay = c[1], az = c[2], bx = c[3], by = c[4], bz = c[5], cx = c[6], cy = c[7], cz = c[8];
     const double term = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
     sum += term;
-    magnitude += std::fabs(ax) * (std::fabs(by * cz) + std::fabs(bz * cy)) + std::fabs(ay) * (std::fabs(bz * cx) + std::fabs(bx * cz)) +
+    magnitude += std::fabs(ax) * (std::fabs(by * cz) + std::fabs(bz * cy)) +
+                 std::fabs(ay) * (std::fabs(bz * cx) + std::fabs(bx * cz)) +
                  std::fabs(az) * (std::fabs(bx * cy) + std::fabs(by * cx));
   }
   const double bound = 1e-6 * magnitude + 2 * width_error + 1e-300;  // far above n eps for any mesh that fits in memory
@@ -298,13 +317,15 @@ void search_for_self_intersections(ExactMesh& exact_mesh, const std::string& wha
 // prepare_solid without the search for self-intersections: fanned, closed, bounding a volume and
 // facing out. A mesh that cannot be oriented is searched first, so that one which intersects
 // itself is refused for that, the cause.
-void prepare_closed_and_oriented(ExactMesh& exact_mesh, const std::string& what, bool* reoriented, const Mesh* doubles) {
+void prepare_closed_and_oriented(ExactMesh& exact_mesh, const std::string& what, bool* reoriented,
+                                 const Mesh* doubles) {
   SurfaceMesh& mesh = exact_mesh.impl().mesh;
   fan_triangulate(mesh);
   if (reoriented) *reoriented = false;
   if (mesh.is_empty()) return;
   if (!exact_mesh.is_closed())
-    throw PreconditionError(what + " is not closed (it has boundary edges), so it bounds no volume; close it with "
+    throw PreconditionError(what +
+                            " is not closed (it has boundary edges), so it bounds no volume; close it with "
                             "-fixcracks or -fixholes first");
   if (!PMP::does_bound_a_volume(mesh)) {
     if (!exact_mesh.free_of_self_intersections && self_intersects(exact_mesh, doubles))
@@ -321,8 +342,8 @@ void prepare_closed_and_oriented(ExactMesh& exact_mesh, const std::string& what,
   }
 }
 
-void boolean_then_commit(ExactMesh& a, SurfaceMesh& second, BooleanOp op, BooleanReport* report, bool force_general_path,
-                         bool checks_pending, const std::function<void()>& await_checks);
+void boolean_then_commit(ExactMesh& a, SurfaceMesh& second, BooleanOp op, BooleanReport* report,
+                         bool force_general_path, bool checks_pending, const std::function<void()>& await_checks);
 }  // namespace
 
 void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::string& operand, bool* reoriented,
@@ -344,21 +365,25 @@ void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, Bo
     const std::string what = name + ": " + operand->name;
     prepare_closed_and_oriented(*operand->mesh, what, &operand->reoriented, operand->doubles);
     if (operand->mesh->impl().mesh.is_empty() || operand->mesh->free_of_self_intersections) continue;
-    if (operand->doubles) search_beside.push_back(operand);
-    else search_for_self_intersections(*operand->mesh, what, nullptr);
+    if (operand->doubles)
+      search_beside.push_back(operand);
+    else
+      search_for_self_intersections(*operand->mesh, what, nullptr);
   }
   // The worker returns the first operand found to intersect itself, or none. The future's
   // destructor waits for it on every path out, exceptions included.
   std::future<SolidOperand*> crossing = std::async(std::launch::async, [search_beside]() -> SolidOperand* {
     for (SolidOperand* operand : search_beside)
-      if (count_self_intersections(*operand->doubles) > 0) return operand;  // doubles only: the boolean changes the exact meshes
+      if (count_self_intersections(*operand->doubles) > 0)
+        return operand;  // doubles only: the boolean changes the exact meshes
     return nullptr;
   });
   bool awaited = false;
   auto await_checks = [&] {
     if (awaited) return;
     awaited = true;
-    if (SolidOperand* operand = crossing.get()) throw PreconditionError(self_intersection_message(name + ": " + operand->name));
+    if (SolidOperand* operand = crossing.get())
+      throw PreconditionError(self_intersection_message(name + ": " + operand->name));
     for (SolidOperand* operand : search_beside) operand->mesh->free_of_self_intersections = true;
   };
   try {
@@ -381,15 +406,17 @@ namespace {
 // checks running beside it may still refuse the operands. Both meshes are corefined in place
 // (CGAL's fastest use, without copies): `second` is consumed, and `a`, when refused, holds the
 // same solid with the intersection edges inserted.
-void boolean_then_commit(ExactMesh& a, SurfaceMesh& second, BooleanOp op, BooleanReport* report, bool force_general_path,
-                         bool checks_pending, const std::function<void()>& await_checks) {
+void boolean_then_commit(ExactMesh& a, SurfaceMesh& second, BooleanOp op, BooleanReport* report,
+                         bool force_general_path, bool checks_pending, const std::function<void()>& await_checks) {
   BooleanReport r;
   SurfaceMesh& first = a.impl().mesh;
   if (first.is_empty() || second.is_empty()) {
     await_checks();
     // An empty solid: the union is the other one, the intersection empty, a - {} = a, {} - b = {}.
-    if (op == BooleanOp::Union && first.is_empty()) first = second;
-    else if (op == BooleanOp::Intersection) first.clear();
+    if (op == BooleanOp::Union && first.is_empty())
+      first = second;
+    else if (op == BooleanOp::Intersection)
+      first.clear();
     if (report) *report = r;
     return;
   }
@@ -400,9 +427,15 @@ void boolean_then_commit(ExactMesh& a, SurfaceMesh& second, BooleanOp op, Boolea
     // intersects itself there is refused instead of corefined.
     const auto guard = PMP::parameters::throw_on_self_intersection(checks_pending);
     switch (op) {
-      case BooleanOp::Union: manifold = PMP::corefine_and_compute_union(first, second, result, guard); break;
-      case BooleanOp::Intersection: manifold = PMP::corefine_and_compute_intersection(first, second, result, guard); break;
-      case BooleanOp::Difference: manifold = PMP::corefine_and_compute_difference(first, second, result, guard); break;
+      case BooleanOp::Union:
+        manifold = PMP::corefine_and_compute_union(first, second, result, guard);
+        break;
+      case BooleanOp::Intersection:
+        manifold = PMP::corefine_and_compute_intersection(first, second, result, guard);
+        break;
+      case BooleanOp::Difference:
+        manifold = PMP::corefine_and_compute_difference(first, second, result, guard);
+        break;
     }
   }
   await_checks();

@@ -10,7 +10,7 @@ namespace meshpro::exact {
 using meshpro::BooleanOp;
 
 struct BooleanReport {
-  bool reoriented_first = false;   // an operand whose faces pointed inwards, turned outwards
+  bool reoriented_first = false;  // an operand whose faces pointed inwards, turned outwards
   bool reoriented_second = false;
   bool non_manifold_result = false;  // the true result touches itself along edges or at vertices
   size_t split_elements = 0;         // then: vertex copies made so the mesh stays valid

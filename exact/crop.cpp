@@ -1,6 +1,5 @@
 #include "exact/crop.h"
 
-#include <stdexcept>
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
@@ -9,6 +8,7 @@
 #include <cmath>
 #include <map>
 #include <queue>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "approx/common/errors.h"
@@ -50,7 +50,9 @@ bool is_planar_convex(const std::vector<const Point*>& p) {
 }
 
 struct PairHash {
-  size_t operator()(const std::pair<uint32_t, uint32_t>& k) const { return (uint64_t(k.first) << 32 | k.second) * 0x9E3779B97F4A7C15ull; }
+  size_t operator()(const std::pair<uint32_t, uint32_t>& k) const {
+    return (uint64_t(k.first) << 32 | k.second) * 0x9E3779B97F4A7C15ull;
+  }
 };
 
 class Cropper {
@@ -85,8 +87,10 @@ class Cropper {
       } else if (!any_negative && !any_positive) {
         // In the plane: it bounds the kept part only when it faces the negative side.
         const CGAL::Sign facing = CGAL::sign(polygon_normal(points) * Vector(a_, b_, c_));
-        if (facing == CGAL::NEGATIVE) keep(polygon), ++report.in_plane_kept;
-        else ++report.in_plane_dropped;
+        if (facing == CGAL::NEGATIVE)
+          keep(polygon), ++report.in_plane_kept;
+        else
+          ++report.in_plane_dropped;
       } else if (any_positive) {
         ++report.clipped_faces;
         if (is_planar_convex(points)) {
@@ -159,7 +163,8 @@ using CapVertexBase = CGAL::Triangulation_vertex_base_with_info_2<size_t, Kernel
 struct CapFaceInfo {
   int depth = -1;  // how many constraints separate the face from the infinite face
 };
-using CapFaceBase = CGAL::Constrained_triangulation_face_base_2<Kernel, CGAL::Triangulation_face_base_with_info_2<CapFaceInfo, Kernel>>;
+using CapFaceBase =
+    CGAL::Constrained_triangulation_face_base_2<Kernel, CGAL::Triangulation_face_base_with_info_2<CapFaceInfo, Kernel>>;
 using CapTds = CGAL::Triangulation_data_structure_2<CapVertexBase, CapFaceBase>;
 using CapTriangulation = CGAL::Constrained_Delaunay_triangulation_2<Kernel, CapTds, CGAL::Exact_predicates_tag>;
 
@@ -216,7 +221,8 @@ void add_cap(const SurfaceMesh& mesh, const std::vector<Point>& points, std::vec
   };
   std::vector<std::pair<size_t, size_t>> border;
   for (auto h : mesh.halfedges())
-    if (mesh.is_border(h)) border.emplace_back(out_index_of_vertex[mesh.source(h)], out_index_of_vertex[mesh.target(h)]);
+    if (mesh.is_border(h))
+      border.emplace_back(out_index_of_vertex[mesh.source(h)], out_index_of_vertex[mesh.target(h)]);
   // Every point first, so that constraints are inserted into a two-dimensional triangulation.
   for (const auto& [u, w] : border) insert(u), insert(w);
   for (const auto& [u, w] : border) {
@@ -266,7 +272,8 @@ size_t count_border_loops(const SurfaceMesh& mesh) {
 
 void crop(ExactMesh& exact_mesh, double a, double b, double c, double d, bool cap, CropReport* report) {
   const char* op = cap ? "-cropcap" : "-crop";
-  if (a == 0 && b == 0 && c == 0) throw std::invalid_argument(std::string(op) + ": the plane's normal (a, b, c) must not be zero");
+  if (a == 0 && b == 0 && c == 0)
+    throw std::invalid_argument(std::string(op) + ": the plane's normal (a, b, c) must not be zero");
   if (!std::isfinite(a) || !std::isfinite(b) || !std::isfinite(c) || !std::isfinite(d))
     throw std::invalid_argument(std::string(op) + ": a, b, c, d must be finite");
   if (cap && !exact_mesh.is_closed())
@@ -293,7 +300,8 @@ void crop(ExactMesh& exact_mesh, double a, double b, double c, double d, bool ca
     try {
       add_cap(result, points, faces, index_of_vertex, a, b, c, r);
     } catch (const CapTriangulation::Intersection_of_constraints_exception&) {
-      throw PreconditionError(std::string(op) + ": the cut's boundary loops cross one another (the input intersects itself "
+      throw PreconditionError(std::string(op) +
+                              ": the cut's boundary loops cross one another (the input intersects itself "
                               "in the plane; try -fixintersections first)");
     }
     weld_equal_points(points, faces);

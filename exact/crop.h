@@ -7,10 +7,10 @@
 namespace meshpro::exact {
 
 struct CropReport {
-  size_t clipped_faces = 0;      // faces crossing the plane, cut exactly
-  size_t in_plane_kept = 0;      // faces in the plane facing the negative side: they bound the kept part
-  size_t in_plane_dropped = 0;   // faces in the plane facing the positive side: they belong to the other part
-  size_t cap_loops = 0;          // boundary loops closed by the cap
+  size_t clipped_faces = 0;     // faces crossing the plane, cut exactly
+  size_t in_plane_kept = 0;     // faces in the plane facing the negative side: they bound the kept part
+  size_t in_plane_dropped = 0;  // faces in the plane facing the positive side: they belong to the other part
+  size_t cap_loops = 0;         // boundary loops closed by the cap
   size_t cap_faces = 0;
 };
 

@@ -1,21 +1,21 @@
 #include "exact/exact_mesh.h"
 
+#include <CGAL/Mpzf.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
-#include <CGAL/Mpzf.h>
 #include <CGAL/box_intersection_d.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <unordered_map>
 #include <limits>
 #include <sstream>
+#include <unordered_map>
 
+#include "approx/common/errors.h"
 #include "approx/mesh/bounding_box.h"
 #include "approx/remeshing/edge_split_collapse.h"
-#include "approx/common/errors.h"
 #include "exact/exact_mesh_impl.h"
 #include "exact/self_intersections.h"
 
@@ -100,8 +100,10 @@ ExactScalar exact_volume(const ExactMesh& exact_mesh) {
       const Point& c = mesh.point(mesh.target(mesh.next(h)));
       std::array<double, 3> da, db, dc;
       if (known_doubles(a, da) && known_doubles(b, db) && known_doubles(c, dc)) {
-        const CGAL::Mpzf ax(da[0]), ay(da[1]), az(da[2]), bx(db[0]), by(db[1]), bz(db[2]), cx(dc[0]), cy(dc[1]), cz(dc[2]);
-        six_volume_of_doubles = six_volume_of_doubles + (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx));
+        const CGAL::Mpzf ax(da[0]), ay(da[1]), az(da[2]), bx(db[0]), by(db[1]), bz(db[2]), cx(dc[0]), cy(dc[1]),
+            cz(dc[2]);
+        six_volume_of_doubles =
+            six_volume_of_doubles + (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx));
         continue;
       }
       const Rational ax = CGAL::exact(a.x()), ay = CGAL::exact(a.y()), az = CGAL::exact(a.z());
@@ -252,7 +254,8 @@ std::array<double, 2> bracketing_doubles(const Kernel::FT& x) {
 // bracketing its exact value, and of the 8 choices per vertex the one leaving the fewest defects
 // nearby wins. The connectivity is unchanged and every point stays within one ulp of the exact one.
 // `mesh` is the nearest rounding of `source`, vertex for vertex.
-size_t choose_roundings(const SurfaceMesh& source, Mesh& mesh, const std::vector<std::pair<Index, Index>>& crossing_pairs,
+size_t choose_roundings(const SurfaceMesh& source, Mesh& mesh,
+                        const std::vector<std::pair<Index, Index>>& crossing_pairs,
                         const std::vector<Index>& degenerate_faces) {
   std::vector<Index> bad_faces = degenerate_faces;
   for (const auto& [f, g] : crossing_pairs) bad_faces.push_back(f), bad_faces.push_back(g);
@@ -266,8 +269,8 @@ size_t choose_roundings(const SurfaceMesh& source, Mesh& mesh, const std::vector
     mesh.for_each_face_halfedge(f, [&](Index h) { face_box[f].add(mesh.position(mesh.to_vertex(h))); });
   auto grown = [](BoundingBox box, double ulps) {
     const double grow = ulps * std::numeric_limits<double>::epsilon() *
-                        std::max({std::fabs(box.min.x), std::fabs(box.min.y), std::fabs(box.min.z), std::fabs(box.max.x),
-                                  std::fabs(box.max.y), std::fabs(box.max.z), 1e-300});
+                        std::max({std::fabs(box.min.x), std::fabs(box.min.y), std::fabs(box.min.z),
+                                  std::fabs(box.max.x), std::fabs(box.max.y), std::fabs(box.max.z), 1e-300});
     box.min = box.min - Vec3{grow, grow, grow};
     box.max = box.max + Vec3{grow, grow, grow};
     return box;
@@ -276,7 +279,8 @@ size_t choose_roundings(const SurfaceMesh& source, Mesh& mesh, const std::vector
   auto ring_of = [&](Index v) {
     BoundingBox ring;
     mesh.for_each_outgoing(v, [&](Index h) {
-      if (!mesh.is_boundary_halfedge(h)) mesh.for_each_face_halfedge(mesh.face(h), [&](Index g) { ring.add(mesh.position(mesh.to_vertex(g))); });
+      if (!mesh.is_boundary_halfedge(h))
+        mesh.for_each_face_halfedge(mesh.face(h), [&](Index g) { ring.add(mesh.position(mesh.to_vertex(g))); });
     });
     return grown(ring, 4);
   };
@@ -291,8 +295,9 @@ size_t choose_roundings(const SurfaceMesh& source, Mesh& mesh, const std::vector
   for (size_t i = 0; i < vertices.size(); ++i) ring_boxes.push_back(as_box(grown(ring_of(vertices[i]), 8), i));
   for (Index f = 0; f < mesh.num_faces(); ++f) face_boxes.push_back(as_box(grown(face_box[f], 4), f));
   std::vector<std::vector<Index>> nearby_faces(vertices.size());
-  CGAL::box_intersection_d(ring_boxes.begin(), ring_boxes.end(), face_boxes.begin(), face_boxes.end(),
-                           [&](const Box& ring, const Box& face) { nearby_faces[ring.info()].push_back(static_cast<Index>(face.info())); });
+  CGAL::box_intersection_d(
+      ring_boxes.begin(), ring_boxes.end(), face_boxes.begin(), face_boxes.end(),
+      [&](const Box& ring, const Box& face) { nearby_faces[ring.info()].push_back(static_cast<Index>(face.info())); });
   for (auto& faces : nearby_faces) std::sort(faces.begin(), faces.end());  // the order a full scan visits them
   // Defects among the faces near the candidate: those whose boxes meet its ring.
   auto local_defects = [&](size_t candidate) {
@@ -389,7 +394,8 @@ std::string RoundingReport::summary() const {
   if (rerounded_vertices) s << separator << rerounded_vertices << " vertices rounded the other way", separator = ", ";
   if (collapsed_faces) s << separator << collapsed_faces << " zero-area faces removed", separator = ", ";
   if (repaired_crossings) s << separator << repaired_crossings << " crossing face pairs re-refined", separator = ", ";
-  if (collapsed_edges) s << separator << collapsed_edges << " edges far below the model's size collapsed", separator = ", ";
+  if (collapsed_edges)
+    s << separator << collapsed_edges << " edges far below the model's size collapsed", separator = ", ";
   if (passes > 1) s << separator << passes << " rounding passes";
   return s.str();
 }
@@ -463,7 +469,9 @@ Mesh round_to_mesh(const ExactMesh& exact_mesh, const std::string& op, RoundingR
   // where nothing a user could see changes.
   const double radius = bounding_box(mesh).radius();
   for (const double fraction : {1e-13, 1e-11}) {
-    attempt([&](Mesh& m, RoundingReport& counted) { counted.collapsed_edges += collapse_short_edges(m, fraction * radius).collapsed; });
+    attempt([&](Mesh& m, RoundingReport& counted) {
+      counted.collapsed_edges += collapse_short_edges(m, fraction * radius).collapsed;
+    });
   }
   // Crossings between larger faces: cut them exactly where they cross, then round that.
   attempt([&](Mesh& m, RoundingReport& counted) {
@@ -474,7 +482,9 @@ Mesh round_to_mesh(const ExactMesh& exact_mesh, const std::string& op, RoundingR
     m = round_well(exact_copy, counted, ignored);
   });
   for (const double fraction : {1e-9, 1e-7}) {
-    attempt([&](Mesh& m, RoundingReport& counted) { counted.collapsed_edges += collapse_short_edges(m, fraction * radius).collapsed; });
+    attempt([&](Mesh& m, RoundingReport& counted) {
+      counted.collapsed_edges += collapse_short_edges(m, fraction * radius).collapsed;
+    });
   }
   if (defects.total() == 0) {
     if (report) *report = r;

@@ -65,12 +65,12 @@ class ExactScalar {
 ExactScalar exact_volume(const ExactMesh& mesh);
 
 struct RoundingReport {
-  size_t rerounded_vertices = 0;    // rounded to the other double bracketing a coordinate instead
-  size_t collapsed_faces = 0;       // faces that rounding made zero-area, removed
-  size_t repaired_crossings = 0;    // face pairs that rounding made cross, re-refined exactly
-  size_t collapsed_edges = 0;       // edges below 1e-7 x radius collapsed where re-refinement failed
-  size_t passes = 0;                // round-check-repair passes (1 when rounding broke nothing)
-  std::string summary() const;      // "" when rounding changed nothing
+  size_t rerounded_vertices = 0;  // rounded to the other double bracketing a coordinate instead
+  size_t collapsed_faces = 0;     // faces that rounding made zero-area, removed
+  size_t repaired_crossings = 0;  // face pairs that rounding made cross, re-refined exactly
+  size_t collapsed_edges = 0;     // edges below 1e-7 x radius collapsed where re-refinement failed
+  size_t passes = 0;              // round-check-repair passes (1 when rounding broke nothing)
+  std::string summary() const;    // "" when rounding changed nothing
 };
 
 // Rounds every coordinate to a double and checks the result with exact predicates: no face may

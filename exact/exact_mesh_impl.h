@@ -2,11 +2,10 @@
 // The CGAL types behind ExactMesh, for the translation units of exact/ only: nothing outside
 // exact/ includes CGAL's exact kernel.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <array>
 #include <map>
-#include <CGAL/Surface_mesh.h>
-
 #include <type_traits>
 #include <vector>
 

@@ -1,6 +1,5 @@
 #include "exact/hole_filling.h"
 
-
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
@@ -81,8 +80,9 @@ void remesh_patches(SurfaceMesh& sm, const std::vector<std::vector<SurfaceMesh::
         const auto o = sm.opposite(h);
         constrained[sm.edge(h)] = sm.is_border(o) || !in_patch(sm.face(o));
       }
-    PMP::isotropic_remeshing(faces, sum / (last - first + 1), sm,
-                             CGAL::parameters::number_of_iterations(5).edge_is_constrained_map(constrained).protect_constraints(true));
+    PMP::isotropic_remeshing(
+        faces, sum / (last - first + 1), sm,
+        CGAL::parameters::number_of_iterations(5).edge_is_constrained_map(constrained).protect_constraints(true));
     first = last + 1;
   }
   sm.remove_property_map(constrained);
@@ -90,7 +90,8 @@ void remesh_patches(SurfaceMesh& sm, const std::vector<std::vector<SurfaceMesh::
 
 // Back to our mesh: faces that came from one original polygon (fanned for CGAL, which refines
 // only triangle meshes) are written as that polygon again; patch faces as they are.
-Mesh to_mesh(const SurfaceMesh& sm, const Mesh& original, SurfaceMesh::Property_map<SurfaceMesh::Face_index, int64_t> origin) {
+Mesh to_mesh(const SurfaceMesh& sm, const Mesh& original,
+             SurfaceMesh::Property_map<SurfaceMesh::Face_index, int64_t> origin) {
   PolygonSoup soup;
   std::vector<uint32_t> index(sm.number_of_vertices() + sm.number_of_removed_vertices());
   for (auto v : sm.vertices()) {
@@ -105,7 +106,8 @@ Mesh to_mesh(const SurfaceMesh& sm, const Mesh& original, SurfaceMesh::Property_
       if (written[from]) continue;
       written[from] = true;
       // Original vertices keep their indices: they were added first and none is removed.
-      original.for_each_face_halfedge(static_cast<Index>(from), [&](Index h) { soup.face_vertices.push_back(index[original.to_vertex(h)]); });
+      original.for_each_face_halfedge(static_cast<Index>(from),
+                                      [&](Index h) { soup.face_vertices.push_back(index[original.to_vertex(h)]); });
     } else {
       for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) soup.face_vertices.push_back(index[v]);
     }
@@ -143,12 +145,14 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
     size_t start = 0;
     for (; start < n && n > 3; ++start) {
       bool all_new = true;
-      for (size_t k = 2; k + 1 < n && all_new; ++k) all_new = !edges.count(key(corners[start], corners[(start + k) % n]));
+      for (size_t k = 2; k + 1 < n && all_new; ++k)
+        all_new = !edges.count(key(corners[start], corners[(start + k) % n]));
       if (all_new) break;
     }
     if (start == n) start = 0;  // every fan reuses an edge: Surface_mesh will say so below
     for (size_t k = 1; k + 1 < n; ++k) {
-      const auto added = sm.add_face(vertex[corners[start]], vertex[corners[(start + k) % n]], vertex[corners[(start + k + 1) % n]]);
+      const auto added =
+          sm.add_face(vertex[corners[start]], vertex[corners[(start + k) % n]], vertex[corners[(start + k + 1) % n]]);
       if (added == SurfaceMesh::null_face())
         throw PreconditionError("-fixholes: CGAL's surface mesh refused face " + std::to_string(f) +
                                 " (a triangle of it would reuse an edge side another face has, or join fans it cannot "
@@ -178,7 +182,8 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
       report.planar += planar;
       report.not_faired += !planar;
     } else {
-      report.not_faired += !std::get<0>(PMP::triangulate_refine_and_fair_hole(sm, h, std::back_inserter(faces), std::back_inserter(added)));
+      report.not_faired += !std::get<0>(
+          PMP::triangulate_refine_and_fair_hole(sm, h, std::back_inserter(faces), std::back_inserter(added)));
     }
     if (!faces.empty()) patches.push_back(std::move(faces));
   }

@@ -14,8 +14,8 @@ struct HoleFillingReport {
   size_t holes = 0;
   size_t faces_added = 0;
   size_t vertices_added = 0;
-  size_t planar = 0;      // planar rims: patched in their plane, not faired
-  size_t not_faired = 0;  // non-planar patches not faired (the solve failed, or faired patches crossed)
+  size_t planar = 0;        // planar rims: patched in their plane, not faired
+  size_t not_faired = 0;    // non-planar patches not faired (the solve failed, or faired patches crossed)
   size_t extra_rounds = 0;  // fills of the smaller loops that rebuilding the first patches opened
 };
 

@@ -4,7 +4,6 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
-
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -17,8 +16,8 @@
 #include <cstdlib>
 #include <exception>
 #include <functional>
-#include <sstream>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,8 +34,9 @@ bool remove_self_intersections(SurfaceMesh& mesh) {
   fan_triangulate(mesh);
   // CGAL's autorefinement needs proper triangles (on zero-area ones it runs for minutes).
   if (const size_t left = remove_degenerate_triangles(mesh); left > 0)
-    throw PreconditionError("-fixintersections: " + std::to_string(left) +
-                            " zero-area faces could not be removed, and self-intersection removal needs proper triangles");
+    throw PreconditionError(
+        "-fixintersections: " + std::to_string(left) +
+        " zero-area faces could not be removed, and self-intersection removal needs proper triangles");
   const bool all_removed = PMP::experimental::autorefine_and_remove_self_intersections(mesh);
   mesh.collect_garbage();
   return all_removed;
@@ -83,7 +83,8 @@ bool repair_by_refilling(SurfaceMesh& mesh, size_t& replaced_faces, std::string&
     return false;  // a precondition of CGAL's repair (checked in debug builds) failed
   }
   doubles.collect_garbage();
-  if (doubles.is_empty() || PMP::does_self_intersect(doubles) || (was_closed && !CGAL::is_closed(doubles))) return false;
+  if (doubles.is_empty() || PMP::does_self_intersect(doubles) || (was_closed && !CGAL::is_closed(doubles)))
+    return false;
   replaced_faces = faces_before > doubles.number_of_faces() ? faces_before - doubles.number_of_faces() : 0;
   SurfaceMesh exact_mesh;
   std::vector<SurfaceMesh::Vertex_index> back(doubles.number_of_vertices());
@@ -232,8 +233,10 @@ bool run_bounded(SurfaceMesh& mesh, const std::string& what, const std::function
       pollfd ready{fds[0], POLLIN, 0};
       if (::poll(&ready, 1, 200) <= 0) continue;
       const ssize_t n = ::read(fds[0], buffer, sizeof buffer);
-      if (n > 0) data.append(buffer, static_cast<size_t>(n));
-      else if (n == 0 || errno != EINTR) break;
+      if (n > 0)
+        data.append(buffer, static_cast<size_t>(n));
+      else if (n == 0 || errno != EINTR)
+        break;
     }
   }
   ::close(fds[0]);
@@ -250,8 +253,8 @@ bool run_bounded(SurfaceMesh& mesh, const std::string& what, const std::function
   }
   int result = 0;
   if (kind != "OK" || !(in >> result) || !deserialize(in, mesh)) {
-    const std::string how = WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status))
-                                                : "ended without a result";
+    const std::string how =
+        WIFSIGNALED(status) ? "was killed by signal " + std::to_string(WTERMSIG(status)) : "ended without a result";
     throw PreconditionError("-fixintersections: CGAL's " + what + " " + how + " (a defect of CGAL 5.5 on this input)");
   }
   return result == 1;
@@ -286,14 +289,16 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   std::string refusal;
   try {
     if (crosses_at_coincident_vertices(surface))
-      throw PreconditionError("-fixintersections: the mesh has distinct vertices at the same point (seams, or copies "
-                              "of split non-manifold vertices) where it crosses itself, which CGAL's autorefinement "
-                              "cannot cut; -fixcracks can weld them first, or -voxelremesh h makes a watertight copy without crossings");
+      throw PreconditionError(
+          "-fixintersections: the mesh has distinct vertices at the same point (seams, or copies "
+          "of split non-manifold vertices) where it crosses itself, which CGAL's autorefinement "
+          "cannot cut; -fixcracks can weld them first, or -voxelremesh h makes a watertight copy without crossings");
     if (run_bounded(surface, "autorefinement", [](SurfaceMesh& m) { return remove_self_intersections(m); })) {
       mesh.free_of_self_intersections = true;
       return report;
     }
-    refusal = "some self-intersections could not be removed (the faces meet in a configuration that leaves no outer surface)";
+    refusal =
+        "some self-intersections could not be removed (the faces meet in a configuration that leaves no outer surface)";
   } catch (const PreconditionError&) {
     surface = input;
     throw;

@@ -12,8 +12,8 @@ struct SelfIntersectionReport {
   // The faces could not all be cut exactly, so the crossing regions were removed and refilled
   // (CGAL's local repair, in doubles): the shape changes there.
   bool refilled = false;
-  std::string why_refilled;    // why the exact cut was not possible
-  size_t refilled_faces = 0;   // net faces the refilling removed
+  std::string why_refilled;   // why the exact cut was not possible
+  size_t refilled_faces = 0;  // net faces the refilling removed
 };
 
 // Triangulates (fans) the mesh if needed, inserts every intersection edge exactly and removes the

@@ -7,10 +7,10 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
-#include <unordered_map>
-#include <unordered_set>
 #include <string>
 #include <thread>
+#include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -65,7 +65,8 @@ bool triangles_intersect(const std::vector<Point>& points, const SoupTriangle& a
     }
     const Point& p = *pa[(ra + 1) % 3];
     const Point& q = *pa[(ra + 2) % 3];
-    return CGAL::coplanar(p, q, *pa[ra], *pb[rb]) && CGAL::coplanar_orientation(p, q, *pa[ra], *pb[rb]) == CGAL::POSITIVE;
+    return CGAL::coplanar(p, q, *pa[ra], *pb[rb]) &&
+           CGAL::coplanar_orientation(p, q, *pa[ra], *pb[rb]) == CGAL::POSITIVE;
   }
   return true;  // the same three points: a duplicate triangle overlaps entirely
 }
@@ -131,7 +132,8 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
 
 // `suspect` empty: every pair is searched. Otherwise only the faces that may meet a suspect one.
 std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const std::vector<char>& suspect) {
-  const std::vector<char> searched = suspect.empty() ? std::vector<char>(mesh.num_faces(), 1) : faces_near(mesh, suspect);
+  const std::vector<char> searched =
+      suspect.empty() ? std::vector<char>(mesh.num_faces(), 1) : faces_near(mesh, suspect);
   // Weld exactly equal positions, so that faces meeting at a split non-manifold vertex count as
   // sharing it, as they did in the file.
   const size_t searched_faces = suspect.empty() ? mesh.num_faces() : std::count(searched.begin(), searched.end(), 1);
@@ -205,14 +207,15 @@ std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const 
     other.join();
     face_pairs.insert(face_pairs.end(), right_pairs.begin(), right_pairs.end());
   } else if (suspect.empty()) {
-    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), on_overlap, BoxTraits(), kScanCutoff);
+    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), on_overlap, BoxTraits(),
+                                                        kScanCutoff);
   } else {
     std::vector<Box> suspect_boxes;
     for (const Box& box : boxes)
       if (suspect[triangles[box.info()].face]) suspect_boxes.push_back(box);
     // A pair of two suspect faces is met twice, once from each side; the unique below keeps one.
-    CGAL::box_intersection_d<CGAL::Sequential_tag>(suspect_boxes.begin(), suspect_boxes.end(), boxes.begin(), boxes.end(),
-                                                    on_overlap, kScanCutoff);
+    CGAL::box_intersection_d<CGAL::Sequential_tag>(suspect_boxes.begin(), suspect_boxes.end(), boxes.begin(),
+                                                   boxes.end(), on_overlap, kScanCutoff);
   }
   std::sort(face_pairs.begin(), face_pairs.end());
   face_pairs.erase(std::unique(face_pairs.begin(), face_pairs.end()), face_pairs.end());
@@ -222,7 +225,9 @@ std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const 
 
 size_t count_self_intersections(const Mesh& mesh) { return face_pairs_meeting(mesh, {}).size(); }
 
-std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh) { return face_pairs_meeting(mesh, {}); }
+std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh) {
+  return face_pairs_meeting(mesh, {});
+}
 
 std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh, const std::vector<char>& suspect) {
   if (std::find(suspect.begin(), suspect.end(), 1) == suspect.end()) return {};
@@ -244,7 +249,8 @@ size_t count_zero_area_faces(const Mesh& mesh) {
 
 std::string zero_area_or_crossing_defect(const Mesh& mesh) {
   if (const size_t flat = count_zero_area_faces(mesh)) return std::to_string(flat) + " zero-area faces";
-  if (const size_t crossings = count_self_intersections(mesh)) return std::to_string(crossings) + " crossing face pairs";
+  if (const size_t crossings = count_self_intersections(mesh))
+    return std::to_string(crossings) + " crossing face pairs";
   return "";
 }
 

@@ -6,10 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
-
-#include <cmath>
 
 #include "approx/mesh/mesh.h"
 #include "approx/surfaces/primitive_shapes.h"
@@ -38,7 +37,8 @@ inline ::testing::AssertionResult is_valid(const Mesh& m) {
   for (Index h = 0; h < nh; ++h) {
     if (m.next(h) >= nh || m.prev(h) >= nh) return fail("halfedge " + std::to_string(h) + " has no next/prev");
     if (m.prev(m.next(h)) != h) return fail("prev(next(h)) != h at " + std::to_string(h));
-    if (m.from_vertex(m.next(h)) != m.to_vertex(h)) return fail("next(h) does not start where h ends at " + std::to_string(h));
+    if (m.from_vertex(m.next(h)) != m.to_vertex(h))
+      return fail("next(h) does not start where h ends at " + std::to_string(h));
     if (m.to_vertex(h) == m.from_vertex(h)) return fail("halfedge " + std::to_string(h) + " is a loop");
     if (m.is_boundary_halfedge(h) && m.is_boundary_halfedge(Mesh::opposite(h))) return fail("an edge with no face");
     if (m.face(h) != m.face(m.next(h))) return fail("next(h) in another face at " + std::to_string(h));
@@ -73,7 +73,8 @@ inline Mesh sphere_with_hole(int frequency, double hole_width) {
     for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k) c += soup.points[soup.face_vertices[k]];
     c = c / soup.face_size(f);
     if (std::hypot(c.x, c.y) < hole_width / 2 && c.z > 0) continue;
-    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k) kept.face_vertices.push_back(soup.face_vertices[k]);
+    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k)
+      kept.face_vertices.push_back(soup.face_vertices[k]);
     kept.close_face();
   }
   return Mesh::from_soup(kept);

@@ -27,7 +27,7 @@ class Camera {
   // 50 degrees, vertical: from 2.5 radii the bounding sphere spans 2 asin(1 / 2.5) = 47.2
   // degrees, so every mesh fits in the first frame.
   static constexpr double kFieldOfView = 0.872664625997165;
-  static constexpr double kStartDistance = 2.5;              // x radius
+  static constexpr double kStartDistance = 2.5;  // x radius
 
   // Looks down -z at the centre of the box from 2.5 x its radius, +y up.
   void frame(const BoundingBox& box);

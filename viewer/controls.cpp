@@ -32,21 +32,48 @@ double next_crease_angle(double degrees) {
 void Controls::on_key(int key, int action, int /*mods*/) {
   if (action != GLFW_PRESS) return;
   switch (key) {  // GLFW reports letters by key, so either case arrives as the same code
-    case GLFW_KEY_F: display.faces = !display.faces; break;
-    case GLFW_KEY_S: display.smooth = !display.smooth; break;
-    case GLFW_KEY_A: display.crease_degrees = next_crease_angle(display.crease_degrees); break;
-    case GLFW_KEY_E: display.edges = !display.edges; break;
-    case GLFW_KEY_V: display.vertices = !display.vertices; break;
-    case GLFW_KEY_I: display.vertex_ids = !display.vertex_ids; break;
-    case GLFW_KEY_N: display.normals = !display.normals; break;
-    case GLFW_KEY_C: display.curvature = !display.curvature; break;
-    case GLFW_KEY_B: display.bounding_box = !display.bounding_box; break;
-    case GLFW_KEY_P: display.show_pick = !display.show_pick; break;
-    case GLFW_KEY_SPACE: pick_at_cursor(); break;
-    case GLFW_KEY_F1: screenshot_requested = true; break;
+    case GLFW_KEY_F:
+      display.faces = !display.faces;
+      break;
+    case GLFW_KEY_S:
+      display.smooth = !display.smooth;
+      break;
+    case GLFW_KEY_A:
+      display.crease_degrees = next_crease_angle(display.crease_degrees);
+      break;
+    case GLFW_KEY_E:
+      display.edges = !display.edges;
+      break;
+    case GLFW_KEY_V:
+      display.vertices = !display.vertices;
+      break;
+    case GLFW_KEY_I:
+      display.vertex_ids = !display.vertex_ids;
+      break;
+    case GLFW_KEY_N:
+      display.normals = !display.normals;
+      break;
+    case GLFW_KEY_C:
+      display.curvature = !display.curvature;
+      break;
+    case GLFW_KEY_B:
+      display.bounding_box = !display.bounding_box;
+      break;
+    case GLFW_KEY_P:
+      display.show_pick = !display.show_pick;
+      break;
+    case GLFW_KEY_SPACE:
+      pick_at_cursor();
+      break;
+    case GLFW_KEY_F1:
+      screenshot_requested = true;
+      break;
     case GLFW_KEY_Q:
-    case GLFW_KEY_ESCAPE: quit_requested = true; break;
-    default: break;
+    case GLFW_KEY_ESCAPE:
+      quit_requested = true;
+      break;
+    default:
+      break;
   }
 }
 
@@ -69,10 +96,17 @@ void Controls::on_cursor(double x, double y) {
   cursor_x_ = x;
   cursor_y_ = y;
   switch (drag_) {
-    case Drag::Rotate: camera.rotate(dx, dy, width_, height_); break;
-    case Drag::Zoom: camera.zoom(dy, height_); break;
-    case Drag::Pan: camera.pan(dx, dy, height_); break;
-    case Drag::None: break;
+    case Drag::Rotate:
+      camera.rotate(dx, dy, width_, height_);
+      break;
+    case Drag::Zoom:
+      camera.zoom(dy, height_);
+      break;
+    case Drag::Pan:
+      camera.pan(dx, dy, height_);
+      break;
+    case Drag::None:
+      break;
   }
 }
 
@@ -84,8 +118,8 @@ void Controls::pick_at_cursor() {
     out_ << "no face under the cursor\n";
     return;
   }
-  out_ << "face " << pick->face << ": area " << pick->area << ", hit point (" << pick->point.x << ", " << pick->point.y << ", "
-       << pick->point.z << ")\n";
+  out_ << "face " << pick->face << ": area " << pick->area << ", hit point (" << pick->point.x << ", " << pick->point.y
+       << ", " << pick->point.z << ")\n";
   out_.flush();
 }
 

@@ -50,7 +50,7 @@ class Controls {
   Camera camera;
   std::optional<Pick> pick;
   bool quit_requested = false;
-  bool screenshot_requested = false;  // F1; the window loop writes imageN.png
+  bool screenshot_requested = false;       // F1; the window loop writes imageN.png
   bool operations_menu_requested = false;  // the right button: the window loop opens the menu
   int width() const { return width_; }
   int height() const { return height_; }

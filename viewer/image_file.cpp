@@ -1,10 +1,10 @@
 #include "viewer/image_file.h"
 
+#include <stb_image_write.h>
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <cctype>
-#include <stb_image_write.h>
 
 #include "approx/common/errors.h"
 #include "approx/io/file_access.h"
@@ -20,7 +20,8 @@ void append_to_string(void* context, void* data, int size) {
 ImageFormat image_format_for(const std::string& path) {
   const size_t dot = path.find_last_of('.');
   std::string ext = dot == std::string::npos ? "" : path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == "png") return ImageFormat::Png;
   if (ext == "jpg" || ext == "jpeg") return ImageFormat::Jpeg;
   if (ext == "ppm") return ImageFormat::Ppm;
@@ -33,8 +34,12 @@ void write_image(const std::string& path, int width, int height, const std::vect
   std::string encoded;
   bool ok = true;
   switch (image_format_for(path)) {
-    case ImageFormat::Png: ok = stbi_write_png_to_func(append_to_string, &encoded, width, height, 3, rgb.data(), width * 3) != 0; break;
-    case ImageFormat::Jpeg: ok = stbi_write_jpg_to_func(append_to_string, &encoded, width, height, 3, rgb.data(), 95) != 0; break;
+    case ImageFormat::Png:
+      ok = stbi_write_png_to_func(append_to_string, &encoded, width, height, 3, rgb.data(), width * 3) != 0;
+      break;
+    case ImageFormat::Jpeg:
+      ok = stbi_write_jpg_to_func(append_to_string, &encoded, width, height, 3, rgb.data(), 95) != 0;
+      break;
     case ImageFormat::Ppm:
       encoded = "P6\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
       encoded.append(reinterpret_cast<const char*>(rgb.data()), rgb.size());

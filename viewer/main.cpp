@@ -5,14 +5,14 @@
 #include <epoxy/gl.h>
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
 
 #include <cctype>
-#include <cstdlib>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <string>
@@ -58,7 +58,7 @@ const char* const kUsage =
 
 struct Arguments {
   std::string input, output_image, output_mesh;
-  std::string keys;  // pressed before the first frame, e.g. "EC": edges and curvature
+  std::string keys;      // pressed before the first frame, e.g. "EC": edges and curvature
   int image_size = 800;  // of -output_image, square
   bool exit_immediately = false, verbose = false, help = false;
 };
@@ -75,10 +75,14 @@ Arguments parse(int argc, char** argv) {
       a.help = true;
       return a;
     }
-    if (arg == "-output_image") a.output_image = value();
-    else if (arg == "-output_mesh") a.output_mesh = value();
-    else if (arg == "-exit_immediately") a.exit_immediately = true;
-    else if (arg == "-keys") a.keys = value();
+    if (arg == "-output_image")
+      a.output_image = value();
+    else if (arg == "-output_mesh")
+      a.output_mesh = value();
+    else if (arg == "-exit_immediately")
+      a.exit_immediately = true;
+    else if (arg == "-keys")
+      a.keys = value();
     else if (arg == "-image_size") {
       const std::string text = value();
       char* end = nullptr;
@@ -86,15 +90,22 @@ Arguments parse(int argc, char** argv) {
       if (text.empty() || *end != '\0' || size < 16 || size > 8192)
         throw UsageError("-image_size: expected a whole number of pixels from 16 to 8192, got '" + text + "'");
       a.image_size = static_cast<int>(size);
-    }
-    else if (arg == "-v") a.verbose = true;
-    else if (arg.size() > 1 && arg[0] == '-') throw UsageError("unknown option '" + arg + "'");
-    else if (a.input.empty()) a.input = arg;
-    else throw UsageError("unexpected argument '" + arg + "' (only IN is given without a leading '-')");
+    } else if (arg == "-v")
+      a.verbose = true;
+    else if (arg.size() > 1 && arg[0] == '-')
+      throw UsageError("unknown option '" + arg + "'");
+    else if (a.input.empty())
+      a.input = arg;
+    else
+      throw UsageError("unexpected argument '" + arg + "' (only IN is given without a leading '-')");
   }
-  if (a.input.empty()) throw UsageError("expected IN (usage: meshview IN [-output_image IMG] [-output_mesh OUT] [-exit_immediately] [-keys LETTERS] [-image_size N] [-v])");
+  if (a.input.empty())
+    throw UsageError(
+        "expected IN (usage: meshview IN [-output_image IMG] [-output_mesh OUT] [-exit_immediately] [-keys LETTERS] "
+        "[-image_size N] [-v])");
   for (const char c : a.keys)
-    if (!std::isalpha(static_cast<unsigned char>(c))) throw UsageError(std::string("-keys: '") + c + "' is not a letter key");
+    if (!std::isalpha(static_cast<unsigned char>(c)))
+      throw UsageError(std::string("-keys: '") + c + "' is not a letter key");
   if (!a.output_image.empty()) image_format_for(a.output_image);
   return a;
 }
@@ -156,8 +167,8 @@ int run(int argc, char** argv) {
   Mesh mesh = read_mesh(args.input, &repairs);
   if (args.verbose) {
     std::cerr << "meshview: read " << args.input << ": " << std::fixed << std::setprecision(3)
-              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s -> " << mesh.num_vertices()
-              << " vertices, " << mesh.num_faces() << " faces" << std::defaultfloat << "\n";
+              << std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() << " s -> "
+              << mesh.num_vertices() << " vertices, " << mesh.num_faces() << " faces" << std::defaultfloat << "\n";
     if (repairs.any_repair()) std::cerr << "meshview: " << args.input << ": repaired: " << repairs.summary() << "\n";
   }
   Session session(std::move(mesh), args.verbose);
@@ -176,8 +187,10 @@ int run(int argc, char** argv) {
     auto report_start = std::chrono::steady_clock::now();
     while (!glfwWindowShouldClose(window.handle()) && !controls.quit_requested) {
       // Sleep between events, but keep drawing while an operation runs (its progress moves).
-      if (session.running()) glfwWaitEventsTimeout(0.1);
-      else glfwWaitEventsTimeout(0.5);
+      if (session.running())
+        glfwWaitEventsTimeout(0.1);
+      else
+        glfwWaitEventsTimeout(0.5);
       int fb_width, fb_height;
       window.framebuffer_size(fb_width, fb_height);
       ImGui_ImplOpenGL3_NewFrame();
@@ -196,8 +209,8 @@ int run(int argc, char** argv) {
         ++frames;
         if (now - report_start > std::chrono::seconds(3)) {
           std::cerr << "meshview: " << frames << " frames drawn in " << std::fixed << std::setprecision(1)
-                    << 1000 * drawing_seconds / frames << " ms each on average (" << session.mesh().num_faces() << " faces)"
-                    << std::defaultfloat << "\n";
+                    << 1000 * drawing_seconds / frames << " ms each on average (" << session.mesh().num_faces()
+                    << " faces)" << std::defaultfloat << "\n";
           frames = 0;
           drawing_seconds = 0;
           report_start = now;
@@ -218,7 +231,9 @@ int run(int argc, char** argv) {
     session.wait();
     session.poll();
   }
-  if (!args.output_image.empty()) write_image(args.output_image, args.image_size, args.image_size, render_image(args.image_size, renderer, session, controls));
+  if (!args.output_image.empty())
+    write_image(args.output_image, args.image_size, args.image_size,
+                render_image(args.image_size, renderer, session, controls));
   if (!args.output_mesh.empty()) session.save(args.output_mesh);
   return 0;
 }

@@ -64,7 +64,8 @@ void OperationsPanel::draw(Session& session, Controls& controls) {
     ImGui::SameLine(160);
     ImGui::Checkbox("smooth (S)", &d.smooth);
     float crease = static_cast<float>(d.crease_degrees);
-    if (ImGui::SliderFloat("sharp edges (A)", &crease, 0, 180, crease >= 180 ? "off" : "%.0f deg")) d.crease_degrees = crease;
+    if (ImGui::SliderFloat("sharp edges (A)", &crease, 0, 180, crease >= 180 ? "off" : "%.0f deg"))
+      d.crease_degrees = crease;
     ImGui::Checkbox("edges (E)", &d.edges);
     ImGui::SameLine(160);
     ImGui::Checkbox("vertices (V)", &d.vertices);
@@ -101,8 +102,11 @@ void OperationsPanel::draw(Session& session, Controls& controls) {
           ImGui::EndCombo();
         }
       } else {
-        const char* hint = param.type == cli::ParamType::File ? "path of a mesh" : param.type == cli::ParamType::Int ? "integer" : "number";
-        if (ImGui::InputTextWithHint(param.name.c_str(), hint, &words[p], ImGuiInputTextFlags_EnterReturnsTrue) && !session.running())
+        const char* hint = param.type == cli::ParamType::File  ? "path of a mesh"
+                           : param.type == cli::ParamType::Int ? "integer"
+                                                               : "number";
+        if (ImGui::InputTextWithHint(param.name.c_str(), hint, &words[p], ImGuiInputTextFlags_EnterReturnsTrue) &&
+            !session.running())
           run_selected(session);
       }
       ImGui::PopID();
@@ -118,9 +122,11 @@ void OperationsPanel::draw(Session& session, Controls& controls) {
       const double fraction = session.progress_fraction();
       const std::string label = session.progress_label();
       char overlay[160];
-      std::snprintf(overlay, sizeof overlay, "-%s %.1f s %s", session.running_operation().c_str(), session.running_seconds(), label.c_str());
+      std::snprintf(overlay, sizeof overlay, "-%s %.1f s %s", session.running_operation().c_str(),
+                    session.running_seconds(), label.c_str());
       // Operations without a progress hook show a bar that sweeps, so a long one still looks alive.
-      const float shown = fraction >= 0 ? static_cast<float>(fraction) : static_cast<float>(std::fmod(session.running_seconds(), 1.0));
+      const float shown =
+          fraction >= 0 ? static_cast<float>(fraction) : static_cast<float>(std::fmod(session.running_seconds(), 1.0));
       ImGui::ProgressBar(shown, ImVec2(-1, 0), overlay);
     }
   }
@@ -137,7 +143,8 @@ void OperationsPanel::draw(Session& session, Controls& controls) {
     }
   }
   for (const std::string& m : messages_) ImGui::TextWrapped("%s", m.c_str());
-  if (!session.reports().empty() && ImGui::CollapsingHeader("reports")) ImGui::TextUnformatted(session.reports().c_str());
+  if (!session.reports().empty() && ImGui::CollapsingHeader("reports"))
+    ImGui::TextUnformatted(session.reports().c_str());
   ImGui::End();
 }
 
@@ -156,7 +163,8 @@ void draw_overlays(const Session& session, const Controls& controls, const Rende
     constexpr int kSteps = 40;
     for (int i = 0; i < kSteps; ++i) {
       const double t = -1 + 2.0 * (i + 0.5) / kSteps;
-      draw->AddRectFilled(ImVec2(x0 + w * i / kSteps, y0), ImVec2(x0 + w * (i + 1) / kSteps + 1, y0 + h), to_imgui(diverging_colour(t)));
+      draw->AddRectFilled(ImVec2(x0 + w * i / kSteps, y0), ImVec2(x0 + w * (i + 1) / kSteps + 1, y0 + h),
+                          to_imgui(diverging_colour(t)));
     }
     char text[160];
     std::snprintf(text, sizeof text, "%.3g", c.negative_range);
@@ -166,7 +174,8 @@ void draw_overlays(const Session& session, const Controls& controls, const Rende
     draw->AddText(ImVec2(x0 + w - ImGui::CalcTextSize(text).x, y0 + h + 2), IM_COL32(230, 230, 230, 255), text);
     std::snprintf(text, sizeof text, "Gaussian curvature: min %.3g, max %.3g", c.min, c.max);
     if (ImGui::CalcTextSize(text).x > width - 8) std::snprintf(text, sizeof text, "min %.3g, max %.3g", c.min, c.max);
-    draw->AddText(ImVec2(std::max(4.0f, x0 + w - ImGui::CalcTextSize(text).x), y0 - 16), IM_COL32(230, 230, 230, 255), text);
+    draw->AddText(ImVec2(std::max(4.0f, x0 + w - ImGui::CalcTextSize(text).x), y0 - 16), IM_COL32(230, 230, 230, 255),
+                  text);
   }
 }
 

@@ -9,7 +9,7 @@ namespace meshpro::viewer {
 
 struct Pick {
   Index face = kInvalid;
-  Vec3 point;      // where the ray meets the face
+  Vec3 point;  // where the ray meets the face
   double area = 0;
 };
 

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "approx/mesh/bounding_box.h"
 #include "approx/analysis/normals_curvature.h"
+#include "approx/mesh/bounding_box.h"
 
 namespace meshpro::viewer {
 
@@ -139,7 +139,8 @@ Renderer::Renderer() {
   glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
   for (GLuint attribute = 0; attribute < 3; ++attribute) {
     glEnableVertexAttribArray(attribute);
-    glVertexAttribPointer(attribute, 3, GL_FLOAT, GL_FALSE, 9 * sizeof(float), reinterpret_cast<void*>(3 * attribute * sizeof(float)));
+    glVertexAttribPointer(attribute, 3, GL_FLOAT, GL_FALSE, 9 * sizeof(float),
+                          reinterpret_cast<void*>(3 * attribute * sizeof(float)));
   }
   glBindVertexArray(line_vao_);
   glBindBuffer(GL_ARRAY_BUFFER, line_buffer_);
@@ -189,12 +190,15 @@ void Renderer::upload(const Mesh& mesh, double crease_degrees) {
   }
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vertex_buffer_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertices.size() * sizeof(float)), vertices.data(),
+               GL_STATIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, triangle_buffer_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(GLuint)), triangles.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(triangles.size() * sizeof(GLuint)), triangles.data(),
+               GL_STATIC_DRAW);
   glBindVertexArray(0);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, edge_buffer_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(GLuint)), edges.data(), GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(edges.size() * sizeof(GLuint)), edges.data(),
+               GL_STATIC_DRAW);
   triangle_indices_ = triangles.size();
   edge_indices_ = edges.size();
 }
@@ -312,7 +316,8 @@ void Renderer::draw(const Session& session, const Controls& controls, int width,
   glUseProgram(0);
 }
 
-std::vector<Renderer::Label> Renderer::visible_vertex_labels(const Session& session, const Controls& controls, size_t limit) const {
+std::vector<Renderer::Label> Renderer::visible_vertex_labels(const Session& session, const Controls& controls,
+                                                             size_t limit) const {
   const Mesh& mesh = session.mesh();
   std::vector<Label> labels;
   const int width = controls.width(), height = controls.height();
@@ -346,7 +351,8 @@ OffscreenTarget::OffscreenTarget(int width, int height) : width_(width), height_
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (status != GL_FRAMEBUFFER_COMPLETE) throw std::runtime_error("the offscreen framebuffer is incomplete (OpenGL status " + std::to_string(status) + ")");
+  if (status != GL_FRAMEBUFFER_COMPLETE)
+    throw std::runtime_error("the offscreen framebuffer is incomplete (OpenGL status " + std::to_string(status) + ")");
 }
 
 OffscreenTarget::~OffscreenTarget() {
@@ -371,7 +377,8 @@ std::vector<uint8_t> read_pixels(int width, int height) {
   std::vector<uint8_t> flipped(rows.size());
   const size_t stride = static_cast<size_t>(width) * 3;
   for (int y = 0; y < height; ++y)
-    std::copy_n(rows.begin() + static_cast<long>(y * stride), stride, flipped.begin() + static_cast<long>((height - 1 - y) * stride));
+    std::copy_n(rows.begin() + static_cast<long>(y * stride), stride,
+                flipped.begin() + static_cast<long>((height - 1 - y) * stride));
   return flipped;
 }
 

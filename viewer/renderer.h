@@ -55,8 +55,8 @@ class OffscreenTarget {
   ~OffscreenTarget();
   OffscreenTarget(const OffscreenTarget&) = delete;
   OffscreenTarget& operator=(const OffscreenTarget&) = delete;
-  void bind();                      // subsequent drawing goes here
-  std::vector<uint8_t> read();      // and unbinds
+  void bind();                  // subsequent drawing goes here
+  std::vector<uint8_t> read();  // and unbinds
   int width() const { return width_; }
   int height() const { return height_; }
 

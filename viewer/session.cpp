@@ -5,8 +5,8 @@
 #include <iostream>
 
 #include "approx/common/errors.h"
-#include "approx/io/mesh_io.h"
 #include "approx/common/progress.h"
+#include "approx/io/mesh_io.h"
 #include "cli/pipeline.h"
 
 namespace meshpro::viewer {

@@ -12,7 +12,8 @@ class Window {
  public:
   // Throws meshpro::Error (exit 2) when there is no display or no OpenGL 3.3, naming what to do.
   // `install_callbacks` sets the window's own GLFW callbacks; ImGui's are put in front of them.
-  Window(int width, int height, const std::string& title, bool visible, const std::function<void(GLFWwindow*)>& install_callbacks);
+  Window(int width, int height, const std::string& title, bool visible,
+         const std::function<void(GLFWwindow*)>& install_callbacks);
   ~Window();
   Window(const Window&) = delete;
   Window& operator=(const Window&) = delete;

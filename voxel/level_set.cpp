@@ -21,12 +21,12 @@
 #include <optional>
 #include <vector>
 
-#include "approx/mesh/bounding_box.h"
-#include "approx/analysis/normals_curvature.h"
 #include "approx/analysis/components.h"
+#include "approx/analysis/normals_curvature.h"
+#include "approx/analysis/winding_number.h"
 #include "approx/common/errors.h"
 #include "approx/common/progress.h"
-#include "approx/analysis/winding_number.h"
+#include "approx/mesh/bounding_box.h"
 
 namespace meshpro::voxel {
 
@@ -77,7 +77,10 @@ class MeshAdapter {
   }
 
  private:
-  struct Polygon { Index face; Index fan; };
+  struct Polygon {
+    Index face;
+    Index fan;
+  };
   const Mesh& mesh_;
   const double inverse_voxel_;
   std::vector<Polygon> polygons_;
@@ -104,7 +107,7 @@ void sign_by_winding_number(openvdb::FloatGrid& grid, const Mesh& mesh) {
   const WindingNumber winding(mesh);
   const openvdb::math::Transform& transform = grid.transform();
   openvdb::tree::LeafManager<openvdb::FloatTree> leaves(grid.tree());
-  leaves.foreach([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
+  leaves.foreach ([&](openvdb::FloatTree::LeafNodeType& leaf, size_t) {
     for (auto it = leaf.beginValueOn(); it; ++it) {
       const openvdb::Vec3d p = transform.indexToWorld(it.getCoord());
       if (std::abs(winding(Vec3{p.x(), p.y(), p.z()})) >= 0.5) it.setValue(-std::abs(*it));
@@ -155,7 +158,7 @@ size_t correct_signs_by_nearest_polygon(openvdb::FloatGrid& grid, const openvdb:
   const float on_surface = static_cast<float>(kOnSurface * grid.voxelSize()[0]);
   tbb::concurrent_vector<std::pair<Leaf*, openvdb::Index>> disputed;
   openvdb::tree::LeafManager<openvdb::FloatTree> leaves(grid.tree());
-  leaves.foreach([&](Leaf& leaf, size_t) {
+  leaves.foreach ([&](Leaf& leaf, size_t) {
     const auto* polygons = nearest_polygon.tree().probeConstLeaf(leaf.origin());
     if (!polygons) return;
     for (auto it = leaf.beginValueOn(); it; ++it) {
@@ -208,7 +211,8 @@ size_t drop_slivers(Mesh& mesh, double min_volume) {
     const Index h0 = mesh.face_halfedge(f);
     const Vec3& p = mesh.position(mesh.to_vertex(h0));
     for (Index h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h))
-      six_volume[component[f]] += dot(p, cross(mesh.position(mesh.to_vertex(h)), mesh.position(mesh.to_vertex(mesh.next(h)))));
+      six_volume[component[f]] +=
+          dot(p, cross(mesh.position(mesh.to_vertex(h)), mesh.position(mesh.to_vertex(mesh.next(h)))));
   }
   size_t dropped = 0;
   for (double& v : six_volume) dropped += std::abs(v) / 6 < min_volume;
@@ -268,7 +272,8 @@ LevelSet::LevelSet(const Mesh& mesh, const LevelSetOptions& options) : impl_(std
     openvdb::Int32Grid nearest_polygon;
     impl_->grid = openvdb::tools::meshToVolume<openvdb::FloatGrid>(
         interrupter, adapter, *transform, static_cast<float>(options.exterior_band),
-        static_cast<float>(options.interior_band), openvdb::tools::DISABLE_INTERSECTING_VOXEL_REMOVAL, &nearest_polygon);
+        static_cast<float>(options.interior_band), openvdb::tools::DISABLE_INTERSECTING_VOXEL_REMOVAL,
+        &nearest_polygon);
     impl_->resigned_voxels = correct_signs_by_nearest_polygon(*impl_->grid, nearest_polygon, adapter, mesh);
   } else {
     // The distance field is unsigned (one band width), the sign comes from the winding number.
@@ -297,9 +302,15 @@ void LevelSet::combine(LevelSet& other, BooleanOp op) {
   openvdb::FloatGrid& a = *impl_->grid;
   openvdb::FloatGrid& b = *other.impl_->grid;
   switch (op) {
-    case BooleanOp::Union: openvdb::tools::csgUnion(a, b); break;
-    case BooleanOp::Intersection: openvdb::tools::csgIntersection(a, b); break;
-    case BooleanOp::Difference: openvdb::tools::csgDifference(a, b); break;
+    case BooleanOp::Union:
+      openvdb::tools::csgUnion(a, b);
+      break;
+    case BooleanOp::Intersection:
+      openvdb::tools::csgIntersection(a, b);
+      break;
+    case BooleanOp::Difference:
+      openvdb::tools::csgDifference(a, b);
+      break;
   }
 }
 
@@ -315,8 +326,10 @@ Mesh LevelSet::extract(const ExtractionOptions& options, ExtractionReport* repor
   soup.points.reserve(points.size());
   for (const openvdb::Vec3s& p : points) soup.points.push_back({p.x(), p.y(), p.z()});
   auto add = [&](std::initializer_list<unsigned> corners) {
-    if (reverse) soup.face_vertices.insert(soup.face_vertices.end(), std::rbegin(corners), std::rend(corners));
-    else soup.face_vertices.insert(soup.face_vertices.end(), corners.begin(), corners.end());
+    if (reverse)
+      soup.face_vertices.insert(soup.face_vertices.end(), std::rbegin(corners), std::rend(corners));
+    else
+      soup.face_vertices.insert(soup.face_vertices.end(), corners.begin(), corners.end());
     soup.close_face();
   };
   for (const openvdb::Vec3I& t : triangles) add({t[0], t[1], t[2]});
@@ -326,8 +339,10 @@ Mesh LevelSet::extract(const ExtractionOptions& options, ExtractionReport* repor
       continue;
     }
     const double d02 = (points[q[0]] - points[q[2]]).lengthSqr(), d13 = (points[q[1]] - points[q[3]]).lengthSqr();
-    if (d02 <= d13) add({q[0], q[1], q[2]}), add({q[0], q[2], q[3]});
-    else add({q[0], q[1], q[3]}), add({q[1], q[2], q[3]});
+    if (d02 <= d13)
+      add({q[0], q[1], q[2]}), add({q[0], q[2], q[3]});
+    else
+      add({q[0], q[1], q[3]}), add({q[1], q[2], q[3]});
   }
   ExtractionReport local;
   ExtractionReport& report = report_out ? *report_out : local;
@@ -367,7 +382,8 @@ double available_memory_bytes() {
   }
   std::ifstream meminfo("/proc/meminfo");
   for (std::string line; std::getline(meminfo, line);)
-    if (line.rfind("MemAvailable:", 0) == 0) available = std::min(available, std::atof(line.c_str() + 13) * 1024);  // kB
+    if (line.rfind("MemAvailable:", 0) == 0)
+      available = std::min(available, std::atof(line.c_str() + 13) * 1024);  // kB
   std::ifstream limit("/sys/fs/cgroup/memory.max"), usage("/sys/fs/cgroup/memory.current");
   double max_bytes, current_bytes;
   if (limit >> max_bytes && usage >> current_bytes) available = std::min(available, max_bytes - current_bytes);

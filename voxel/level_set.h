@@ -18,24 +18,24 @@ enum class Signing {
 const char* signing_name(Signing signing);
 
 struct LevelSetOptions {
-  double voxel_size = 0;        // voxel edge, absolute units
-  double exterior_band = 3;     // narrow-band width outside the surface, in voxels
-  double interior_band = 3;     // and inside it
-  std::string progress_label;   // shown on a terminal while rasterizing ("" for none)
+  double voxel_size = 0;       // voxel edge, absolute units
+  double exterior_band = 3;    // narrow-band width outside the surface, in voxels
+  double interior_band = 3;    // and inside it
+  std::string progress_label;  // shown on a terminal while rasterizing ("" for none)
 };
 
 struct ExtractionOptions {
-  double isovalue = 0;    // world units: the surface at this signed distance
-  double adaptivity = 0;  // 0: one polygon per surface cell; up to 1: merges flat regions
+  double isovalue = 0;       // world units: the surface at this signed distance
+  double adaptivity = 0;     // 0: one polygon per surface cell; up to 1: merges flat regions
   bool triangulate = false;  // split quads along their shorter diagonal
 };
 
 struct ExtractionReport {
-  size_t split_vertices = 0;  // pinched vertices split apart
-  size_t boundary_edges = 0;  // of the isosurface; 0 when it is closed
-  size_t dropped_slivers = 0; // components enclosing less than a quarter voxel, dropped
-  double volume = 0;          // enclosed by the surface (slivers enclose next to nothing)
-  BuildReport build;          // what building the mesh from OpenVDB's polygons repaired
+  size_t split_vertices = 0;   // pinched vertices split apart
+  size_t boundary_edges = 0;   // of the isosurface; 0 when it is closed
+  size_t dropped_slivers = 0;  // components enclosing less than a quarter voxel, dropped
+  double volume = 0;           // enclosed by the surface (slivers enclose next to nothing)
+  BuildReport build;           // what building the mesh from OpenVDB's polygons repaired
 };
 
 class LevelSet {

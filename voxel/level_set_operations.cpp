@@ -7,8 +7,8 @@
 #include <memory>
 #include <optional>
 
-#include "approx/mesh/bounding_box.h"
 #include "approx/common/errors.h"
+#include "approx/mesh/bounding_box.h"
 
 namespace meshpro::voxel {
 
@@ -29,8 +29,10 @@ class StageTimer {
 
 std::string memory_size(double bytes) {
   char text[32];
-  if (bytes < 1e9) std::snprintf(text, sizeof text, "%.0f MB", bytes / 1e6);
-  else std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
+  if (bytes < 1e9)
+    std::snprintf(text, sizeof text, "%.0f MB", bytes / 1e6);
+  else
+    std::snprintf(text, sizeof text, "%.1f GB", bytes / 1e9);
   return text;
 }
 
@@ -109,8 +111,7 @@ std::optional<Mesh> extract_checked(const LevelSet& level_set, double isovalue, 
     if (report.rejected.empty()) report.rejected = defect;
   }
   throw PreconditionError(s.operation + ": every isosurface extracted (" + std::to_string(report.extractions) +
-                          ", at isovalues up to a quarter voxel apart) has " + defect +
-                          "; try another -voxelsize");
+                          ", at isovalues up to a quarter voxel apart) has " + defect + "; try another -voxelsize");
 }
 
 // Rasterizes the operands, combines them in order with `ops` (one fewer than operands), and
@@ -161,7 +162,8 @@ Mesh run_pipeline(const std::vector<Operand>& operands, const std::vector<Boolea
 void check_settings(const VoxelSettings& s) {
   if (!(s.voxel_size > 0) || !std::isfinite(s.voxel_size))
     throw PreconditionError(s.operation + ": the voxel size must be positive and finite");
-  if (!(s.adaptivity >= 0 && s.adaptivity <= 1)) throw PreconditionError(s.operation + ": adaptivity must be in [0, 1]");
+  if (!(s.adaptivity >= 0 && s.adaptivity <= 1))
+    throw PreconditionError(s.operation + ": adaptivity must be in [0, 1]");
 }
 }  // namespace
 
@@ -178,7 +180,8 @@ std::string VoxelReport::summary() const {
     s += "; " + std::to_string(resigned_voxels) + " voxels in crevices the flood fill missed signed by winding number";
   if (split_vertices) s += "; " + std::to_string(split_vertices) + " pinched vertices split";
   if (dropped_slivers) s += "; " + std::to_string(dropped_slivers) + " sliver shells enclosing no voxel dropped";
-  if (band_widening > 1) s += "; narrow band widened " + std::to_string(static_cast<int>(band_widening)) + "x to close holes";
+  if (band_widening > 1)
+    s += "; narrow band widened " + std::to_string(static_cast<int>(band_widening)) + "x to close holes";
   if (!rejected.empty()) {
     s += "; extracted " + std::to_string(extractions) + " times until clean (the first had " + rejected + "), the last";
     std::snprintf(text, sizeof text, " at isovalue %+.2f voxels, adaptivity %g", isovalue_shift, adaptivity);
@@ -214,7 +217,8 @@ Mesh voxel_remesh(const Mesh& mesh, const VoxelSettings& s, VoxelReport* report)
   VoxelReport local;
   Mesh result = run_pipeline({{&mesh, "the mesh"}}, {}, 0, s, report ? *report : local);
   if (result.num_faces() == 0)
-    throw PreconditionError(s.operation + ": the mesh encloses no volume at voxel size " + std::to_string(s.voxel_size) +
+    throw PreconditionError(s.operation + ": the mesh encloses no volume at voxel size " +
+                            std::to_string(s.voxel_size) +
                             " (an open sheet, or walls thinner than a voxel); nothing to remesh, or use a smaller "
                             "-voxelsize");
   return result;

@@ -17,7 +17,8 @@ MeshReport report_mesh(const Mesh& mesh) {
   for (Index v = 0; v < mesh.num_vertices(); ++v) r.isolated_vertices += mesh.is_isolated(v);
   for (Index f = 0; f < mesh.num_faces(); ++f) ++r.faces_by_degree[mesh.face_degree(f)];
   r.box = bounding_box(mesh);
-  r.euler_characteristic = static_cast<long long>(r.vertices - r.isolated_vertices) - static_cast<long long>(r.edges) + static_cast<long long>(r.faces);
+  r.euler_characteristic = static_cast<long long>(r.vertices - r.isolated_vertices) - static_cast<long long>(r.edges) +
+                           static_cast<long long>(r.faces);
 
   // Genus per component: (2 - chi - boundary loops) / 2.
   std::vector<Index> component;

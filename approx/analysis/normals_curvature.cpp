@@ -33,7 +33,10 @@ double face_area(const Mesh& mesh, Index f) { return 0.5 * norm(face_area_vector
 Vec3 face_centroid(const Mesh& mesh, Index f) {
   Vec3 sum;
   size_t n = 0;
-  mesh.for_each_face_halfedge(f, [&](Index h) { sum += mesh.position(mesh.to_vertex(h)); ++n; });
+  mesh.for_each_face_halfedge(f, [&](Index h) {
+    sum += mesh.position(mesh.to_vertex(h));
+    ++n;
+  });
   return sum / static_cast<double>(n);
 }
 

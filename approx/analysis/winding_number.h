@@ -20,9 +20,9 @@ class WindingNumber {
 
  private:
   struct Node {
-    Vec3 center;       // area-weighted centroid of the node's triangles
-    Vec3 area_vector;  // sum of their area-weighted normals
-    double radius = 0; // of the ball around center holding all their corners
+    Vec3 center;                    // area-weighted centroid of the node's triangles
+    Vec3 area_vector;               // sum of their area-weighted normals
+    double radius = 0;              // of the ball around center holding all their corners
     uint32_t first = 0, count = 0;  // triangles [first, first + count) when a leaf
     uint32_t left = 0, right = 0;   // children when count == 0
   };

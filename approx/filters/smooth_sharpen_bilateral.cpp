@@ -66,7 +66,8 @@ void smooth_bilateral(Mesh& mesh) {
       const Vec3 to_centroid = centroids[f] - p;
       const Vec3 prediction = p + normals[f] * dot(to_centroid, normals[f]);
       const Vec3 offset = prediction - p;
-      const double w = areas[f] * std::exp(-dot(to_centroid, to_centroid) * inv_f) * std::exp(-dot(offset, offset) * inv_g);
+      const double w =
+          areas[f] * std::exp(-dot(to_centroid, to_centroid) * inv_f) * std::exp(-dot(offset, offset) * inv_g);
       sum += prediction * w;
       weights += w;
     };

@@ -13,7 +13,9 @@ class FileContents {
   ~FileContents();
   FileContents(const FileContents&) = delete;
   FileContents& operator=(const FileContents&) = delete;
-  std::string_view view() const { return mapped_ ? std::string_view(static_cast<const char*>(mapped_), size_) : std::string_view(buffer_); }
+  std::string_view view() const {
+    return mapped_ ? std::string_view(static_cast<const char*>(mapped_), size_) : std::string_view(buffer_);
+  }
 
  private:
   void* mapped_ = nullptr;

@@ -28,7 +28,9 @@ struct Luminance {
   std::vector<double> values;  // row-major, in [0, 1]
 };
 
-bool is_binary_pnm(std::string_view data) { return data.size() >= 2 && data[0] == 'P' && (data[1] == '5' || data[1] == '6'); }
+bool is_binary_pnm(std::string_view data) {
+  return data.size() >= 2 && data[0] == 'P' && (data[1] == '5' || data[1] == '6');
+}
 
 // Binary PGM and PPM (P5, P6) are decoded here, not by stb: stb 2.27 ignores the maximum value (a
 // PGM of maximum 15 comes out nearly black), reads 16-bit samples in the wrong byte order, and
@@ -100,7 +102,8 @@ Luminance decode_with_stb(std::string_view data, const std::string& name) {
     throw InputError(name + ": cannot decode image: " + stbi_failure_reason());
   const uint64_t pixel_count = uint64_t(width) * uint64_t(height);
   if (pixel_count > kMaxPixels)
-    throw InputError(name + ": image of " + std::to_string(width) + " x " + std::to_string(height) + " pixels is too large for a height field");
+    throw InputError(name + ": image of " + std::to_string(width) + " x " + std::to_string(height) +
+                     " pixels is too large for a height field");
   // Deflate expands at most 1032 times, and a JPEG spends at least a few bits on each 8 x 8 block:
   // a header declaring more pixels than that is a truncated or forged file, which stb's JPEG
   // decoder would fill rather than refuse.

@@ -18,18 +18,26 @@ std::string lowercase_extension(const std::string& path) {
   const size_t dot = path.find_last_of('.');
   if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
   std::string ext = path.substr(dot + 1);
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 
 bool format_from_extension(const std::string& ext, MeshFormat& format) {
-  if (ext == "off") format = MeshFormat::Off;
-  else if (ext == "ray") format = MeshFormat::Ray;
-  else if (ext == "obj") format = MeshFormat::Obj;
-  else if (ext == "ply") format = MeshFormat::Ply;
-  else if (ext == "stl") format = MeshFormat::Stl;
-  else if (ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "ppm") format = MeshFormat::Image;
-  else return false;
+  if (ext == "off")
+    format = MeshFormat::Off;
+  else if (ext == "ray")
+    format = MeshFormat::Ray;
+  else if (ext == "obj")
+    format = MeshFormat::Obj;
+  else if (ext == "ply")
+    format = MeshFormat::Ply;
+  else if (ext == "stl")
+    format = MeshFormat::Stl;
+  else if (ext == "png" || ext == "jpg" || ext == "jpeg" || ext == "ppm")
+    format = MeshFormat::Image;
+  else
+    return false;
   return true;
 }
 const char* kKnownExtensions = ".off, .ray, .obj, .ply, .stl";
@@ -38,7 +46,8 @@ const char* kKnownExtensions = ".off, .ray, .obj, .ply, .stl";
 MeshFormat format_for_reading(const std::string& path) {
   MeshFormat format;
   if (!format_from_extension(lowercase_extension(path), format))
-    throw InputError(path + ": unknown mesh file extension (expected " + std::string(kKnownExtensions) + ", or an image .png/.jpg/.ppm)");
+    throw InputError(path + ": unknown mesh file extension (expected " + std::string(kKnownExtensions) +
+                     ", or an image .png/.jpg/.ppm)");
   return format;
 }
 
@@ -50,7 +59,8 @@ MeshFormat format_for_writing(const std::string& path) {
   struct stat st;
   if (!known && ::stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) return MeshFormat::Off;
   if (!known || format == MeshFormat::Image)
-    throw OutputError(path + ": cannot write this extension (expected " + std::string(kKnownExtensions) + ", or - for OFF on standard output)");
+    throw OutputError(path + ": cannot write this extension (expected " + std::string(kKnownExtensions) +
+                      ", or - for OFF on standard output)");
   return format;
 }
 
@@ -59,12 +69,18 @@ PolygonSoup read_soup(const std::string& path) {
   const FileContents file(path);
   const std::string_view data = file.view();
   switch (format) {
-    case MeshFormat::Off: return parse_off(data, path);
-    case MeshFormat::Ray: return parse_ray(data, path);
-    case MeshFormat::Obj: return parse_obj(data, path);
-    case MeshFormat::Ply: return parse_ply(data, path);
-    case MeshFormat::Stl: return parse_stl(data, path);
-    case MeshFormat::Image: return parse_height_field(data, path);
+    case MeshFormat::Off:
+      return parse_off(data, path);
+    case MeshFormat::Ray:
+      return parse_ray(data, path);
+    case MeshFormat::Obj:
+      return parse_obj(data, path);
+    case MeshFormat::Ply:
+      return parse_ply(data, path);
+    case MeshFormat::Stl:
+      return parse_stl(data, path);
+    case MeshFormat::Image:
+      return parse_height_field(data, path);
   }
   throw InputError(path + ": unknown format");
 }
@@ -81,12 +97,18 @@ Mesh build_file_mesh(const PolygonSoup& soup, const std::string& path, BuildRepo
 
 std::string format_mesh(const Mesh& mesh, MeshFormat format) {
   switch (format) {
-    case MeshFormat::Off: return format_off(mesh);
-    case MeshFormat::Ray: return format_ray(mesh);
-    case MeshFormat::Obj: return format_obj(mesh);
-    case MeshFormat::Ply: return format_ply(mesh);
-    case MeshFormat::Stl: return format_stl(mesh);
-    case MeshFormat::Image: break;
+    case MeshFormat::Off:
+      return format_off(mesh);
+    case MeshFormat::Ray:
+      return format_ray(mesh);
+    case MeshFormat::Obj:
+      return format_obj(mesh);
+    case MeshFormat::Ply:
+      return format_ply(mesh);
+    case MeshFormat::Stl:
+      return format_stl(mesh);
+    case MeshFormat::Image:
+      break;
   }
   throw OutputError("images cannot be written as meshes");
 }

@@ -3,8 +3,8 @@
 #include <string>
 
 #include "approx/io/mesh_io.h"
-#include "approx/io/text_scanner.h"
 #include "approx/io/output_buffer.h"
+#include "approx/io/text_scanner.h"
 
 namespace meshpro {
 
@@ -13,8 +13,8 @@ namespace {
 int64_t resolve_index(TextScanner& in, const char* at, int64_t raw, size_t count, const char* what) {
   const int64_t index = raw > 0 ? raw - 1 : static_cast<int64_t>(count) + raw;
   if (raw == 0 || index < 0 || index >= static_cast<int64_t>(count))
-    in.fail_at(at, std::string(what) + " index " + std::to_string(raw) + " is out of range (" +
-                       std::to_string(count) + " defined so far)");
+    in.fail_at(at, std::string(what) + " index " + std::to_string(raw) + " is out of range (" + std::to_string(count) +
+                       " defined so far)");
   return index;
 }
 }  // namespace
@@ -38,8 +38,14 @@ PolygonSoup parse_obj(std::string_view data, const std::string& name) {
       vertex_normal.resize(soup.points.size(), -1);
       while (true) {
         in.skip_spaces();
-        if (in.starts_with("\\\n")) { in.advance(2); continue; }  // a line continued with '\'
-        if (in.starts_with("\\\r\n")) { in.advance(3); continue; }
+        if (in.starts_with("\\\n")) {
+          in.advance(2);
+          continue;
+        }  // a line continued with '\'
+        if (in.starts_with("\\\r\n")) {
+          in.advance(3);
+          continue;
+        }
         if (in.at_end_of_line()) break;
         const char* at = in.position();
         const int64_t v = resolve_index(in, at, in.integer("a vertex index"), soup.points.size(), "vertex");
@@ -55,9 +61,12 @@ PolygonSoup parse_obj(std::string_view data, const std::string& name) {
         }
         if (!in.at_end() && !TextScanner::is_space(*in.position()))
           in.fail(describe_token("a face vertex such as 3, 3/1, 3//2 or 3/1/2", in.token()));
-        if (n < 0) normals_consistent = false;
-        else if (vertex_normal[v] < 0) vertex_normal[v] = n;
-        else if (vertex_normal[v] != n && !(file_normals[vertex_normal[v]] == file_normals[n])) normals_consistent = false;
+        if (n < 0)
+          normals_consistent = false;
+        else if (vertex_normal[v] < 0)
+          vertex_normal[v] = n;
+        else if (vertex_normal[v] != n && !(file_normals[vertex_normal[v]] == file_normals[n]))
+          normals_consistent = false;
         soup.face_vertices.push_back(static_cast<uint32_t>(v));
       }
       soup.close_face();
@@ -68,7 +77,10 @@ PolygonSoup parse_obj(std::string_view data, const std::string& name) {
   if (normals_consistent && !file_normals.empty() && !soup.points.empty()) {
     soup.normals.resize(soup.points.size());
     for (size_t v = 0; v < soup.points.size(); ++v) {
-      if (vertex_normal[v] < 0) { soup.normals.clear(); break; }
+      if (vertex_normal[v] < 0) {
+        soup.normals.clear();
+        break;
+      }
       soup.normals[v] = file_normals[vertex_normal[v]];
     }
   }

@@ -4,8 +4,8 @@
 #include <string>
 
 #include "approx/io/mesh_io.h"
-#include "approx/io/text_scanner.h"
 #include "approx/io/output_buffer.h"
+#include "approx/io/text_scanner.h"
 
 namespace meshpro {
 
@@ -32,9 +32,13 @@ PolygonSoup parse_off(std::string_view data, const std::string& name) {
     // Texture coordinates and colours follow the point and are skipped with the rest of the line.
     if (prefix.substr(0, 2) == "ST") prefix.remove_prefix(2);
     if (!prefix.empty() && prefix[0] == 'C') prefix.remove_prefix(1);
-    if (!prefix.empty() && prefix[0] == 'N') { has_normals = true; prefix.remove_prefix(1); }
+    if (!prefix.empty() && prefix[0] == 'N') {
+      has_normals = true;
+      prefix.remove_prefix(1);
+    }
     if (!prefix.empty())
-      in.fail_at(keyword_at, "unsupported OFF variant '" + std::string(keyword) + "' (only 3D ST/C/N variants are read)");
+      in.fail_at(keyword_at,
+                 "unsupported OFF variant '" + std::string(keyword) + "' (only 3D ST/C/N variants are read)");
     if (in.at_end_of_line()) {
       in.skip_blank_lines_and_comments();
     } else if (in.starts_with("BINARY")) {
@@ -51,7 +55,8 @@ PolygonSoup parse_off(std::string_view data, const std::string& name) {
   if (has_normals) soup.normals.resize(nv);
   for (uint64_t i = 0; i < nv; ++i) {
     in.skip_blank_lines_and_comments();
-    if (in.at_end()) in.fail("the header declares " + std::to_string(nv) + " vertices but the file ends after " + std::to_string(i));
+    if (in.at_end())
+      in.fail("the header declares " + std::to_string(nv) + " vertices but the file ends after " + std::to_string(i));
     soup.points[i] = in.point("a vertex coordinate");
     if (has_normals) soup.normals[i] = in.point("a vertex normal component");
     in.skip_line();  // colours, texture coordinates and anything else after the point
@@ -60,13 +65,15 @@ PolygonSoup parse_off(std::string_view data, const std::string& name) {
   soup.face_vertices.reserve(3 * nf);
   for (uint64_t f = 0; f < nf; ++f) {
     in.skip_blank_lines_and_comments();
-    if (in.at_end()) in.fail("the header declares " + std::to_string(nf) + " faces but the file ends after " + std::to_string(f));
+    if (in.at_end())
+      in.fail("the header declares " + std::to_string(nf) + " faces but the file ends after " + std::to_string(f));
     const uint64_t n = in.count("a face's vertex count", in.remaining() / 2);
     for (uint64_t k = 0; k < n; ++k) {
       const char* at = (in.skip_spaces(), in.position());
       const int64_t v = in.integer("a vertex index");
       if (v < 0 || static_cast<uint64_t>(v) >= nv)
-        in.fail_at(at, "vertex index " + std::to_string(v) + " is out of range (the file has " + std::to_string(nv) + " vertices)");
+        in.fail_at(at, "vertex index " + std::to_string(v) + " is out of range (the file has " + std::to_string(nv) +
+                           " vertices)");
       soup.face_vertices.push_back(static_cast<uint32_t>(v));
     }
     soup.close_face();
@@ -89,7 +96,10 @@ std::string format_off(const Mesh& mesh) {
   }
   for (Index f = 0; f < mesh.num_faces(); ++f) {
     out.integer(mesh.face_degree(f));
-    mesh.for_each_face_halfedge(f, [&](Index h) { out << ' '; out.integer(mesh.to_vertex(h)); });
+    mesh.for_each_face_halfedge(f, [&](Index h) {
+      out << ' ';
+      out.integer(mesh.to_vertex(h));
+    });
     out << '\n';
   }
   return out.take();

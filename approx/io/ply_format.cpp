@@ -19,22 +19,37 @@ namespace {
 enum class Scalar { Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64 };
 
 bool parse_scalar(std::string_view s, Scalar& out) {
-  struct Name { const char* a; const char* b; Scalar t; };
-  static const Name names[] = {{"char", "int8", Scalar::Int8},      {"uchar", "uint8", Scalar::UInt8},
-                               {"short", "int16", Scalar::Int16},   {"ushort", "uint16", Scalar::UInt16},
-                               {"int", "int32", Scalar::Int32},     {"uint", "uint32", Scalar::UInt32},
+  struct Name {
+    const char* a;
+    const char* b;
+    Scalar t;
+  };
+  static const Name names[] = {{"char", "int8", Scalar::Int8},        {"uchar", "uint8", Scalar::UInt8},
+                               {"short", "int16", Scalar::Int16},     {"ushort", "uint16", Scalar::UInt16},
+                               {"int", "int32", Scalar::Int32},       {"uint", "uint32", Scalar::UInt32},
                                {"float", "float32", Scalar::Float32}, {"double", "float64", Scalar::Float64}};
   for (const Name& n : names)
-    if (s == n.a || s == n.b) { out = n.t; return true; }
+    if (s == n.a || s == n.b) {
+      out = n.t;
+      return true;
+    }
   return false;
 }
 
 size_t scalar_size(Scalar t) {
   switch (t) {
-    case Scalar::Int8: case Scalar::UInt8: return 1;
-    case Scalar::Int16: case Scalar::UInt16: return 2;
-    case Scalar::Int32: case Scalar::UInt32: case Scalar::Float32: return 4;
-    case Scalar::Float64: return 8;
+    case Scalar::Int8:
+    case Scalar::UInt8:
+      return 1;
+    case Scalar::Int16:
+    case Scalar::UInt16:
+      return 2;
+    case Scalar::Int32:
+    case Scalar::UInt32:
+    case Scalar::Float32:
+      return 4;
+    case Scalar::Float64:
+      return 8;
   }
   return 0;
 }
@@ -51,7 +66,8 @@ struct Element {
   uint64_t count = 0;
   std::vector<Property> properties;
   bool fixed_size() const {
-    for (const Property& p : properties) if (p.is_list) return false;
+    for (const Property& p : properties)
+      if (p.is_list) return false;
     return true;
   }
   size_t fixed_stride() const {
@@ -76,16 +92,46 @@ class BinaryReader {
     unsigned char b[8];
     std::memcpy(b, p_, n);
     p_ += n;
-    if (swap_) for (size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
+    if (swap_)
+      for (size_t i = 0; i < n / 2; ++i) std::swap(b[i], b[n - 1 - i]);
     switch (t) {
-      case Scalar::Int8: { int8_t v; std::memcpy(&v, b, 1); return v; }
-      case Scalar::UInt8: return b[0];
-      case Scalar::Int16: { int16_t v; std::memcpy(&v, b, 2); return v; }
-      case Scalar::UInt16: { uint16_t v; std::memcpy(&v, b, 2); return v; }
-      case Scalar::Int32: { int32_t v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::UInt32: { uint32_t v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::Float32: { float v; std::memcpy(&v, b, 4); return v; }
-      case Scalar::Float64: { double v; std::memcpy(&v, b, 8); return v; }
+      case Scalar::Int8: {
+        int8_t v;
+        std::memcpy(&v, b, 1);
+        return v;
+      }
+      case Scalar::UInt8:
+        return b[0];
+      case Scalar::Int16: {
+        int16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Scalar::UInt16: {
+        uint16_t v;
+        std::memcpy(&v, b, 2);
+        return v;
+      }
+      case Scalar::Int32: {
+        int32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::UInt32: {
+        uint32_t v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::Float32: {
+        float v;
+        std::memcpy(&v, b, 4);
+        return v;
+      }
+      case Scalar::Float64: {
+        double v;
+        std::memcpy(&v, b, 8);
+        return v;
+      }
     }
     return 0;
   }
@@ -138,13 +184,20 @@ PolygonSoup parse_ply(std::string_view data, const std::string& name) {
     if (header.at_end()) header.fail("the PLY header has no end_header line");
     const char* line_at = header.position();
     const std::string_view key = header.token();
-    if (key == "end_header") { header.skip_line(); break; }
+    if (key == "end_header") {
+      header.skip_line();
+      break;
+    }
     if (key == "format") {
       const std::string_view f = header.token();
-      if (f == "ascii") encoding = Encoding::Ascii;
-      else if (f == "binary_little_endian") encoding = Encoding::LittleEndian;
-      else if (f == "binary_big_endian") encoding = Encoding::BigEndian;
-      else header.fail_at(line_at, "unknown PLY format '" + std::string(f) + "'");
+      if (f == "ascii")
+        encoding = Encoding::Ascii;
+      else if (f == "binary_little_endian")
+        encoding = Encoding::LittleEndian;
+      else if (f == "binary_big_endian")
+        encoding = Encoding::BigEndian;
+      else
+        header.fail_at(line_at, "unknown PLY format '" + std::string(f) + "'");
       have_format = true;
     } else if (key == "element") {
       Element e;
@@ -198,8 +251,18 @@ PolygonSoup parse_ply(std::string_view data, const std::string& name) {
       const std::string& n = e.properties[i].name;
       const int k = static_cast<int>(i);
       if (is_vertex && !e.properties[i].is_list) {
-        if (n == "x") ix = k; else if (n == "y") iy = k; else if (n == "z") iz = k;
-        else if (n == "nx") inx = k; else if (n == "ny") iny = k; else if (n == "nz") inz = k;
+        if (n == "x")
+          ix = k;
+        else if (n == "y")
+          iy = k;
+        else if (n == "z")
+          iz = k;
+        else if (n == "nx")
+          inx = k;
+        else if (n == "ny")
+          iny = k;
+        else if (n == "nz")
+          inz = k;
       }
       if (is_face && e.properties[i].is_list && (n == "vertex_indices" || n == "vertex_index")) iface = k;
     }
@@ -239,13 +302,17 @@ PolygonSoup parse_ply(std::string_view data, const std::string& name) {
         if (!(count >= 0) || count != std::floor(count) || count > 1e9)
           throw InputError(name + ": " + where() + ": invalid list count");
         const uint64_t n = static_cast<uint64_t>(count);
-        if (encoding != Encoding::Ascii && !(ki == iface)) { bin.skip(n * scalar_size(p.type), where); continue; }
+        if (encoding != Encoding::Ascii && !(ki == iface)) {
+          bin.skip(n * scalar_size(p.type), where);
+          continue;
+        }
         for (uint64_t j = 0; j < n; ++j) {
           const double v = read_value(p.type, where);
           if (ki != iface) continue;
           if (!(v >= 0) || v != std::floor(v) || v >= static_cast<double>(num_vertices))
-            throw InputError(name + ": " + e.name + " " + std::to_string(i) + ": vertex index " + std::to_string(static_cast<long long>(v)) +
-                             " is out of range (the file has " + std::to_string(num_vertices) + " vertices)");
+            throw InputError(name + ": " + e.name + " " + std::to_string(i) + ": vertex index " +
+                             std::to_string(static_cast<long long>(v)) + " is out of range (the file has " +
+                             std::to_string(num_vertices) + " vertices)");
           soup.face_vertices.push_back(static_cast<uint32_t>(v));
         }
         if (ki == iface) soup.close_face();
@@ -265,7 +332,8 @@ std::string format_ply(const Mesh& mesh) {
   size_t max_degree = 0;
   for (Index f = 0; f < mesh.num_faces(); ++f) max_degree = std::max(max_degree, mesh.face_degree(f));
   const bool small_faces = max_degree <= 255;
-  OutputBuffer out(256 + mesh.num_vertices() * (24 + (normals ? 24 : 0) + (curvature ? 8 : 0)) + mesh.num_halfedges() * 4 + mesh.num_faces() * 4);
+  OutputBuffer out(256 + mesh.num_vertices() * (24 + (normals ? 24 : 0) + (curvature ? 8 : 0)) +
+                   mesh.num_halfedges() * 4 + mesh.num_faces() * 4);
   out << "ply\nformat binary_little_endian 1.0\ncomment written by meshpro\n";
   out << "element vertex ";
   out.integer(mesh.num_vertices()) << "\n";
@@ -287,8 +355,10 @@ std::string format_ply(const Mesh& mesh) {
   }
   for (Index f = 0; f < mesh.num_faces(); ++f) {
     const size_t n = mesh.face_degree(f);
-    if (small_faces) out.binary(static_cast<uint8_t>(n));
-    else out.binary(static_cast<uint32_t>(n));
+    if (small_faces)
+      out.binary(static_cast<uint8_t>(n));
+    else
+      out.binary(static_cast<uint32_t>(n));
     mesh.for_each_face_halfedge(f, [&](Index h) { out.binary(static_cast<int32_t>(mesh.to_vertex(h))); });
   }
   return out.take();

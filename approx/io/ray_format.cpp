@@ -4,8 +4,8 @@
 #include <string>
 
 #include "approx/io/mesh_io.h"
-#include "approx/io/text_scanner.h"
 #include "approx/io/output_buffer.h"
+#include "approx/io/text_scanner.h"
 
 namespace meshpro {
 
@@ -52,14 +52,19 @@ std::string format_ray(const Mesh& mesh) {
   for (Index v = 0; v < mesh.num_vertices(); ++v) {
     out << "#vertex ";
     out.point(mesh.position(v)) << ' ';
-    if (normals) out.point(mesh.attributes().normals[v]);
-    else out << "0 0 0";
+    if (normals)
+      out.point(mesh.attributes().normals[v]);
+    else
+      out << "0 0 0";
     out << " 0 0\n";
   }
   for (Index f = 0; f < mesh.num_faces(); ++f) {
     out << "#shape_polygon 0 ";
     out.integer(mesh.face_degree(f));
-    mesh.for_each_face_halfedge(f, [&](Index h) { out << ' '; out.integer(mesh.to_vertex(h)); });
+    mesh.for_each_face_halfedge(f, [&](Index h) {
+      out << ' ';
+      out.integer(mesh.to_vertex(h));
+    });
     out << '\n';
   }
   return out.take();

@@ -13,7 +13,8 @@ namespace meshpro {
 
 class TextScanner {
  public:
-  TextScanner(std::string_view data, const std::string& name) : begin_(data.data()), p_(data.data()), end_(data.data() + data.size()), name_(name) {}
+  TextScanner(std::string_view data, const std::string& name)
+      : begin_(data.data()), p_(data.data()), end_(data.data() + data.size()), name_(name) {}
 
   bool at_end() const { return p_ >= end_; }
   const char* position() const { return p_; }
@@ -27,8 +28,14 @@ class TextScanner {
   void skip_blank_lines_and_comments() {
     while (p_ < end_) {
       const char c = *p_;
-      if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v') { ++p_; continue; }
-      if (c == '#') { skip_line(); continue; }
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v') {
+        ++p_;
+        continue;
+      }
+      if (c == '#') {
+        skip_line();
+        continue;
+      }
       break;
     }
   }
@@ -49,9 +56,7 @@ class TextScanner {
     while (p_ < end_ && !is_space(*p_)) ++p_;
     return {b, static_cast<size_t>(p_ - b)};
   }
-  bool starts_with(std::string_view s) const {
-    return remaining() >= s.size() && std::string_view(p_, s.size()) == s;
-  }
+  bool starts_with(std::string_view s) const { return remaining() >= s.size() && std::string_view(p_, s.size()) == s; }
   void advance(size_t n) { p_ += n; }
   void seek(const char* where) { p_ = where; }
 

@@ -26,14 +26,14 @@ inline constexpr Index kInvalid = 0xFFFFFFFFu;
 
 // What building a mesh from a soup had to repair; reported under -v, never applied silently.
 struct BuildReport {
-  size_t merged_duplicate_vertices = 0;  // exact-duplicate points merged into one vertex
-  size_t dropped_degenerate_faces = 0;   // faces with fewer than 3 distinct vertices
-  size_t split_pinched_faces = 0;        // faces that visit one vertex twice, split at it
-  size_t dropped_duplicate_faces = 0;    // faces on exactly the vertex set of an earlier face
-  size_t flipped_faces = 0;              // faces reversed to agree with their neighbours
-  size_t cut_nonorientable_edges = 0;    // edges cut because no consistent orientation exists
-  size_t split_nonmanifold_edges = 0;    // edges with more than two faces, split apart
-  size_t split_nonmanifold_vertices = 0; // extra vertex copies made for vertices with several fans
+  size_t merged_duplicate_vertices = 0;   // exact-duplicate points merged into one vertex
+  size_t dropped_degenerate_faces = 0;    // faces with fewer than 3 distinct vertices
+  size_t split_pinched_faces = 0;         // faces that visit one vertex twice, split at it
+  size_t dropped_duplicate_faces = 0;     // faces on exactly the vertex set of an earlier face
+  size_t flipped_faces = 0;               // faces reversed to agree with their neighbours
+  size_t cut_nonorientable_edges = 0;     // edges cut because no consistent orientation exists
+  size_t split_nonmanifold_edges = 0;     // edges with more than two faces, split apart
+  size_t split_nonmanifold_vertices = 0;  // extra vertex copies made for vertices with several fans
 
   bool any_repair() const;
   // One line, e.g. "merged 3 duplicate vertices, flipped 2 faces"; "" when nothing was repaired.
@@ -75,8 +75,14 @@ class Mesh {
   // stored attributes computed for an earlier version.
   const Vec3& position(Index v) const { return positions_[v]; }
   const std::vector<Vec3>& positions() const { return positions_; }
-  void set_position(Index v, const Vec3& p) { positions_[v] = p; ++version_; }
-  std::vector<Vec3>& positions_for_update() { ++version_; return positions_; }
+  void set_position(Index v, const Vec3& p) {
+    positions_[v] = p;
+    ++version_;
+  }
+  std::vector<Vec3>& positions_for_update() {
+    ++version_;
+    return positions_;
+  }
   uint64_t version() const { return version_; }
 
   // Connectivity.
@@ -89,9 +95,7 @@ class Mesh {
   static Index edge_halfedge(Index e) { return e << 1; }
   Index face(Index h) const { return face_[h]; }  // kInvalid for a boundary halfedge
   bool is_boundary_halfedge(Index h) const { return face_[h] == kInvalid; }
-  bool is_boundary_edge(Index e) const {
-    return face_[2 * e] == kInvalid || face_[2 * e + 1] == kInvalid;
-  }
+  bool is_boundary_edge(Index e) const { return face_[2 * e] == kInvalid || face_[2 * e + 1] == kInvalid; }
   Index face_halfedge(Index f) const { return face_halfedge_[f]; }
   // An outgoing halfedge; a boundary one for boundary vertices; kInvalid when isolated.
   Index vertex_halfedge(Index v) const { return vertex_halfedge_[v]; }
@@ -107,7 +111,10 @@ class Mesh {
   void for_each_face_halfedge(Index f, Fn&& fn) const {
     const Index h0 = face_halfedge_[f];
     Index h = h0;
-    do { fn(h); h = next_[h]; } while (h != h0);
+    do {
+      fn(h);
+      h = next_[h];
+    } while (h != h0);
   }
   // Calls fn(h) for each outgoing halfedge of v (boundary ones included): O(valence).
   template <class Fn>
@@ -115,7 +122,10 @@ class Mesh {
     const Index h0 = vertex_halfedge_[v];
     if (h0 == kInvalid) return;
     Index h = h0;
-    do { fn(h); h = next_[h ^ 1u]; } while (h != h0);
+    do {
+      fn(h);
+      h = next_[h ^ 1u];
+    } while (h != h0);
   }
   // Calls fn(a, b, c) with the vertices of each triangle of the fan of face f from its first
   // corner: the one triangulation every fan-based computation (volume, STL, tests) agrees on.
@@ -166,9 +176,7 @@ class Mesh {
   };
   const VertexAttributes& attributes() const { return attributes_; }
   bool has_normals() const { return attributes_.version == version_ && !attributes_.normals.empty(); }
-  bool has_curvature() const {
-    return attributes_.version == version_ && !attributes_.curvature.empty();
-  }
+  bool has_curvature() const { return attributes_.version == version_ && !attributes_.curvature.empty(); }
   void set_vertex_normals(std::vector<Vec3> normals);
   void set_vertex_curvature(std::vector<double> curvature);
 

@@ -13,7 +13,8 @@ void append_mesh(Mesh& mesh, const Mesh& addition, BuildReport* repairs) {
   soup.points.insert(soup.points.end(), more.points.begin(), more.points.end());
   soup.normals.clear();
   for (size_t f = 0; f < more.num_faces(); ++f) {
-    for (uint32_t i = more.face_offsets[f]; i < more.face_offsets[f + 1]; ++i) soup.face_vertices.push_back(more.face_vertices[i] + offset);
+    for (uint32_t i = more.face_offsets[f]; i < more.face_offsets[f + 1]; ++i)
+      soup.face_vertices.push_back(more.face_vertices[i] + offset);
     soup.close_face();
   }
   mesh = Mesh::from_soup(soup, repairs);

@@ -208,8 +208,7 @@ void Mesh::collapse_edge(Index h) {
   remove_edge_keeping_faces(h);
   const bool h_side_loop = next_[next_[before_h]] == before_h;
   const bool o_side_loop = next_[next_[after_o]] == after_o;
-  if (h_side_loop && o_side_loop &&
-      (edge(before_h) == edge(after_o) || edge(before_h) == edge(next_[after_o]))) {
+  if (h_side_loop && o_side_loop && (edge(before_h) == edge(after_o) || edge(before_h) == edge(next_[after_o]))) {
     // The two loops are the two sides of the same two edges: the edge was the last triangle of a
     // sheet, which goes, leaving its two remaining vertices alone.
     for (Index g : {before_h, next_[before_h]}) {

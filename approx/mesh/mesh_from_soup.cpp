@@ -25,7 +25,10 @@ class PointWelder {
     size_t i = hash(p) & mask_;
     while (true) {
       const Index s = slots_[i];
-      if (s == kInvalid) { slots_[i] = index; return index; }
+      if (s == kInvalid) {
+        slots_[i] = index;
+        return index;
+      }
       if (points[s] == p) return s;
       i = (i + 1) & mask_;
     }
@@ -46,8 +49,7 @@ struct CleanFaces {
 };
 
 // Removes consecutive repeats and splits a polygon that visits a vertex twice into simple loops.
-void clean_polygon(const Index* begin, size_t n, CleanFaces& out, BuildReport& report,
-                   std::vector<Index>& stack) {
+void clean_polygon(const Index* begin, size_t n, CleanFaces& out, BuildReport& report, std::vector<Index>& stack) {
   stack.clear();
   for (size_t i = 0; i < n; ++i) {
     const Index v = begin[i];
@@ -60,14 +62,23 @@ void clean_polygon(const Index* begin, size_t n, CleanFaces& out, BuildReport& r
   if (stack.size() > 3) {
     for (size_t i = 0; i < stack.size() && !repeated; ++i)
       for (size_t j = i + 1; j < stack.size(); ++j)
-        if (stack[i] == stack[j]) { repeated = true; break; }
+        if (stack[i] == stack[j]) {
+          repeated = true;
+          break;
+        }
   }
   auto emit = [&](const Index* p, size_t k) {
-    if (k < 3) { ++report.dropped_degenerate_faces; return; }
+    if (k < 3) {
+      ++report.dropped_degenerate_faces;
+      return;
+    }
     out.verts.insert(out.verts.end(), p, p + k);
     out.offsets.push_back(static_cast<Index>(out.verts.size()));
   };
-  if (!repeated) { emit(stack.data(), stack.size()); return; }
+  if (!repeated) {
+    emit(stack.data(), stack.size());
+    return;
+  }
   ++report.split_pinched_faces;
   std::vector<Index> path;
   for (Index v : stack) {
@@ -123,7 +134,9 @@ std::vector<Index> pair_corners(const Corners& corners, size_t num_vertices, OnG
   std::vector<Index> start(num_vertices + 1, 0);
   for (size_t c = 0; c < n; ++c) ++start[std::min(corners.from[c], corners.to[c]) + 1];
   for (size_t v = 0; v < num_vertices; ++v) start[v + 1] += start[v];
-  struct Entry { Index larger, corner; };
+  struct Entry {
+    Index larger, corner;
+  };
   std::vector<Entry> order(n);
   {
     std::vector<Index> fill(start.begin(), start.end() - 1);
@@ -134,20 +147,26 @@ std::vector<Index> pair_corners(const Corners& corners, size_t num_vertices, OnG
   }
   std::vector<Index> mate(n, kInvalid);
   std::vector<Index> group;
-  auto before = [](const Entry& x, const Entry& y) { return x.larger < y.larger || (x.larger == y.larger && x.corner < y.corner); };
+  auto before = [](const Entry& x, const Entry& y) {
+    return x.larger < y.larger || (x.larger == y.larger && x.corner < y.corner);
+  };
   for (size_t v = 0; v < num_vertices; ++v) {
     if (start[v + 1] - start[v] < 2) continue;  // no edge shared here (and no pointer into an empty buffer)
     Entry* b = order.data() + start[v];
     Entry* e = order.data() + start[v + 1];
     // Buckets hold a vertex's edges to higher-numbered neighbours: a handful, so insertion sort.
-    if (e - b > 16) std::sort(b, e, before);
+    if (e - b > 16)
+      std::sort(b, e, before);
     else
       for (Entry* i = b + 1; i < e; ++i)
         for (Entry* j = i; j > b && before(*j, *(j - 1)); --j) std::swap(*j, *(j - 1));
     for (Entry* g = b; g != e;) {
       Entry* h = g + 1;
       while (h != e && h->larger == g->larger) ++h;
-      if (h - g == 2) { mate[g[0].corner] = g[1].corner; mate[g[1].corner] = g[0].corner; }
+      if (h - g == 2) {
+        mate[g[0].corner] = g[1].corner;
+        mate[g[1].corner] = g[0].corner;
+      }
       if (h - g >= 2) {
         group.clear();
         for (Entry* k = g; k != h; ++k) group.push_back(k->corner);
@@ -185,292 +204,288 @@ class MeshFromSoup {
  private:
   void check_points_finite() const {
     for (size_t i = 0; i < soup.points.size(); ++i)
-      if (!is_finite(soup.points[i]))
-        throw InputError("vertex " + std::to_string(i) + " has a non-finite coordinate");
+      if (!is_finite(soup.points[i])) throw InputError("vertex " + std::to_string(i) + " has a non-finite coordinate");
   }
 
   // Merges exact-duplicate points (the first occurrence wins, so order is kept).
   void weld_duplicate_points() {
-  const size_t np = soup.points.size();
-  remap.resize(np);
-  if (points_distinct) {
-    for (size_t i = 0; i < np; ++i) remap[i] = static_cast<Index>(i);
-    mesh.positions_ = soup.points;
-  } else {
-    PointWelder welder(np);
-    for (size_t i = 0; i < np; ++i) {
-      const Index j = welder.find_or_insert(soup.points, soup.points[i], static_cast<Index>(i));
-      remap[i] = j;
-      if (j != i) ++report.merged_duplicate_vertices;
-    }
-    std::vector<Index> compact(np, kInvalid);
-    mesh.positions_.reserve(np - report.merged_duplicate_vertices);
-    for (size_t i = 0; i < np; ++i) {
-      if (remap[i] == i) {
-        compact[i] = static_cast<Index>(mesh.positions_.size());
-        mesh.positions_.push_back(soup.points[i]);
+    const size_t np = soup.points.size();
+    remap.resize(np);
+    if (points_distinct) {
+      for (size_t i = 0; i < np; ++i) remap[i] = static_cast<Index>(i);
+      mesh.positions_ = soup.points;
+    } else {
+      PointWelder welder(np);
+      for (size_t i = 0; i < np; ++i) {
+        const Index j = welder.find_or_insert(soup.points, soup.points[i], static_cast<Index>(i));
+        remap[i] = j;
+        if (j != i) ++report.merged_duplicate_vertices;
       }
+      std::vector<Index> compact(np, kInvalid);
+      mesh.positions_.reserve(np - report.merged_duplicate_vertices);
+      for (size_t i = 0; i < np; ++i) {
+        if (remap[i] == i) {
+          compact[i] = static_cast<Index>(mesh.positions_.size());
+          mesh.positions_.push_back(soup.points[i]);
+        }
+      }
+      for (size_t i = 0; i < np; ++i) remap[i] = compact[remap[i]];
     }
-    for (size_t i = 0; i < np; ++i) remap[i] = compact[remap[i]];
-  }
-  if (soup.normals.size() == np && np > 0) {
-    file_normals.resize(mesh.positions_.size());
-    for (size_t i = 0; i < np; ++i) file_normals[remap[i]] = soup.normals[i];
-  }
-
+    if (soup.normals.size() == np && np > 0) {
+      file_normals.resize(mesh.positions_.size());
+      for (size_t i = 0; i < np; ++i) file_normals[remap[i]] = soup.normals[i];
+    }
   }
 
   // Maps faces to the merged vertices, drops degenerate ones and splits pinched ones.
   void clean_faces() {
-  const size_t np = soup.points.size();
-  faces.offsets.reserve(soup.num_faces() + 1);
-  faces.verts.reserve(soup.face_vertices.size());
-  {
-    std::vector<Index> mapped, stack;
-    for (size_t f = 0; f < soup.num_faces(); ++f) {
-      const uint32_t b = soup.face_offsets[f], e = soup.face_offsets[f + 1];
-      mapped.resize(e - b);
-      for (uint32_t i = b; i < e; ++i) {
-        const uint32_t v = soup.face_vertices[i];
-        if (v >= np)
-          throw InputError("face " + std::to_string(f) + " uses vertex " + std::to_string(v) +
-                           " but there are only " + std::to_string(np) + " vertices");
-        mapped[i - b] = remap[v];
+    const size_t np = soup.points.size();
+    faces.offsets.reserve(soup.num_faces() + 1);
+    faces.verts.reserve(soup.face_vertices.size());
+    {
+      std::vector<Index> mapped, stack;
+      for (size_t f = 0; f < soup.num_faces(); ++f) {
+        const uint32_t b = soup.face_offsets[f], e = soup.face_offsets[f + 1];
+        mapped.resize(e - b);
+        for (uint32_t i = b; i < e; ++i) {
+          const uint32_t v = soup.face_vertices[i];
+          if (v >= np)
+            throw InputError("face " + std::to_string(f) + " uses vertex " + std::to_string(v) +
+                             " but there are only " + std::to_string(np) + " vertices");
+          mapped[i - b] = remap[v];
+        }
+        clean_polygon(mapped.data(), mapped.size(), faces, report, stack);
       }
-      clean_polygon(mapped.data(), mapped.size(), faces, report, stack);
     }
-  }
-  nv = mesh.positions_.size();
-
+    nv = mesh.positions_.size();
   }
 
   // Pairs corners along edges, and drops faces that repeat an earlier face's vertex set.
   void pair_edges_dropping_duplicate_faces() {
-  corners.emplace(make_corners(faces));
-  Corners& corner = *corners;
-  std::vector<char> duplicate(faces.size(), 0);
-  size_t num_duplicates = 0, num_nonmanifold_edges = 0;
-  // Cheap order-independent signatures reject almost every pair before the exact set comparison.
-  auto signature = [&](Index f) {
-    uint64_t sum = 0, mix = 0;
-    for (Index i = faces.offsets[f]; i < faces.offsets[f + 1]; ++i) {
-      sum += faces.verts[i];
-      mix ^= uint64_t{faces.verts[i]} * 0x9E3779B97F4A7C15ull;
-    }
-    return std::make_pair(sum + (uint64_t{faces.degree(f)} << 40), mix);
-  };
-  auto inspect_group = [&](const std::vector<Index>& group) {
-    // Edges of more than two faces stay unpaired: every such face gets its own copy of the edge.
-    if (group.size() > 2) ++num_nonmanifold_edges;
-    for (size_t i = 0; i < group.size(); ++i)
-      for (size_t j = i + 1; j < group.size(); ++j) {
-        const Index fa = corner.face_of[group[i]], fb = corner.face_of[group[j]];
-        const Index later = std::max(fa, fb);
-        if (fa != fb && !duplicate[later] && !duplicate[std::min(fa, fb)] && signature(fa) == signature(fb) &&
-            same_vertex_set(faces, fa, fb)) {
-          duplicate[later] = 1;
-          ++num_duplicates;
-        }
+    corners.emplace(make_corners(faces));
+    Corners& corner = *corners;
+    std::vector<char> duplicate(faces.size(), 0);
+    size_t num_duplicates = 0, num_nonmanifold_edges = 0;
+    // Cheap order-independent signatures reject almost every pair before the exact set comparison.
+    auto signature = [&](Index f) {
+      uint64_t sum = 0, mix = 0;
+      for (Index i = faces.offsets[f]; i < faces.offsets[f + 1]; ++i) {
+        sum += faces.verts[i];
+        mix ^= uint64_t{faces.verts[i]} * 0x9E3779B97F4A7C15ull;
       }
-  };
-  mate = pair_corners(corner, nv, inspect_group);
-  if (num_duplicates > 0) {
-    report.dropped_duplicate_faces = num_duplicates;
-    CleanFaces kept;
-    for (size_t f = 0; f < faces.size(); ++f) {
-      if (duplicate[f]) continue;
-      kept.verts.insert(kept.verts.end(), faces.verts.begin() + faces.offsets[f], faces.verts.begin() + faces.offsets[f + 1]);
-      kept.offsets.push_back(static_cast<Index>(kept.verts.size()));
-    }
-    faces = std::move(kept);
-    corner.face_of.clear();
-    corner.to.clear();
-    Corners rebuilt = make_corners(faces);
-    corner.face_of = std::move(rebuilt.face_of);
-    corner.to = std::move(rebuilt.to);
-    num_nonmanifold_edges = 0;
-    mate = pair_corners(corner, nv, [&](const std::vector<Index>& group) {
+      return std::make_pair(sum + (uint64_t{faces.degree(f)} << 40), mix);
+    };
+    auto inspect_group = [&](const std::vector<Index>& group) {
+      // Edges of more than two faces stay unpaired: every such face gets its own copy of the edge.
       if (group.size() > 2) ++num_nonmanifold_edges;
-    });
-  }
-  report.split_nonmanifold_edges = num_nonmanifold_edges;
-
+      for (size_t i = 0; i < group.size(); ++i)
+        for (size_t j = i + 1; j < group.size(); ++j) {
+          const Index fa = corner.face_of[group[i]], fb = corner.face_of[group[j]];
+          const Index later = std::max(fa, fb);
+          if (fa != fb && !duplicate[later] && !duplicate[std::min(fa, fb)] && signature(fa) == signature(fb) &&
+              same_vertex_set(faces, fa, fb)) {
+            duplicate[later] = 1;
+            ++num_duplicates;
+          }
+        }
+    };
+    mate = pair_corners(corner, nv, inspect_group);
+    if (num_duplicates > 0) {
+      report.dropped_duplicate_faces = num_duplicates;
+      CleanFaces kept;
+      for (size_t f = 0; f < faces.size(); ++f) {
+        if (duplicate[f]) continue;
+        kept.verts.insert(kept.verts.end(), faces.verts.begin() + faces.offsets[f],
+                          faces.verts.begin() + faces.offsets[f + 1]);
+        kept.offsets.push_back(static_cast<Index>(kept.verts.size()));
+      }
+      faces = std::move(kept);
+      corner.face_of.clear();
+      corner.to.clear();
+      Corners rebuilt = make_corners(faces);
+      corner.face_of = std::move(rebuilt.face_of);
+      corner.to = std::move(rebuilt.to);
+      num_nonmanifold_edges = 0;
+      mate = pair_corners(corner, nv, [&](const std::vector<Index>& group) {
+        if (group.size() > 2) ++num_nonmanifold_edges;
+      });
+    }
+    report.split_nonmanifold_edges = num_nonmanifold_edges;
   }
 
   // Orients consistently by breadth-first search over paired edges; cuts edges that cannot agree.
   void orient_faces() {
-  const Corners& corner = *corners;
-  const size_t nf = faces.size();
-  flipped.assign(nf, 0);
-  std::vector<char> visited(nf, 0);
-  auto direction = [&](Index c) { return (corner.from[c] < corner.to[c]) != (flipped[corner.face_of[c]] != 0); };
-  {
-    std::vector<Index> queue;
-    for (size_t seed = 0; seed < nf; ++seed) {
-      if (visited[seed]) continue;
-      visited[seed] = 1;
-      queue.assign(1, static_cast<Index>(seed));
-      for (size_t q = 0; q < queue.size(); ++q) {
-        const Index f = queue[q];
-        for (Index c = faces.offsets[f]; c < faces.offsets[f + 1]; ++c) {
-          const Index m = mate[c];
-          if (m == kInvalid) continue;
-          const Index g = corner.face_of[m];
-          if (!visited[g]) {
-            visited[g] = 1;
-            flipped[g] = 0;
-            if (direction(m) == direction(c)) flipped[g] = 1;
-            queue.push_back(g);
-          } else if (direction(m) == direction(c)) {
-            mate[c] = mate[m] = kInvalid;
-            ++report.cut_nonorientable_edges;
+    const Corners& corner = *corners;
+    const size_t nf = faces.size();
+    flipped.assign(nf, 0);
+    std::vector<char> visited(nf, 0);
+    auto direction = [&](Index c) { return (corner.from[c] < corner.to[c]) != (flipped[corner.face_of[c]] != 0); };
+    {
+      std::vector<Index> queue;
+      for (size_t seed = 0; seed < nf; ++seed) {
+        if (visited[seed]) continue;
+        visited[seed] = 1;
+        queue.assign(1, static_cast<Index>(seed));
+        for (size_t q = 0; q < queue.size(); ++q) {
+          const Index f = queue[q];
+          for (Index c = faces.offsets[f]; c < faces.offsets[f + 1]; ++c) {
+            const Index m = mate[c];
+            if (m == kInvalid) continue;
+            const Index g = corner.face_of[m];
+            if (!visited[g]) {
+              visited[g] = 1;
+              flipped[g] = 0;
+              if (direction(m) == direction(c)) flipped[g] = 1;
+              queue.push_back(g);
+            } else if (direction(m) == direction(c)) {
+              mate[c] = mate[m] = kInvalid;
+              ++report.cut_nonorientable_edges;
+            }
           }
         }
       }
+      for (size_t f = 0; f < nf; ++f) report.flipped_faces += flipped[f];
     }
-    for (size_t f = 0; f < nf; ++f) report.flipped_faces += flipped[f];
-  }
-
   }
 
   // A halfedge pair per paired edge, and a pair (inner, boundary) per unpaired corner.
   void make_halfedges() {
-  const Corners& corner = *corners;
-  const size_t nf = faces.size();
-  const size_t ncorners = corner.from.size();
-  // Each corner's halfedge, computed in place over `mate` (fresh pages are costly; mate[c] is
-  // read before corner c's slot is written, and mate[m] only after m's partner c is done).
-  std::vector<char> paired(ncorners, 0);
-  for (size_t c = 0; c < ncorners; ++c) paired[c] = mate[c] != kInvalid;
-  std::vector<Index>& corner_halfedge = mate;
-  size_t nh = 0;
-  {
-    size_t& next_halfedge = nh;
-    for (size_t c = 0; c < ncorners; ++c) {
-      if (paired[c] == 2) continue;  // already given the odd halfedge of its pair
-      const Index m = mate[c];
-      corner_halfedge[c] = static_cast<Index>(next_halfedge);
-      if (paired[c]) {
-        corner_halfedge[m] = static_cast<Index>(next_halfedge + 1);
-        paired[m] = 2;
+    const Corners& corner = *corners;
+    const size_t nf = faces.size();
+    const size_t ncorners = corner.from.size();
+    // Each corner's halfedge, computed in place over `mate` (fresh pages are costly; mate[c] is
+    // read before corner c's slot is written, and mate[m] only after m's partner c is done).
+    std::vector<char> paired(ncorners, 0);
+    for (size_t c = 0; c < ncorners; ++c) paired[c] = mate[c] != kInvalid;
+    std::vector<Index>& corner_halfedge = mate;
+    size_t nh = 0;
+    {
+      size_t& next_halfedge = nh;
+      for (size_t c = 0; c < ncorners; ++c) {
+        if (paired[c] == 2) continue;  // already given the odd halfedge of its pair
+        const Index m = mate[c];
+        corner_halfedge[c] = static_cast<Index>(next_halfedge);
+        if (paired[c]) {
+          corner_halfedge[m] = static_cast<Index>(next_halfedge + 1);
+          paired[m] = 2;
+        }
+        next_halfedge += 2;
       }
-      next_halfedge += 2;
     }
-  }
-  mesh.to_vertex_.assign(nh, kInvalid);
-  mesh.next_.assign(nh, kInvalid);
-  mesh.prev_.assign(nh, kInvalid);
-  mesh.face_.assign(nh, kInvalid);
-  mesh.face_halfedge_.resize(nf);
-  for (size_t f = 0; f < nf; ++f) {
-    const Index b = faces.offsets[f], e = faces.offsets[f + 1], n = e - b;
-    const bool flip = flipped[f];
-    for (Index i = 0; i < n; ++i) {
-      const Index c = b + i;
-      const Index h = corner_halfedge[c];
-      const Index tail = flip ? corner.to[c] : corner.from[c];
-      const Index head = flip ? corner.from[c] : corner.to[c];
-      mesh.to_vertex_[h] = head;
-      if (!paired[c]) mesh.to_vertex_[h ^ 1u] = tail;  // boundary twin
-      mesh.face_[h] = static_cast<Index>(f);
-      // Unflipped: corner i is followed by corner i+1. Flipped: by corner i-1.
-      const Index nc = flip ? (i == 0 ? e - 1 : c - 1) : (i + 1 == n ? b : c + 1);
-      mesh.next_[h] = corner_halfedge[nc];
-      mesh.prev_[corner_halfedge[nc]] = h;
+    mesh.to_vertex_.assign(nh, kInvalid);
+    mesh.next_.assign(nh, kInvalid);
+    mesh.prev_.assign(nh, kInvalid);
+    mesh.face_.assign(nh, kInvalid);
+    mesh.face_halfedge_.resize(nf);
+    for (size_t f = 0; f < nf; ++f) {
+      const Index b = faces.offsets[f], e = faces.offsets[f + 1], n = e - b;
+      const bool flip = flipped[f];
+      for (Index i = 0; i < n; ++i) {
+        const Index c = b + i;
+        const Index h = corner_halfedge[c];
+        const Index tail = flip ? corner.to[c] : corner.from[c];
+        const Index head = flip ? corner.from[c] : corner.to[c];
+        mesh.to_vertex_[h] = head;
+        if (!paired[c]) mesh.to_vertex_[h ^ 1u] = tail;  // boundary twin
+        mesh.face_[h] = static_cast<Index>(f);
+        // Unflipped: corner i is followed by corner i+1. Flipped: by corner i-1.
+        const Index nc = flip ? (i == 0 ? e - 1 : c - 1) : (i + 1 == n ? b : c + 1);
+        mesh.next_[h] = corner_halfedge[nc];
+        mesh.prev_[corner_halfedge[nc]] = h;
+      }
+      // Start the face at the halfedge ending in its first listed vertex, so iteration
+      // reproduces the file's vertex order (rotated for flipped faces).
+      mesh.face_halfedge_[f] = flip ? corner_halfedge[b] : corner_halfedge[e - 1];
     }
-    // Start the face at the halfedge ending in its first listed vertex, so iteration
-    // reproduces the file's vertex order (rotated for flipped faces).
-    mesh.face_halfedge_[f] = flip ? corner_halfedge[b] : corner_halfedge[e - 1];
-  }
-
   }
 
   // Gives each fan of faces around a vertex its own vertex.
   void split_nonmanifold_vertices() {
-  const size_t nh = mesh.to_vertex_.size();
-  {
-    std::vector<Index> out_start(nv + 1, 0);
-    for (size_t h = 0; h < nh; ++h)
-      if (mesh.face_[h] != kInvalid) ++out_start[mesh.to_vertex_[h ^ 1u] + 1];
-    for (size_t v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
-    std::vector<Index> outgoing(out_start[nv]);
+    const size_t nh = mesh.to_vertex_.size();
     {
-      std::vector<Index> fill(out_start.begin(), out_start.end() - 1);
+      std::vector<Index> out_start(nv + 1, 0);
       for (size_t h = 0; h < nh; ++h)
-        if (mesh.face_[h] != kInvalid) outgoing[fill[mesh.to_vertex_[h ^ 1u]]++] = static_cast<Index>(h);
-    }
-    std::vector<char> seen(nh, 0);
-    std::vector<Index> fan;
-    for (size_t v = 0; v < nv; ++v) {
-      bool first_fan = true;
-      for (Index k = out_start[v]; k < out_start[v + 1]; ++k) {
-        const Index start = outgoing[k];
-        if (seen[start]) continue;
-        // Walk backwards to the start of an open fan (or all the way round a closed one).
-        Index h = start;
-        while (true) {
-          const Index in = mesh.prev_[h];  // ends at v
-          if (mesh.face_[in ^ 1u] == kInvalid) break;
-          const Index back = in ^ 1u;      // outgoing from v in the neighbouring face
-          if (back == start) break;
-          h = back;
-        }
-        fan.clear();
-        Index g = h;
-        while (true) {
-          fan.push_back(g);
-          seen[g] = 1;
-          const Index opp = g ^ 1u;
-          if (mesh.face_[opp] == kInvalid) break;
-          g = mesh.next_[opp];
-          if (g == h) break;
-        }
-        if (first_fan) { first_fan = false; continue; }
-        const Index copy = static_cast<Index>(mesh.positions_.size());
-        mesh.positions_.push_back(mesh.positions_[v]);
-        if (!file_normals.empty()) file_normals.push_back(file_normals[v]);
-        ++report.split_nonmanifold_vertices;
-        for (Index fh : fan) {
-          mesh.to_vertex_[fh ^ 1u] = copy;
-          mesh.to_vertex_[mesh.prev_[fh]] = copy;
+        if (mesh.face_[h] != kInvalid) ++out_start[mesh.to_vertex_[h ^ 1u] + 1];
+      for (size_t v = 0; v < nv; ++v) out_start[v + 1] += out_start[v];
+      std::vector<Index> outgoing(out_start[nv]);
+      {
+        std::vector<Index> fill(out_start.begin(), out_start.end() - 1);
+        for (size_t h = 0; h < nh; ++h)
+          if (mesh.face_[h] != kInvalid) outgoing[fill[mesh.to_vertex_[h ^ 1u]]++] = static_cast<Index>(h);
+      }
+      std::vector<char> seen(nh, 0);
+      std::vector<Index> fan;
+      for (size_t v = 0; v < nv; ++v) {
+        bool first_fan = true;
+        for (Index k = out_start[v]; k < out_start[v + 1]; ++k) {
+          const Index start = outgoing[k];
+          if (seen[start]) continue;
+          // Walk backwards to the start of an open fan (or all the way round a closed one).
+          Index h = start;
+          while (true) {
+            const Index in = mesh.prev_[h];  // ends at v
+            if (mesh.face_[in ^ 1u] == kInvalid) break;
+            const Index back = in ^ 1u;  // outgoing from v in the neighbouring face
+            if (back == start) break;
+            h = back;
+          }
+          fan.clear();
+          Index g = h;
+          while (true) {
+            fan.push_back(g);
+            seen[g] = 1;
+            const Index opp = g ^ 1u;
+            if (mesh.face_[opp] == kInvalid) break;
+            g = mesh.next_[opp];
+            if (g == h) break;
+          }
+          if (first_fan) {
+            first_fan = false;
+            continue;
+          }
+          const Index copy = static_cast<Index>(mesh.positions_.size());
+          mesh.positions_.push_back(mesh.positions_[v]);
+          if (!file_normals.empty()) file_normals.push_back(file_normals[v]);
+          ++report.split_nonmanifold_vertices;
+          for (Index fh : fan) {
+            mesh.to_vertex_[fh ^ 1u] = copy;
+            mesh.to_vertex_[mesh.prev_[fh]] = copy;
+          }
         }
       }
     }
   }
 
-  }
-
   // Links boundary halfedges into loops and chooses each vertex's outgoing halfedge.
   void link_boundary_loops() {
-  const size_t nh = mesh.to_vertex_.size();
-  const size_t nv_final = mesh.positions_.size();
-  mesh.vertex_halfedge_.assign(nv_final, kInvalid);
-  for (size_t h = 0; h < nh; ++h)
-    if (mesh.face_[h] == kInvalid) mesh.vertex_halfedge_[mesh.to_vertex_[h ^ 1u]] = static_cast<Index>(h);
-  for (size_t h = 0; h < nh; ++h) {
-    if (mesh.face_[h] != kInvalid) continue;
-    const Index nxt = mesh.vertex_halfedge_[mesh.to_vertex_[h]];
-    mesh.next_[h] = nxt;
-    mesh.prev_[nxt] = static_cast<Index>(h);
-  }
-  for (size_t h = 0; h < nh; ++h) {
-    const Index v = mesh.to_vertex_[h ^ 1u];
-    if (mesh.vertex_halfedge_[v] == kInvalid) mesh.vertex_halfedge_[v] = static_cast<Index>(h);
-  }
-
+    const size_t nh = mesh.to_vertex_.size();
+    const size_t nv_final = mesh.positions_.size();
+    mesh.vertex_halfedge_.assign(nv_final, kInvalid);
+    for (size_t h = 0; h < nh; ++h)
+      if (mesh.face_[h] == kInvalid) mesh.vertex_halfedge_[mesh.to_vertex_[h ^ 1u]] = static_cast<Index>(h);
+    for (size_t h = 0; h < nh; ++h) {
+      if (mesh.face_[h] != kInvalid) continue;
+      const Index nxt = mesh.vertex_halfedge_[mesh.to_vertex_[h]];
+      mesh.next_[h] = nxt;
+      mesh.prev_[nxt] = static_cast<Index>(h);
+    }
+    for (size_t h = 0; h < nh; ++h) {
+      const Index v = mesh.to_vertex_[h ^ 1u];
+      if (mesh.vertex_halfedge_[v] == kInvalid) mesh.vertex_halfedge_[v] = static_cast<Index>(h);
+    }
   }
 
   const PolygonSoup& soup;
   const bool points_distinct;
   BuildReport report;
   Mesh mesh;
-  std::vector<Index> remap;         // soup point -> merged vertex
-  std::vector<Vec3> file_normals;   // per merged vertex, when the soup has normals
-  size_t nv = 0;                    // merged vertices
+  std::vector<Index> remap;        // soup point -> merged vertex
+  std::vector<Vec3> file_normals;  // per merged vertex, when the soup has normals
+  size_t nv = 0;                   // merged vertices
   CleanFaces faces;
   std::optional<Corners> corners;
-  std::vector<Index> mate;          // each corner's partner across its edge, or kInvalid
-  std::vector<char> flipped;        // per face
+  std::vector<Index> mate;    // each corner's partner across its edge, or kInvalid
+  std::vector<char> flipped;  // per face
 };
 
 Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report, bool points_distinct) {
@@ -555,6 +570,5 @@ std::optional<Mesh> Mesh::from_closed_manifold_soup(const PolygonSoup& soup) {
   for (size_t f = 0; f < nf; ++f) mesh.face_halfedge_[f] = halfedge_of[soup.face_offsets[f + 1] - 1];
   return mesh;
 }
-
 
 }  // namespace meshpro

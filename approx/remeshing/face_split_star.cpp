@@ -1,7 +1,7 @@
 #include "approx/remeshing/face_split_star.h"
 
-#include <cmath>
 #include <array>
+#include <cmath>
 #include <unordered_map>
 
 #include "approx/analysis/normals_curvature.h"
@@ -23,7 +23,8 @@ void split_faces(Mesh& mesh, BuildReport* repairs) {
   for (Index f = 0; f < mesh.num_faces(); ++f) {
     // The corner triangles: corner to_vertex(h), between the midpoints of next(h) and h.
     mesh.for_each_face_halfedge(f, [&](Index h) {
-      for (uint32_t v : {static_cast<uint32_t>(mesh.to_vertex(h)), mid(mesh.next(h)), mid(h)}) soup.face_vertices.push_back(v);
+      for (uint32_t v : {static_cast<uint32_t>(mesh.to_vertex(h)), mid(mesh.next(h)), mid(h)})
+        soup.face_vertices.push_back(v);
       soup.close_face();
     });
     // The inner polygon of midpoints, in the face's order.
@@ -50,7 +51,8 @@ void star_faces(Mesh& mesh, double factor, BuildReport* repairs) {
     const uint32_t c = static_cast<uint32_t>(soup.points.size());
     soup.points.push_back(apex);
     mesh.for_each_face_halfedge(f, [&](Index h) {
-      for (uint32_t v : {static_cast<uint32_t>(mesh.from_vertex(h)), static_cast<uint32_t>(mesh.to_vertex(h)), c}) soup.face_vertices.push_back(v);
+      for (uint32_t v : {static_cast<uint32_t>(mesh.from_vertex(h)), static_cast<uint32_t>(mesh.to_vertex(h)), c})
+        soup.face_vertices.push_back(v);
       soup.close_face();
     });
   }

@@ -1,10 +1,10 @@
 #include "approx/remeshing/quadric_simplification.h"
 
-#include <stdexcept>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <queue>
+#include <stdexcept>
 #include <string>
 
 #include "approx/common/errors.h"
@@ -31,8 +31,8 @@ struct Quadric {
   }
   double error(const Vec3& v) const {
     const double x = v.x, y = v.y, z = v.z;
-    return q[0] * x * x + 2 * q[1] * x * y + 2 * q[2] * x * z + 2 * q[3] * x + q[4] * y * y + 2 * q[5] * y * z + 2 * q[6] * y +
-           q[7] * z * z + 2 * q[8] * z + q[9];
+    return q[0] * x * x + 2 * q[1] * x * y + 2 * q[2] * x * z + 2 * q[3] * x + q[4] * y * y + 2 * q[5] * y * z +
+           2 * q[6] * y + q[7] * z * z + 2 * q[8] * z + q[9];
   }
   // The minimizer, when the 3x3 system is well conditioned.
   bool minimizer(Vec3& out) const {
@@ -57,11 +57,13 @@ struct Candidate {
 }  // namespace
 
 SimplifyReport simplify(Mesh& mesh, double fraction) {
-  if (!(fraction >= 0 && fraction <= 1)) throw std::invalid_argument("-simplify: f must be in [0, 1], got " + std::to_string(fraction));
+  if (!(fraction >= 0 && fraction <= 1))
+    throw std::invalid_argument("-simplify: f must be in [0, 1], got " + std::to_string(fraction));
   for (Index f = 0; f < mesh.num_faces(); ++f)
     if (mesh.face_degree(f) != 3)
       throw PreconditionError("-simplify: needs a triangle mesh, but face " + std::to_string(f) + " has " +
-                              std::to_string(mesh.face_degree(f)) + " vertices (-splitfaces or -starfaces triangulate)");
+                              std::to_string(mesh.face_degree(f)) +
+                              " vertices (-splitfaces or -starfaces triangulate)");
   SimplifyReport report;
   const size_t target_faces = static_cast<size_t>(std::floor(fraction * mesh.num_faces()));
   size_t faces = mesh.num_faces();

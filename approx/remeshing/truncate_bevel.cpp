@@ -1,7 +1,7 @@
 #include "approx/remeshing/truncate_bevel.h"
 
-#include <stdexcept>
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 #include "approx/analysis/normals_curvature.h"
@@ -12,7 +12,8 @@ namespace meshpro {
 namespace {
 void check_t(const char* op, double t, bool allow_zero) {
   if (!(t >= 0 && t <= 0.5) || (!allow_zero && t == 0))
-    throw std::invalid_argument(std::string(op) + ": t must be in " + (allow_zero ? "[0, 0.5]" : "(0, 0.5]") + ", got " + std::to_string(t));
+    throw std::invalid_argument(std::string(op) + ": t must be in " + (allow_zero ? "[0, 0.5]" : "(0, 0.5]") +
+                                ", got " + std::to_string(t));
 }
 
 // Outgoing halfedges of v in the order that, listed, gives an outward-facing cap (the rotation
@@ -25,7 +26,8 @@ std::vector<Index> cap_order(const Mesh& mesh, Index v) {
 }
 
 void require_closed(const Mesh& mesh, const char* op) {
-  if (!mesh.is_closed()) throw PreconditionError(std::string(op) + ": needs a closed polyhedron (this mesh has boundary edges)");
+  if (!mesh.is_closed())
+    throw PreconditionError(std::string(op) + ": needs a closed polyhedron (this mesh has boundary edges)");
 }
 }  // namespace
 

@@ -1,19 +1,20 @@
 #include "approx/remeshing/vertex_cluster.h"
 
-#include <stdexcept>
-#include <cmath>
 #include <array>
+#include <cmath>
+#include <stdexcept>
 #include <unordered_map>
 
-#include "approx/mesh/bounding_box.h"
 #include "approx/common/errors.h"
+#include "approx/mesh/bounding_box.h"
 #include "approx/mesh/grid_cells.h"
 
 namespace meshpro {
 
 void cluster_vertices(Mesh& mesh, const Vec3& spacing, BuildReport* report) {
   for (int i = 0; i < 3; ++i)
-    if (!(spacing[i] > 0) || !std::isfinite(spacing[i])) throw std::invalid_argument("vertex clustering: every grid spacing must be positive and finite");
+    if (!(spacing[i] > 0) || !std::isfinite(spacing[i]))
+      throw std::invalid_argument("vertex clustering: every grid spacing must be positive and finite");
   const BoundingBox box = bounding_box(mesh);
   if (box.empty) return;
   std::unordered_map<GridCell, uint32_t, GridCellHash> cell_vertex;

@@ -1,15 +1,15 @@
 #include "approx/repair/fix_cracks.h"
 
-#include <stdexcept>
 #include <algorithm>
 #include <numeric>
+#include <stdexcept>
 #include <unordered_map>
 #include <vector>
 
-#include "approx/mesh/bounding_box.h"
 #include "approx/analysis/components.h"
-#include "approx/mesh/disjoint_sets.h"
 #include "approx/common/errors.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/mesh/disjoint_sets.h"
 #include "approx/mesh/grid_cells.h"
 
 namespace meshpro {
@@ -68,7 +68,8 @@ CrackReport fix_cracks(Mesh& mesh, double tolerance) {
   double edge_length_sum = 0;
   size_t edge_count = 0;
   for (Index h = 0; h < mesh.num_halfedges(); ++h)
-    if (mesh.is_boundary_halfedge(h)) edge_length_sum += distance(mesh.position(mesh.from_vertex(h)), mesh.position(mesh.to_vertex(h))), ++edge_count;
+    if (mesh.is_boundary_halfedge(h))
+      edge_length_sum += distance(mesh.position(mesh.from_vertex(h)), mesh.position(mesh.to_vertex(h))), ++edge_count;
   const double edge_cell = std::max(tolerance, edge_length_sum / std::max<size_t>(edge_count, 1));
   const Vec3 edge_spacing{edge_cell, edge_cell, edge_cell};
   std::unordered_map<GridCell, std::vector<Index>, GridCellHash> rep_cells;
@@ -83,8 +84,10 @@ CrackReport fix_cracks(Mesh& mesh, double tolerance) {
     const Index a = sets.find(mesh.from_vertex(g)), b = sets.find(mesh.to_vertex(g));
     if (a == b) continue;
     const Vec3 &pa = mesh.position(a), &pb = mesh.position(b);
-    const GridCell lo = grid_cell(Vec3{std::min(pa.x, pb.x), std::min(pa.y, pb.y), std::min(pa.z, pb.z)} - box.min, edge_spacing);
-    const GridCell hi = grid_cell(Vec3{std::max(pa.x, pb.x), std::max(pa.y, pb.y), std::max(pa.z, pb.z)} - box.min, edge_spacing);
+    const GridCell lo =
+        grid_cell(Vec3{std::min(pa.x, pb.x), std::min(pa.y, pb.y), std::min(pa.z, pb.z)} - box.min, edge_spacing);
+    const GridCell hi =
+        grid_cell(Vec3{std::max(pa.x, pb.x), std::max(pa.y, pb.y), std::max(pa.z, pb.z)} - box.min, edge_spacing);
     if ((hi[0] - lo[0] + 3) * (hi[1] - lo[1] + 3) * (hi[2] - lo[2] + 3) > kMaxCellsPerEdge) continue;
     for (int64_t x = lo[0] - 1; x <= hi[0] + 1; ++x)
       for (int64_t y = lo[1] - 1; y <= hi[1] + 1; ++y)
@@ -107,7 +110,8 @@ CrackReport fix_cracks(Mesh& mesh, double tolerance) {
   std::vector<uint32_t> index(mesh.num_vertices(), UINT32_MAX);
   auto point = [&](Index v) {
     v = sets.find(v);
-    if (index[v] == UINT32_MAX) index[v] = static_cast<uint32_t>(soup.points.size()), soup.points.push_back(mesh.position(v));
+    if (index[v] == UINT32_MAX)
+      index[v] = static_cast<uint32_t>(soup.points.size()), soup.points.push_back(mesh.position(v));
     return index[v];
   };
   for (Index f = 0; f < mesh.num_faces(); ++f) {

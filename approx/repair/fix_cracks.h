@@ -10,11 +10,11 @@
 namespace meshpro {
 
 struct CrackReport {
-  size_t merged_vertices = 0;      // boundary vertices merged into another one
-  size_t t_junctions = 0;          // boundary vertices inserted into a boundary edge
+  size_t merged_vertices = 0;  // boundary vertices merged into another one
+  size_t t_junctions = 0;      // boundary vertices inserted into a boundary edge
   size_t boundary_loops_before = 0;
   size_t boundary_loops_after = 0;
-  BuildReport rebuild;             // what rebuilding the stitched mesh repaired
+  BuildReport rebuild;  // what rebuilding the stitched mesh repaired
 };
 
 // `tolerance` is absolute and must be positive (std::invalid_argument otherwise).

@@ -68,7 +68,10 @@ void loop_subdivision(Mesh& mesh) {
     if (!shared_vertex_rule(mesh, v, points[v])) {
       Vec3 sum;
       size_t n = 0;
-      mesh.for_each_outgoing(v, [&](Index h) { sum += mesh.position(mesh.to_vertex(h)); ++n; });
+      mesh.for_each_outgoing(v, [&](Index h) {
+        sum += mesh.position(mesh.to_vertex(h));
+        ++n;
+      });
       const double r = 3.0 / 8.0 + std::cos(2 * kPi / n) / 4.0;
       const double beta = (5.0 / 8.0 - r * r) / n;
       points[v] = p * (1 - n * beta) + sum * beta;
@@ -98,7 +101,7 @@ void loop_subdivision(Mesh& mesh) {
       const Index hi = hs[i], hn = hs[(i + 1) % 3];
       const Index a = second_half(hi), b = first_half(hn);
       const Index c = base + 2 * (3 * f + i);  // edge point of h_(i+1) -> edge point of h_i
-      centre[i] = c + 1;                      // the same edge seen from the centre face
+      centre[i] = c + 1;                       // the same edge seen from the centre face
       r.to_vertex[c] = static_cast<Index>(nv + Mesh::edge(hi));
       r.to_vertex[c + 1] = static_cast<Index>(nv + Mesh::edge(hn));
       r.next[a] = b, r.next[b] = c, r.next[c] = a;
@@ -121,8 +124,10 @@ void catmull_clark_subdivision(Mesh& mesh) {
   for (Index e = 0; e < ne; ++e) {
     const Index h = Mesh::edge_halfedge(e), o = Mesh::opposite(h);
     const Vec3 mid = (mesh.position(mesh.to_vertex(h)) + mesh.position(mesh.to_vertex(o))) * 0.5;
-    if (mesh.is_boundary_halfedge(h) || mesh.is_boundary_halfedge(o)) points[nv + e] = mid;
-    else points[nv + e] = (mid * 2 + face_point[mesh.face(h)] + face_point[mesh.face(o)]) * 0.25;
+    if (mesh.is_boundary_halfedge(h) || mesh.is_boundary_halfedge(o))
+      points[nv + e] = mid;
+    else
+      points[nv + e] = (mid * 2 + face_point[mesh.face(h)] + face_point[mesh.face(o)]) * 0.25;
   }
   for (Index v = 0; v < nv; ++v) {
     const Vec3& p = mesh.position(v);

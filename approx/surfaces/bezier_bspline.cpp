@@ -15,8 +15,9 @@ void check_grid(const char* op, const std::vector<Vec3>& control, int m, int n, 
     throw PreconditionError(std::string(op) + ": the control grid must be at least " + std::to_string(minimum) + " x " +
                             std::to_string(minimum) + ", got " + std::to_string(m) + " x " + std::to_string(n));
   if (control.size() != static_cast<size_t>(m) * static_cast<size_t>(n))
-    throw PreconditionError(std::string(op) + ": the control mesh has " + std::to_string(control.size()) + " vertices, but a " +
-                            std::to_string(m) + " x " + std::to_string(n) + " grid needs " + std::to_string(m * n));
+    throw PreconditionError(std::string(op) + ": the control mesh has " + std::to_string(control.size()) +
+                            " vertices, but a " + std::to_string(m) + " x " + std::to_string(n) + " grid needs " +
+                            std::to_string(m * n));
 }
 
 // A (rows x cols) grid of points as two triangles per cell, counter-clockwise seen along
@@ -104,6 +105,5 @@ Mesh bspline_surface(const std::vector<Vec3>& control, int m, int n) {
   }
   return triangulate_grid(points, rows, cols);
 }
-
 
 }  // namespace meshpro

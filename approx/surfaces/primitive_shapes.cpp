@@ -12,11 +12,11 @@ constexpr double kPi = 3.14159265358979323846;
 
 Mesh geodesic_sphere(int frequency, double radius, const Vec3& center) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  const Vec3 ico[12] = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
-                        {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
-  const int faces[20][3] = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                            {11, 10, 2}, {10, 7, 6}, {7, 1, 8}, {3, 9, 4}, {3, 4, 2}, {3, 2, 6}, {3, 6, 8},
-                            {3, 8, 9}, {4, 9, 5}, {2, 4, 11}, {6, 2, 10}, {8, 6, 7}, {9, 8, 1}};
+  const Vec3 ico[12] = {{-1, t, 0},  {1, t, 0},  {-1, -t, 0}, {1, -t, 0}, {0, -1, t},  {0, 1, t},
+                        {0, -1, -t}, {0, 1, -t}, {t, 0, -1},  {t, 0, 1},  {-t, 0, -1}, {-t, 0, 1}};
+  const int faces[20][3] = {{0, 11, 5},  {0, 5, 1},  {0, 1, 7},  {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
+                            {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
+                            {3, 8, 9},   {4, 9, 5},  {2, 4, 11}, {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
   const int k = std::max(1, frequency);
   // Points on an icosahedron edge are computed from the edge's lower-numbered corner, so both faces
   // along the edge produce bit-identical points and the builder's exact weld joins them.
@@ -32,18 +32,24 @@ Mesh geodesic_sphere(int frequency, double radius, const Vec3& center) {
       for (int j = 0; j <= k - i; ++j) {
         const int w = k - i - j;  // weights: w on corner 0, i on corner 1, j on corner 2
         Vec3 p;
-        if (j == 0) p = edge_point(f[0], f[1], i);
-        else if (i == 0) p = edge_point(f[0], f[2], j);
-        else if (w == 0) p = edge_point(f[1], f[2], j);
-        else p = ico[f[0]] * (double(w) / k) + ico[f[1]] * (double(i) / k) + ico[f[2]] * (double(j) / k);
+        if (j == 0)
+          p = edge_point(f[0], f[1], i);
+        else if (i == 0)
+          p = edge_point(f[0], f[2], j);
+        else if (w == 0)
+          p = edge_point(f[1], f[2], j);
+        else
+          p = ico[f[0]] * (double(w) / k) + ico[f[1]] * (double(i) / k) + ico[f[2]] * (double(j) / k);
         soup.points.push_back(center + normalized(p) * radius);
       }
     for (int i = 0; i < k; ++i)
       for (int j = 0; j < k - i; ++j) {
-        for (size_t v : {index(i, j), index(i + 1, j), index(i, j + 1)}) soup.face_vertices.push_back(static_cast<uint32_t>(v));
+        for (size_t v : {index(i, j), index(i + 1, j), index(i, j + 1)})
+          soup.face_vertices.push_back(static_cast<uint32_t>(v));
         soup.close_face();
         if (j + 1 < k - i) {
-          for (size_t v : {index(i + 1, j), index(i + 1, j + 1), index(i, j + 1)}) soup.face_vertices.push_back(static_cast<uint32_t>(v));
+          for (size_t v : {index(i + 1, j), index(i + 1, j + 1), index(i, j + 1)})
+            soup.face_vertices.push_back(static_cast<uint32_t>(v));
           soup.close_face();
         }
       }
@@ -59,7 +65,9 @@ Mesh torus(int u_segments, int v_segments, double major_radius, double minor_rad
       const double ring = major_radius + minor_radius * std::cos(v);
       soup.points.push_back({ring * std::cos(u), ring * std::sin(u), minor_radius * std::sin(v)});
     }
-  auto id = [&](int i, int j) { return static_cast<uint32_t>(((i + u_segments) % u_segments) * v_segments + (j + v_segments) % v_segments); };
+  auto id = [&](int i, int j) {
+    return static_cast<uint32_t>(((i + u_segments) % u_segments) * v_segments + (j + v_segments) % v_segments);
+  };
   for (int i = 0; i < u_segments; ++i)
     for (int j = 0; j < v_segments; ++j) {
       const uint32_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);

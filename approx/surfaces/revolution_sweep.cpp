@@ -1,8 +1,8 @@
 #include "approx/surfaces/revolution_sweep.h"
 
-#include <stdexcept>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "approx/analysis/mesh_report.h"
@@ -18,7 +18,8 @@ Mesh finish(PolygonSoup& soup) {
   Mesh mesh = Mesh::from_soup(soup);
   if (mesh.is_closed() && report_mesh(mesh).volume < 0) {
     for (size_t f = 0; f < soup.num_faces(); ++f)
-      std::reverse(soup.face_vertices.begin() + soup.face_offsets[f], soup.face_vertices.begin() + soup.face_offsets[f + 1]);
+      std::reverse(soup.face_vertices.begin() + soup.face_offsets[f],
+                   soup.face_vertices.begin() + soup.face_offsets[f + 1]);
     mesh = Mesh::from_soup(soup);
   }
   return mesh;
@@ -32,8 +33,10 @@ Vec3 any_perpendicular(const Vec3& t) {
 
 Mesh revolution_surface(const PointList& profile, const Vec3& point, const Vec3& direction, double angle_step) {
   const double length = norm(direction);
-  if (!(length > 0) || !std::isfinite(length)) throw std::invalid_argument("-revolution: the axis direction (vx vy vz) must be non-zero");
-  if (!(angle_step > 0) || !std::isfinite(angle_step)) throw std::invalid_argument("-revolution: angle_step must be positive");
+  if (!(length > 0) || !std::isfinite(length))
+    throw std::invalid_argument("-revolution: the axis direction (vx vy vz) must be non-zero");
+  if (!(angle_step > 0) || !std::isfinite(angle_step))
+    throw std::invalid_argument("-revolution: angle_step must be positive");
   const size_t np = profile.points.size();
   if (np < 2) throw PreconditionError("-revolution: the profile needs at least 2 points, it has " + std::to_string(np));
   const Vec3 k = direction / length;
@@ -76,7 +79,8 @@ Mesh revolution_surface(const PointList& profile, const Vec3& point, const Vec3&
 
 Mesh sweep_surface(const PointList& cross_section, const PointList& centerline) {
   const size_t nc = cross_section.points.size();
-  if (nc < 3) throw PreconditionError("-sweep: the cross-section needs at least 3 points, it has " + std::to_string(nc));
+  if (nc < 3)
+    throw PreconditionError("-sweep: the cross-section needs at least 3 points, it has " + std::to_string(nc));
   std::vector<Vec3> path;
   for (const Vec3& p : centerline.points)
     if (path.empty() || p != path.back()) path.push_back(p);
@@ -106,7 +110,8 @@ Mesh sweep_surface(const PointList& cross_section, const PointList& centerline) 
   PolygonSoup soup;
   for (size_t i = 0; i < n; ++i) {
     const Vec3 b = cross(tangent[i], normal[i]);
-    for (const Vec3& c : cross_section.points) soup.points.push_back(path[i] + normal[i] * c.x + b * c.y + tangent[i] * c.z);
+    for (const Vec3& c : cross_section.points)
+      soup.points.push_back(path[i] + normal[i] * c.x + b * c.y + tangent[i] * c.z);
   }
   auto id = [&](size_t ring, size_t k) { return static_cast<uint32_t>((ring % n) * nc + k % nc); };
   const size_t rings = closed_path ? n : n - 1;

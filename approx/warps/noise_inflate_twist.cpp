@@ -1,11 +1,11 @@
 #include "approx/warps/noise_inflate_twist.h"
 
-#include <stdexcept>
 #include <cmath>
+#include <stdexcept>
 
-#include "approx/mesh/bounding_box.h"
 #include "approx/analysis/normals_curvature.h"
 #include "approx/common/errors.h"
+#include "approx/mesh/bounding_box.h"
 
 namespace meshpro {
 
@@ -14,7 +14,8 @@ constexpr double kPi = 3.14159265358979323846;
 }
 
 void add_noise(Mesh& mesh, double factor, std::mt19937_64& rng) {
-  if (!(factor >= 0) || !std::isfinite(factor)) throw std::invalid_argument("-noise: factor must be a non-negative finite number");
+  if (!(factor >= 0) || !std::isfinite(factor))
+    throw std::invalid_argument("-noise: factor must be a non-negative finite number");
   const std::vector<double> lengths = vertex_average_edge_lengths(mesh);
   std::normal_distribution<double> gaussian(0.0, 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

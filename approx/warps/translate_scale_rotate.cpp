@@ -1,7 +1,7 @@
 #include "approx/warps/translate_scale_rotate.h"
 
-#include <stdexcept>
 #include <cmath>
+#include <stdexcept>
 
 #include "approx/common/errors.h"
 
@@ -17,7 +17,8 @@ void scale(Mesh& mesh, const Vec3& factors) {
 
 void rotate(Mesh& mesh, double angle, const Vec3& point, const Vec3& direction) {
   const double length = norm(direction);
-  if (!(length > 0) || !std::isfinite(length)) throw std::invalid_argument("-rotate: the axis direction (vx vy vz) must be a non-zero finite vector");
+  if (!(length > 0) || !std::isfinite(length))
+    throw std::invalid_argument("-rotate: the axis direction (vx vy vz) must be a non-zero finite vector");
   const Vec3 k = direction / length;
   const double c = std::cos(angle), s = std::sin(angle);
   // Rodrigues' formula: v' = v cos + (k x v) sin + k (k . v)(1 - cos).

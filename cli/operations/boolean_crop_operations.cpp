@@ -1,13 +1,12 @@
 // The registry's entries for booleans and crops, exact (exact/) or through level sets after -boolean voxel (voxel/).
-#include "cli/operations/families.h"
-
 #include "approx/common/boolean_op.h"
 #include "approx/common/errors.h"
+#include "cli/operations/families.h"
+#include "cli/operations/operation_support.h"
 #include "exact/boolean.h"
 #include "exact/crop.h"
 #include "exact/exact_mesh.h"
 #include "exact/self_intersections.h"
-#include "cli/operations/operation_support.h"
 
 namespace meshpro::cli {
 
@@ -29,7 +28,8 @@ void run_crop(Context& c, const Arguments& a, bool cap) {
   exact::CropReport r;
   exact::crop(mesh, a[0].number, a[1].number, a[2].number, a[3].number, cap, &r);
   std::string text = std::to_string(r.clipped_faces) + " faces clipped, " + std::to_string(r.in_plane_kept) +
-                     " in-plane faces kept (facing the negative side), " + std::to_string(r.in_plane_dropped) + " dropped";
+                     " in-plane faces kept (facing the negative side), " + std::to_string(r.in_plane_dropped) +
+                     " dropped";
   if (cap) text += "; cap: " + std::to_string(r.cap_loops) + " loops, " + std::to_string(r.cap_faces) + " triangles";
   log_line(c, cap ? "cropcap" : "crop", text);
 }
@@ -51,8 +51,9 @@ void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
   if (first.reoriented) log_line(c, op, "the working mesh was inside-out; reoriented to bound its volume");
   if (second.reoriented) log_line(c, op, a[0].text + " was inside-out; reoriented to bound its volume");
   if (r.non_manifold_result)
-    log_line(c, op, "the result is non-manifold (the solids touch along edges or at vertices): " +
-                        std::to_string(r.split_elements) + " vertex copies keep the mesh valid");
+    log_line(c, op,
+             "the result is non-manifold (the solids touch along edges or at vertices): " +
+                 std::to_string(r.split_elements) + " vertex copies keep the mesh valid");
 }
 
 // Runs the exact boolean. Returns "" when it succeeded, else why the exact path cannot take these
@@ -96,29 +97,49 @@ void run_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::stri
 std::vector<Operation> boolean_crop_operations() {
   const std::string method_note = " (exact corefinement, or level sets after -boolean voxel)";
   return {
-      {"intersect", {file("file")}, "boolean intersection with the solid in file" + method_note,
-                     [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Intersection, "intersect"); }, true, Operation::Uses::Exact},
-      {"subtract", {file("file")}, "boolean difference: the working solid minus the solid in file" + method_note,
-                     [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Difference, "subtract"); }, true, Operation::Uses::Exact},
-      {"union", {file("file")}, "boolean union with the solid in file" + method_note,
-                     [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Union, "union"); }, true, Operation::Uses::Exact},
-      {"crop", {real("a", Bound::NonZeroDirection), real("b"), real("c"), real("d")},
-                     "keep the part on the positive side of the plane ax + by + cz + d = 0, clipping exactly (a face in "
-                     "the plane is kept when it faces the negative side)",
-                     [](Context& c, const Arguments& a) { run_crop(c, a, false); }, true, Operation::Uses::Exact},
-      {"cropcap", {real("a", Bound::NonZeroDirection), real("b"), real("c"), real("d")},
-                     "-crop, then close a closed input with the planar cap: the result is a closed solid",
-                     [](Context& c, const Arguments& a) { run_crop(c, a, true); }, true, Operation::Uses::Exact},
-      {"boolean", {choice("method", {"exact", "voxel", "auto"})},
-                     "method of the booleans that follow: exact (default; needs closed solids free of self-intersections), "
-                     "voxel (level sets: takes holes, cracks, self-intersections; rounds sharp edges), or auto (exact "
-                     "when both operands allow it, else voxel with a warning)",
-                     [](Context& c, const Arguments& a) {
-                       c.boolean_method = a[0].text == "exact"   ? Context::BooleanMethod::Exact
-                                          : a[0].text == "voxel" ? Context::BooleanMethod::Voxel
-                                                                 : Context::BooleanMethod::Auto;
-                     },
-                     false, Operation::Uses::Nothing},
+      {"intersect",
+       {file("file")},
+       "boolean intersection with the solid in file" + method_note,
+       [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Intersection, "intersect"); },
+       true,
+       Operation::Uses::Exact},
+      {"subtract",
+       {file("file")},
+       "boolean difference: the working solid minus the solid in file" + method_note,
+       [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Difference, "subtract"); },
+       true,
+       Operation::Uses::Exact},
+      {"union",
+       {file("file")},
+       "boolean union with the solid in file" + method_note,
+       [](Context& c, const Arguments& a) { run_boolean(c, a, BooleanOp::Union, "union"); },
+       true,
+       Operation::Uses::Exact},
+      {"crop",
+       {real("a", Bound::NonZeroDirection), real("b"), real("c"), real("d")},
+       "keep the part on the positive side of the plane ax + by + cz + d = 0, clipping exactly (a face in "
+       "the plane is kept when it faces the negative side)",
+       [](Context& c, const Arguments& a) { run_crop(c, a, false); },
+       true,
+       Operation::Uses::Exact},
+      {"cropcap",
+       {real("a", Bound::NonZeroDirection), real("b"), real("c"), real("d")},
+       "-crop, then close a closed input with the planar cap: the result is a closed solid",
+       [](Context& c, const Arguments& a) { run_crop(c, a, true); },
+       true,
+       Operation::Uses::Exact},
+      {"boolean",
+       {choice("method", {"exact", "voxel", "auto"})},
+       "method of the booleans that follow: exact (default; needs closed solids free of self-intersections), "
+       "voxel (level sets: takes holes, cracks, self-intersections; rounds sharp edges), or auto (exact "
+       "when both operands allow it, else voxel with a warning)",
+       [](Context& c, const Arguments& a) {
+         c.boolean_method = a[0].text == "exact"   ? Context::BooleanMethod::Exact
+                            : a[0].text == "voxel" ? Context::BooleanMethod::Voxel
+                                                   : Context::BooleanMethod::Auto;
+       },
+       false,
+       Operation::Uses::Nothing},
   };
 }
 

@@ -12,7 +12,9 @@ namespace meshpro::cli {
 
 using Bound = Param::Bound;
 inline Param real(std::string name, Bound bound = Bound::Any) { return {std::move(name), ParamType::Real, {}, bound}; }
-inline Param integer(std::string name, Bound bound = Bound::Any) { return {std::move(name), ParamType::Int, {}, bound}; }
+inline Param integer(std::string name, Bound bound = Bound::Any) {
+  return {std::move(name), ParamType::Int, {}, bound};
+}
 inline Param file(std::string name) { return {std::move(name), ParamType::File}; }
 inline Param choice(std::string name, std::vector<std::string> words) {
   return {std::move(name), ParamType::Choice, std::move(words)};

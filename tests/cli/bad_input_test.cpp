@@ -32,8 +32,10 @@ std::vector<BadMesh> bad_meshes() {
       {"isolated vertices only", soup_of({{0, 0, 0}, {1, 2, 3}, {4, 5, 6}}, {})},
       {"zero-area triangles", soup_of({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 0, 1}}, {{0, 1, 2}, {0, 2, 3}, {1, 2, 3}})},
       {"duplicate faces", soup_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}, {0, 1, 2}, {2, 1, 0}})},
-      {"coordinates of 1e300", soup_of({{big, 0, 0}, {0, big, 0}, {0, 0, big}, {-big, -big, -big}}, {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}})},
-      {"coordinates of 1e-300", soup_of({{tiny, 0, 0}, {0, tiny, 0}, {0, 0, tiny}, {-tiny, -tiny, -tiny}}, {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}})},
+      {"coordinates of 1e300", soup_of({{big, 0, 0}, {0, big, 0}, {0, 0, big}, {-big, -big, -big}},
+                                       {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}})},
+      {"coordinates of 1e-300", soup_of({{tiny, 0, 0}, {0, tiny, 0}, {0, 0, tiny}, {-tiny, -tiny, -tiny}},
+                                        {{0, 1, 2}, {0, 3, 1}, {1, 3, 2}, {2, 3, 0}})},
       {"all points equal", soup_of({{1, 1, 1}, {1, 1, 1}, {1, 1, 1}}, {{0, 1, 2}})},
   };
 }
@@ -99,7 +101,12 @@ TEST(BadInput, ParametersOutOfRangeAreRefusedWithTheirExitCode) {
   const PolygonSoup sphere = read_mesh(meshpro::testing::mesh_path("cos426/ico.off")).to_soup();
   const PolygonSoup cube = read_mesh(meshpro::testing::mesh_path("cos426/cube.off")).to_soup();
   const std::string shapes = meshpro::testing::data_path("shapes/");
-  const struct { const char* op; std::vector<std::string> params; const PolygonSoup* input; const char* expected; } cases[] = {
+  const struct {
+    const char* op;
+    std::vector<std::string> params;
+    const PolygonSoup* input;
+    const char* expected;
+  } cases[] = {
       {"truncate", {"0.7"}, &cube, "exit 1"},
       {"truncate", {"-0.1"}, &cube, "exit 1"},
       {"bevel", {"0"}, &cube, "exit 1"},
@@ -129,9 +136,12 @@ TEST(BadInput, ParametersOutOfRangeAreRefusedWithTheirExitCode) {
     EXPECT_EQ(run_one(*find_operation(c.op), c.params, *c.input), c.expected);
   }
   // Not numbers at all: refused by the parser before any work.
-  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {"in.off", "out.off", "-starfaces", "nan"}, {"in.off", "out.off", "-truncate", "inf"}, {"in.off", "out.off", "-bezier", "x.off", "4"},
-           {"in.off", "out.off", "-boolean", "fast"}, {"in.off", "out.off", "-offset", "nan"}}) {
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{"in.off", "out.off", "-starfaces", "nan"},
+                                             {"in.off", "out.off", "-truncate", "inf"},
+                                             {"in.off", "out.off", "-bezier", "x.off", "4"},
+                                             {"in.off", "out.off", "-boolean", "fast"},
+                                             {"in.off", "out.off", "-offset", "nan"}}) {
     EXPECT_THROW(parse_arguments(args), UsageError);
   }
 }

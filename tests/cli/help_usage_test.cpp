@@ -78,16 +78,16 @@ TEST(Help, TheOriginalParameterOrderIsKept) {
 
 TEST(Usage, ErrorsAreOneLineWithExitCodeOne) {
   const std::string in = mesh_path("cos426/cube.off"), out = temp("u.off");
-  for (const std::vector<std::string>& args : std::vector<std::vector<std::string>>{
-           {in, out, "-frobnicate"},            // unknown op
-           {in, out, "-translate", "1", "2"},   // missing parameter
-           {in, out, "-translate", "1", "x", "3"},  // not a number
-           {in, out, "-translate", "1", "nan", "3"},  // not finite
-           {in, out, "-scale", "1", "2", "3e"},  // trailing junk
-           {in, out, "-seed", "1.5"},           // not an integer
-           {in},                                // no OUT
-           {in, out, "extra"},                  // too many files
-           {in, out, "-rotate", "1", "0", "0", "0", "0", "0", "0"}}) {  // zero axis
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{{in, out, "-frobnicate"},                  // unknown op
+                                             {in, out, "-translate", "1", "2"},         // missing parameter
+                                             {in, out, "-translate", "1", "x", "3"},    // not a number
+                                             {in, out, "-translate", "1", "nan", "3"},  // not finite
+                                             {in, out, "-scale", "1", "2", "3e"},       // trailing junk
+                                             {in, out, "-seed", "1.5"},                 // not an integer
+                                             {in},                                      // no OUT
+                                             {in, out, "extra"},                        // too many files
+                                             {in, out, "-rotate", "1", "0", "0", "0", "0", "0", "0"}}) {  // zero axis
     const Outcome r = run(args);
     EXPECT_EQ(r.code, 1) << r.err;
     EXPECT_EQ(r.err.rfind("meshpro: error: ", 0), 0u) << r.err;
@@ -103,7 +103,8 @@ TEST(Usage, EveryRangeIsCheckedWhenTheCommandLineIsRead) {
       {{"-simplify", "1.5"}, "-simplify: parameter f must be in [0, 1], got '1.5'"},
       {{"-bezier", in, "0", "4"}, "-bezier: parameter m must be from 1 to 1000000, got '0'"},
       {{"-crop", "0", "0", "0", "1"}, "-crop: (a b c) is a direction and must not be zero"},
-      {{"-revolution", in, "0", "0", "0", "0", "0", "1", "0"}, "-revolution: parameter angle_step must be positive, got '0'"},
+      {{"-revolution", in, "0", "0", "0", "0", "0", "1", "0"},
+       "-revolution: parameter angle_step must be positive, got '0'"},
       {{"-fixcracks", "0"}, "-fixcracks: parameter eps must be positive, got '0'"},
       {{"-splitlongedges", "0"}, "-splitlongedges: parameter len must be positive, got '0'"},
   };

@@ -65,7 +65,8 @@ Result run_meshpro(const std::string& args) {
 #else
   const std::string limit = "ulimit -v 2097152; ";
 #endif
-  const std::string command = limit + "timeout 60 " + quote(MESHPRO_BINARY) + " " + args + " 2> " + quote(err_path) + " > /dev/null";
+  const std::string command =
+      limit + "timeout 60 " + quote(MESHPRO_BINARY) + " " + args + " 2> " + quote(err_path) + " > /dev/null";
   const int status = std::system(command.c_str());
   Result r{WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), ""};
   std::ifstream e(err_path);

@@ -2,10 +2,9 @@
 // Sample arguments for every registered operation, shared by the table-driven tests
 // (operations_test.cpp, bad_input_test.cpp). An operation missing here fails both.
 #include <map>
+#include <sstream>
 #include <string>
 #include <vector>
-
-#include <sstream>
 
 #include "cli/pipeline.h"
 #include "cli/registry.h"
@@ -47,7 +46,8 @@ inline const std::map<std::string, Row>& table() {
       {"catmullclark", {{}, Input::Quads, Closed::Kept}},
       {"bezier", {{shapes + "bump_grid_4x4.off", "4", "4"}, Input::Triangles, Closed::Added}},
       {"bspline", {{shapes + "wave_grid_6x6.off", "6", "6"}, Input::Triangles, Closed::Added}},
-      {"revolution", {{shapes + "torus_profile.off", "0", "0", "0", "0", "0", "1", "0.2"}, Input::Triangles, Closed::Kept}},
+      {"revolution",
+       {{shapes + "torus_profile.off", "0", "0", "0", "0", "0", "1", "0.2"}, Input::Triangles, Closed::Kept}},
       {"sweep", {{shapes + "circle_section.off", shapes + "helix_centerline.off"}, Input::Triangles, Closed::Kept}},
       {"analyze", {{}, Input::Triangles, Closed::Kept}},
       {"info", {{}, Input::Triangles, Closed::Kept}},

@@ -9,9 +9,9 @@
 #include "approx/analysis/mesh_report.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
+#include "cli/operation_table.h"
 #include "cli/pipeline.h"
 #include "cli/registry.h"
-#include "cli/operation_table.h"
 #include "test_support.h"
 
 namespace meshpro::cli {
@@ -22,8 +22,10 @@ using meshpro::testing::is_valid;
 using meshpro::testing::mesh_path;
 
 TEST(Operations, EveryRegisteredOperationHasARow) {
-  for (const Operation& op : operations()) EXPECT_TRUE(table().count(op.name)) << "-" << op.name << " has no row in this table";
-  for (const auto& [name, row] : table()) EXPECT_TRUE(find_operation(name)) << name << " is in the table but not registered";
+  for (const Operation& op : operations())
+    EXPECT_TRUE(table().count(op.name)) << "-" << op.name << " has no row in this table";
+  for (const auto& [name, row] : table())
+    EXPECT_TRUE(find_operation(name)) << name << " is in the table but not registered";
 }
 
 TEST(Operations, EachGivesAValidMeshAndKeepsClosedInputsClosed) {

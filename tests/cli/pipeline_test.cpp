@@ -1,6 +1,7 @@
 // The meshpro command line run in-process: parsing, exit codes, -help from the registry, -v.
-#include <gtest/gtest.h>
+#include "cli/pipeline.h"
 
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -17,10 +18,9 @@
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
-#include "cli/pipeline.h"
 #include "cli/registry.h"
-#include "exact/self_intersections.h"
 #include "cli_test_support.h"
+#include "exact/self_intersections.h"
 #include "test_support.h"
 
 namespace meshpro::cli {
@@ -41,7 +41,8 @@ TEST(Pipeline, AppliesOperationsInOrder) {
 }
 
 TEST(Pipeline, VerbosePrintsTimingAndCountsPerOperation) {
-  const Outcome r = run({mesh_path("cos426/cube.off"), temp("v.off"), "-v", "-translate", "1", "0", "0", "-rotate", "1", "0", "0", "0", "0", "0", "1"});
+  const Outcome r = run({mesh_path("cos426/cube.off"), temp("v.off"), "-v", "-translate", "1", "0", "0", "-rotate", "1",
+                         "0", "0", "0", "0", "0", "1"});
   ASSERT_EQ(r.code, 0);
   EXPECT_NE(r.err.find("meshpro: -translate: "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find(" s -> 8 vertices, 12 edges, 6 faces"), std::string::npos) << r.err;
@@ -71,7 +72,8 @@ TEST(Pipeline, DashWritesOffToStandardOutput) {
 TEST(Pipeline, NonFiniteResultsAreCaughtAndNamed) {
   const std::string out = temp("inf.off");
   std::remove(out.c_str());
-  const Outcome r = run({mesh_path("cos426/cube.off"), out, "-scale", "1e308", "1e308", "1e308", "-scale", "10", "10", "10"});
+  const Outcome r =
+      run({mesh_path("cos426/cube.off"), out, "-scale", "1e308", "1e308", "1e308", "-scale", "10", "10", "10"});
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.err.find("-scale produced a non-finite coordinate"), std::string::npos) << r.err;
   EXPECT_FALSE(std::ifstream(out).good());
@@ -131,8 +133,10 @@ TEST(Pipeline, ParametersOutOfRangeNameTheOperation) {
 TEST(Pipeline, LengthsInRadiusUnitsOnAMeshWithNoExtentAreRefusedNamingTheMesh) {
   const std::string point = temp("point.off");
   { std::ofstream(point) << "OFF\n3 1 0\n1 1 1\n1 1 1\n1 1 1\n3 0 1 2\n"; }
-  for (const std::vector<std::string>& op : {std::vector<std::string>{"-splitlongedges", "0.1"}, {"-vertexcluster", "0.1"},
-                                             {"-fixcracks", "0.01"}, {"-voxelremesh", "0.05"}}) {
+  for (const std::vector<std::string>& op : {std::vector<std::string>{"-splitlongedges", "0.1"},
+                                             {"-vertexcluster", "0.1"},
+                                             {"-fixcracks", "0.01"},
+                                             {"-voxelremesh", "0.05"}}) {
     SCOPED_TRACE(op[0]);
     const Outcome r = run({point, temp("p.off"), op[0], op[1]});
     EXPECT_EQ(r.code, 3) << r.err;
@@ -162,8 +166,8 @@ TEST(Pipeline, InfoJsonIsOneObjectOnStandardErrorWithTheCubesFacts) {
     EXPECT_NE(r.err.find(field), std::string::npos) << field << " not in " << r.err;
   const Outcome open = run({mesh_path("real/nonmanifold/fan3.obj"), "/dev/null", "-infojson"});
   ASSERT_EQ(open.code, 0) << open.err;
-  for (const char* field : {"\"closed\": false,", "\"manifold_in_file\": false,", "\"volume\": null,",
-                            "\"split_nonmanifold_edges\": 1,"})
+  for (const char* field :
+       {"\"closed\": false,", "\"manifold_in_file\": false,", "\"volume\": null,", "\"split_nonmanifold_edges\": 1,"})
     EXPECT_NE(open.err.find(field), std::string::npos) << field << " not in " << open.err;
 }
 
@@ -214,7 +218,8 @@ PolygonSoup joined(PolygonSoup a, const PolygonSoup& b) {
   const uint32_t base = static_cast<uint32_t>(a.points.size());
   a.points.insert(a.points.end(), b.points.begin(), b.points.end());
   for (size_t f = 0; f < b.num_faces(); ++f) {
-    for (uint32_t k = b.face_offsets[f]; k < b.face_offsets[f + 1]; ++k) a.face_vertices.push_back(base + b.face_vertices[k]);
+    for (uint32_t k = b.face_offsets[f]; k < b.face_offsets[f + 1]; ++k)
+      a.face_vertices.push_back(base + b.face_vertices[k]);
     a.close_face();
   }
   return a;
@@ -271,7 +276,8 @@ std::string shape(const std::string& name) { return meshpro::testing::data_path(
 
 TEST(SurfaceOperations, RevolutionOfTheShippedProfileMakesATorusFromTheEmptyMesh) {
   const std::string out = temp("torus.off");
-  const Outcome r = run({shape("empty.off"), out, "-revolution", shape("torus_profile.off"), "0", "0", "0", "0", "0", "1", "0.05"});
+  const Outcome r =
+      run({shape("empty.off"), out, "-revolution", shape("torus_profile.off"), "0", "0", "0", "0", "0", "1", "0.05"});
   ASSERT_EQ(r.code, 0) << r.err;
   const MeshReport rep = report_mesh(read_mesh(out));
   EXPECT_TRUE(rep.closed);
@@ -282,8 +288,8 @@ TEST(SurfaceOperations, RevolutionOfTheShippedProfileMakesATorusFromTheEmptyMesh
 
 TEST(SurfaceOperations, BezierAndSweepAddToTheWorkingMesh) {
   const std::string out = temp("added.off");
-  const Outcome r = run({shape("empty.off"), out, "-bezier", shape("bump_grid_4x4.off"), "4", "4", "-sweep", shape("circle_section.off"),
-                         shape("line_centerline.off")});
+  const Outcome r = run({shape("empty.off"), out, "-bezier", shape("bump_grid_4x4.off"), "4", "4", "-sweep",
+                         shape("circle_section.off"), shape("line_centerline.off")});
   ASSERT_EQ(r.code, 0) << r.err;
   const Mesh m = read_mesh(out);
   EXPECT_EQ(count_components(m), 2u);
@@ -295,16 +301,19 @@ TEST(SurfaceOperations, AControlGridOfTheWrongSizeIsAPreconditionError) {
   std::remove(out.c_str());
   const Outcome r = run({shape("empty.off"), out, "-bezier", shape("bump_grid_4x4.off"), "3", "4"});
   EXPECT_EQ(r.code, 3);
-  EXPECT_NE(r.err.find("-bezier: the control mesh has 16 vertices, but a 3 x 4 grid needs 12"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("-bezier: the control mesh has 16 vertices, but a 3 x 4 grid needs 12"), std::string::npos)
+      << r.err;
   EXPECT_FALSE(std::ifstream(out).good());
 }
 
 TEST(SurfaceOperations, AMissingOrMalformedExtraMeshIsAnInputErrorBeforeAnyWork) {
-  const Outcome missing = run({shape("empty.off"), temp("x.off"), "-info", "-sweep", shape("no-such.off"), shape("line_centerline.off")});
+  const Outcome missing =
+      run({shape("empty.off"), temp("x.off"), "-info", "-sweep", shape("no-such.off"), shape("line_centerline.off")});
   EXPECT_EQ(missing.code, 2);
   EXPECT_TRUE(missing.out.empty());  // -info did not run
   EXPECT_NE(missing.err.find("no-such.off: cannot open"), std::string::npos) << missing.err;
-  const Outcome malformed = run({shape("empty.off"), temp("x.off"), "-bezier", meshpro::testing::data_path("malformed/nan_coordinate.off"), "2", "2"});
+  const Outcome malformed = run({shape("empty.off"), temp("x.off"), "-bezier",
+                                 meshpro::testing::data_path("malformed/nan_coordinate.off"), "2", "2"});
   EXPECT_EQ(malformed.code, 2);
   EXPECT_NE(malformed.err.find("nan_coordinate.off:4:"), std::string::npos) << malformed.err;
 }
@@ -348,7 +357,8 @@ TEST(ExactPipeline, ConsecutiveExactOperationsRoundOnceAtTheEnd) {
 }
 
 TEST(ExactPipeline, PreconditionFailuresNameTheOperandAndExitThree) {
-  const Outcome open = run({mesh_path("real/holes/hole_capsule.off"), temp("open.off"), "-union", mesh_path("cos426/cube.off")});
+  const Outcome open =
+      run({mesh_path("real/holes/hole_capsule.off"), temp("open.off"), "-union", mesh_path("cos426/cube.off")});
   EXPECT_EQ(open.code, 3);
   EXPECT_NE(open.err.find("meshpro: error: -union: the working mesh is not closed"), std::string::npos) << open.err;
   const Outcome crossing = run({mesh_path("cos426/cube.off"), temp("si.off"), "-intersect",
@@ -401,7 +411,8 @@ TEST(VoxelPipeline, ExactRefusesAHoledOperandAutoWarnsAndSucceedsVoxelSucceeds) 
   const Outcome voxel = run({p.sphere, temp("voxel.off"), "-v", "-boolean", "voxel", "-union", p.box});
   ASSERT_EQ(voxel.code, 0) << voxel.err;
   EXPECT_EQ(voxel.err.find("warning"), std::string::npos) << voxel.err;
-  for (const char* part : {"active voxels", "voxelize the working mesh", "combine", "extract", "winding number", "volume"})
+  for (const char* part :
+       {"active voxels", "voxelize the working mesh", "combine", "extract", "winding number", "volume"})
     EXPECT_NE(voxel.err.find(part), std::string::npos) << part << "\n" << voxel.err;
 }
 
@@ -436,7 +447,8 @@ TEST(VoxelPipeline, AutoTakesTheExactPathWhenBothOperandsAllowIt) {
 TEST(VoxelPipeline, SettingsAreCheckedAsUsage) {
   const Outcome word = run({mesh_path("cos426/cube.off"), temp("w.off"), "-boolean", "fuzzy"});
   EXPECT_EQ(word.code, 1);
-  EXPECT_NE(word.err.find("-boolean: parameter method must be one of exact | voxel | auto, got 'fuzzy'"), std::string::npos)
+  EXPECT_NE(word.err.find("-boolean: parameter method must be one of exact | voxel | auto, got 'fuzzy'"),
+            std::string::npos)
       << word.err;
   EXPECT_EQ(run({mesh_path("cos426/cube.off"), temp("w.off"), "-voxelsize", "0"}).code, 1);
   EXPECT_EQ(run({mesh_path("cos426/cube.off"), temp("w.off"), "-voxelremesh", "-1"}).code, 1);
@@ -464,7 +476,8 @@ TEST(VoxelPipeline, TheMemoryCeilingIsConfigurable) {
 }
 
 TEST(VoxelPipeline, OffsetAndRemeshRunFromTheCommandLine) {
-  const Outcome r = run({mesh_path("cos426/cube.off"), temp("offset.off"), "-voxeltriangles", "-offset", "0.05", "-info"});
+  const Outcome r =
+      run({mesh_path("cos426/cube.off"), temp("offset.off"), "-voxeltriangles", "-offset", "0.05", "-info"});
   ASSERT_EQ(r.code, 0) << r.err;
   const double d = 0.05 * std::sqrt(3.0) / 2, pi = 3.14159265358979323846;  // the unit cube's radius is sqrt(3)/2
   const double expected = 1 + 6 * d + 3 * pi * d * d + 4.0 / 3.0 * pi * d * d * d;

@@ -1,4 +1,6 @@
 // meshstress's checks must catch a broken result, and its cases must be the families it names.
+#include "cli/stress_cases.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
-#include "cli/stress_cases.h"
 #include "test_support.h"
 
 namespace meshpro::cli {
@@ -15,7 +16,8 @@ namespace {
 
 PolygonSoup cube_soup() { return box_grid(1).to_soup(); }
 
-PolygonSoup with_extra(PolygonSoup soup, const std::vector<Vec3>& points, const std::vector<std::vector<uint32_t>>& faces) {
+PolygonSoup with_extra(PolygonSoup soup, const std::vector<Vec3>& points,
+                       const std::vector<std::vector<uint32_t>>& faces) {
   const uint32_t base = static_cast<uint32_t>(soup.points.size());
   soup.points.insert(soup.points.end(), points.begin(), points.end());
   for (const auto& f : faces) {
@@ -29,7 +31,8 @@ TEST(StressChecks, ACleanCubePassesAndEachBrokenCopyIsCaught) {
   EXPECT_EQ(solid_defect(cube_soup()), "");
 
   PolygonSoup flipped = cube_soup();  // one face turned over: not oriented
-  std::reverse(flipped.face_vertices.begin() + flipped.face_offsets[0], flipped.face_vertices.begin() + flipped.face_offsets[1]);
+  std::reverse(flipped.face_vertices.begin() + flipped.face_offsets[0],
+               flipped.face_vertices.begin() + flipped.face_offsets[1]);
   EXPECT_NE(solid_defect(flipped).find("used more than once"), std::string::npos) << solid_defect(flipped);
 
   PolygonSoup open = cube_soup();  // one face missing: not closed
@@ -58,7 +61,8 @@ TEST(StressChecks, ACleanCubePassesAndEachBrokenCopyIsCaught) {
   for (const Vec3& p : other.points) shifted.push_back(p + Vec3{0.5, 0.3, 0.2});
   std::vector<std::vector<uint32_t>> faces;
   for (size_t f = 0; f < other.num_faces(); ++f)
-    faces.emplace_back(other.face_vertices.begin() + other.face_offsets[f], other.face_vertices.begin() + other.face_offsets[f + 1]);
+    faces.emplace_back(other.face_vertices.begin() + other.face_offsets[f],
+                       other.face_vertices.begin() + other.face_offsets[f + 1]);
   crossing = with_extra(crossing, shifted, faces);
   EXPECT_NE(solid_defect(crossing).find("crossing"), std::string::npos) << solid_defect(crossing);
 }

@@ -18,9 +18,9 @@
 #include <sstream>
 #include <thread>
 
-#include "approx/mesh/mesh.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/mesh.h"
 #include "cli/operation_table.h"
 #include "cli/registry.h"
 #include "exact/self_intersections.h"
@@ -36,7 +36,7 @@ constexpr uintmax_t kQuickMeshBytes = 64 * 1024;
 
 struct Outcome {
   bool timed_out = false;
-  int signal = 0;     // the signal that ended it, 0 if it exited
+  int signal = 0;  // the signal that ended it, 0 if it exited
   int exit_code = -1;
   std::string err;
 };
@@ -148,7 +148,7 @@ std::map<std::string, std::vector<Tri>> degenerate_families() {
       {"duplicated_faces", cube + cube},
       {"duplicated_component_reversed", cube + reversed(cube)},
       {"zero_area_faces", cube + std::vector<Tri>{Tri{Vec3{0, 0, 0}, Vec3{0.5, 0, 0}, Vec3{1, 0, 0}},
-                                                   Tri{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{1, 1, 1}}}},
+                                                  Tri{Vec3{0, 0, 0}, Vec3{0, 0, 0}, Vec3{1, 1, 1}}}},
       {"open_sheet", grid},
       {"open_cube", open_cube},
       {"crossing_cubes_in_one_file", cube + box({0.5, 0.3, 0.2}, {1.5, 1.3, 1.2})},
@@ -217,8 +217,10 @@ size_t unmatched_edge_uses(const PolygonSoup& soup) {
     const size_t n = soup.face_size(f);
     for (size_t k = 0; k < n; ++k) {
       const uint32_t a = v[k], b = v[(k + 1) % n];
-      if (a < b) ++uses[{a, b}];
-      else --uses[{b, a}];
+      if (a < b)
+        ++uses[{a, b}];
+      else
+        --uses[{b, a}];
     }
   }
   size_t unmatched = 0;
@@ -228,7 +230,8 @@ size_t unmatched_edge_uses(const PolygonSoup& soup) {
 
 std::string broken_promise(const Promise& p, const PolygonSoup& soup, const Mesh& out) {
   if (p.closed) {
-    if (const size_t open = unmatched_edge_uses(soup)) return "not closed: " + std::to_string(open) + " unmatched edge uses";
+    if (const size_t open = unmatched_edge_uses(soup))
+      return "not closed: " + std::to_string(open) + " unmatched edge uses";
   }
   if (p.crossing_free) {
     const size_t crossings = exact::count_self_intersections(out);

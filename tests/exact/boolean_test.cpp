@@ -1,17 +1,18 @@
 // Exact booleans on near-degenerate inputs: every result closed, valid, free of self-intersections
 // and outward-oriented after rounding, with the volume identities exact before rounding.
+#include "exact/boolean.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "approx/mesh/mesh_append.h"
-#include "approx/mesh/bounding_box.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/bounding_box.h"
+#include "approx/mesh/mesh_append.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
-#include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "exact/self_intersections.h"
 #include "exact/volume.h"
@@ -24,8 +25,14 @@ using meshpro::testing::mesh_path;
 using meshpro::testing::soup_of;
 
 Mesh box(const Vec3& lo, const Vec3& hi) {
-  return Mesh::from_soup(soup_of({{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
-                                  {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}},
+  return Mesh::from_soup(soup_of({{lo.x, lo.y, lo.z},
+                                  {hi.x, lo.y, lo.z},
+                                  {hi.x, hi.y, lo.z},
+                                  {lo.x, hi.y, lo.z},
+                                  {lo.x, lo.y, hi.z},
+                                  {hi.x, lo.y, hi.z},
+                                  {hi.x, hi.y, hi.z},
+                                  {lo.x, hi.y, hi.z}},
                                  {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}));
 }
 Mesh unit_cube() { return box({0, 0, 0}, {1, 1, 1}); }
@@ -68,7 +75,8 @@ ExactMesh compute(const ExactMesh& a, const ExactMesh& b, BooleanOp op, bool gen
   if (!m.is_closed()) return ::testing::AssertionFailure() << "not closed";
   const size_t crossings = count_self_intersections(m);
   if (crossings) return ::testing::AssertionFailure() << crossings << " self-intersections";
-  if (m.num_faces() > 0 && !(exact_volume(m) > 0)) return ::testing::AssertionFailure() << "not outward (volume " << exact_volume(m) << ")";
+  if (m.num_faces() > 0 && !(exact_volume(m) > 0))
+    return ::testing::AssertionFailure() << "not outward (volume " << exact_volume(m) << ")";
   return ::testing::AssertionSuccess();
 }
 
@@ -167,8 +175,8 @@ TEST(BooleanStress, SphereWithCopyRotatedBelowRoundingIsValidOrRefused) {
 }
 
 TEST(BooleanStress, NestedAndTouchingFromInside) {
-  check_pair(box({-1, -1, -1}, {2, 2, 2}), unit_cube());           // strictly inside
-  check_pair(box({0, 0, 0}, {2, 2, 2}), unit_cube());              // touching three faces from inside
+  check_pair(box({-1, -1, -1}, {2, 2, 2}), unit_cube());               // strictly inside
+  check_pair(box({0, 0, 0}, {2, 2, 2}), unit_cube());                  // touching three faces from inside
   check_pair(box({-1, -1, 0}, {2, 2, 2}), box({0, 0, 0}, {1, 1, 1}));  // one face in the outer's face
   const ExactMesh u = compute(solid(box({-1, -1, -1}, {2, 2, 2})), solid(unit_cube()), BooleanOp::Difference);
   EXPECT_EQ(exact_volume(u).to_double(), 26.0);  // a hollow box: two shells
@@ -178,7 +186,8 @@ TEST(BooleanStress, ThinSlabCrossingABox) {
   for (double thickness : {1e-10, 1e-14}) {
     SCOPED_TRACE(thickness);
     check_pair(unit_cube(), box({-0.5, -0.5, 0.5}, {1.5, 1.5, 0.5 + thickness}));
-    check_pair(unit_cube(), rotated(box({-0.5, -0.5, 0.5}, {1.5, 1.5, 0.5 + thickness}), 1e-7, {0.5, 0.5, 0.5}, {1, 1, 0}));
+    check_pair(unit_cube(),
+               rotated(box({-0.5, -0.5, 0.5}, {1.5, 1.5, 0.5 + thickness}), 1e-7, {0.5, 0.5, 0.5}, {1, 1, 0}));
   }
 }
 
@@ -214,7 +223,8 @@ TEST(BooleanStress, ChainOfTenBooleans) {
     const BooleanOp op = k % 3 == 0 ? BooleanOp::Union : (k % 3 == 1 ? BooleanOp::Difference : BooleanOp::Intersection);
     boolean(r, operand, op);
     if (op == BooleanOp::Difference) {  // (R - B) + (R n B) = R, exactly
-      EXPECT_TRUE(exact_volume(r) + exact_volume(compute(before, operand, BooleanOp::Intersection)) == exact_volume(before));
+      EXPECT_TRUE(exact_volume(r) + exact_volume(compute(before, operand, BooleanOp::Intersection)) ==
+                  exact_volume(before));
     }
   }
   EXPECT_TRUE(is_valid_solid(r));
@@ -254,12 +264,14 @@ TEST(BooleanReal, IdentitiesOnRealMeshes) {
 }
 
 TEST(BooleanReal, ShippedPairs) {
-  const char* pairs[][2] = {{"real/booleans/ballA_ballB/ballA.off", "real/booleans/ballA_ballB/ballB.off"},
-                            {"real/booleans/manifold_offset34/Offset3.obj", "real/booleans/manifold_offset34/Offset4.obj"},
-                            {"real/booleans/manifold_havocglass8/Havocglass8_left.obj", "real/booleans/manifold_havocglass8/Havocglass8_right.obj"},
-                            {"real/booleans/mcut_042/src-mesh042.off", "real/booleans/mcut_042/cut-mesh042.off"},
-                            {"real/booleans/mcut_052/src-mesh052.off", "real/booleans/mcut_052/cut-mesh052.off"},
-                            {"real/booleans/mcut_057/src-mesh057.off", "real/booleans/mcut_057/cut-mesh057.off"}};
+  const char* pairs[][2] = {
+      {"real/booleans/ballA_ballB/ballA.off", "real/booleans/ballA_ballB/ballB.off"},
+      {"real/booleans/manifold_offset34/Offset3.obj", "real/booleans/manifold_offset34/Offset4.obj"},
+      {"real/booleans/manifold_havocglass8/Havocglass8_left.obj",
+       "real/booleans/manifold_havocglass8/Havocglass8_right.obj"},
+      {"real/booleans/mcut_042/src-mesh042.off", "real/booleans/mcut_042/cut-mesh042.off"},
+      {"real/booleans/mcut_052/src-mesh052.off", "real/booleans/mcut_052/cut-mesh052.off"},
+      {"real/booleans/mcut_057/src-mesh057.off", "real/booleans/mcut_057/cut-mesh057.off"}};
   for (const auto& pair : pairs) {
     SCOPED_TRACE(pair[0]);
     check_pair(read_mesh(mesh_path(pair[0])), read_mesh(mesh_path(pair[1])));
@@ -321,7 +333,8 @@ struct CheckedCase {
   Mesh first, second;
   ExactMesh x, y;
   SolidOperand a, b;
-  CheckedCase(Mesh f, Mesh s) : first(std::move(f)), second(std::move(s)), x(first), y(second), a{&x, "A", &first}, b{&y, "B", &second} {}
+  CheckedCase(Mesh f, Mesh s)
+      : first(std::move(f)), second(std::move(s)), x(first), y(second), a{&x, "A", &first}, b{&y, "B", &second} {}
 };
 
 // A unit cube at `at` with its top corner pulled down through its bottom face: one closed,
@@ -336,8 +349,8 @@ TEST(CheckedBoolean, AgreesWithPrepareThenBoolean) {
   CheckedCase c(unit_cube(), rotated(unit_cube(), 0.4, {0.5, 0.5, 0.5}, {1, 1, 0}));
   checked_boolean(c.a, c.b, BooleanOp::Union);
   EXPECT_TRUE(c.x.free_of_self_intersections);
-  const ExactMesh expected = compute(solid(unit_cube()), solid(rotated(unit_cube(), 0.4, {0.5, 0.5, 0.5}, {1, 1, 0})),
-                                     BooleanOp::Union);
+  const ExactMesh expected =
+      compute(solid(unit_cube()), solid(rotated(unit_cube(), 0.4, {0.5, 0.5, 0.5}, {1, 1, 0})), BooleanOp::Union);
   EXPECT_EQ(exact_volume(c.x), exact_volume(expected));
   EXPECT_EQ(c.x.num_faces(), expected.num_faces());
 }

@@ -1,10 +1,11 @@
 // Exact cropping and capping: exact volumes, planes through vertices and edges, in-plane faces.
+#include "exact/crop.h"
+
 #include <gtest/gtest.h>
 
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
-#include "exact/crop.h"
 #include "exact/exact_mesh.h"
 #include "exact/self_intersections.h"
 #include "exact/volume.h"
@@ -17,8 +18,9 @@ using meshpro::testing::mesh_path;
 using meshpro::testing::soup_of;
 
 Mesh unit_cube() {
-  return Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
-                                 {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}));
+  return Mesh::from_soup(
+      soup_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}},
+              {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}));
 }
 
 ExactMesh cropped(const Mesh& m, double a, double b, double c, double d, bool cap, CropReport* report = nullptr) {
@@ -62,7 +64,7 @@ TEST(Crop, PlanesThroughVerticesAndEdgesStayValid) {
 
 TEST(Crop, FacesInThePlaneGoToExactlyOneSide) {
   CropReport up, down;
-  const ExactMesh above = cropped(unit_cube(), 0, 0, 1, 0, false, &up);      // the bottom face is in the plane
+  const ExactMesh above = cropped(unit_cube(), 0, 0, 1, 0, false, &up);  // the bottom face is in the plane
   const ExactMesh below = cropped(unit_cube(), 0, 0, -1, 0, false, &down);
   EXPECT_EQ(up.in_plane_kept, 1u);  // it faces -z: it bounds the part above
   EXPECT_EQ(down.in_plane_kept, 0u);

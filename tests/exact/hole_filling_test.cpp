@@ -1,5 +1,7 @@
 // Hole filling: holes of 3 to 1000 boundary vertices, planar and not, with islands, on triangle
 // and quad meshes, come back closed with well-shaped patches.
+#include "exact/hole_filling.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include "approx/analysis/normals_curvature.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
-#include "exact/hole_filling.h"
 #include "exact/self_intersections.h"
 #include "test_support.h"
 
@@ -65,7 +66,8 @@ Mesh open_cylinder(int n) {
   s.points.push_back({0, 0, 0});
   for (int i = 0; i < n; ++i) {
     const uint32_t j = (i + 1) % n;
-    s.face_vertices.insert(s.face_vertices.end(), {uint32_t(2 * i), uint32_t(2 * j), uint32_t(2 * j + 1), uint32_t(2 * i + 1)});
+    s.face_vertices.insert(s.face_vertices.end(),
+                           {uint32_t(2 * i), uint32_t(2 * j), uint32_t(2 * j + 1), uint32_t(2 * i + 1)});
     s.close_face();
     s.face_vertices.insert(s.face_vertices.end(), {uint32_t(2 * n), uint32_t(2 * j), uint32_t(2 * i)});
     s.close_face();
@@ -118,9 +120,7 @@ TEST(FillHoles, NonPlanarRimsAndIslands) {
   expect_filled(without(sphere, [](const Vec3& c) { return c.z > 0.2 && c.z < 0.5; }), 2, 5);
 }
 
-TEST(FillHoles, QuadMeshWithThreeHoles) {
-  expect_filled(read_mesh(mesh_path("real/holes/hole_capsule.off")), 3, 5);
-}
+TEST(FillHoles, QuadMeshWithThreeHoles) { expect_filled(read_mesh(mesh_path("real/holes/hole_capsule.off")), 3, 5); }
 
 }  // namespace
 }  // namespace meshpro::exact

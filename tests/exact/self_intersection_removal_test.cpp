@@ -1,14 +1,15 @@
 // Exact self-intersection removal: overlapping shells merged without a boolean come out as their
 // union, with no exact self-intersection left.
+#include "exact/self_intersection_removal.h"
+
 #include <gtest/gtest.h>
 
-#include "approx/mesh/mesh_append.h"
 #include "approx/analysis/mesh_report.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/mesh_append.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "exact/boolean.h"
-#include "exact/self_intersection_removal.h"
 #include "exact/self_intersections.h"
 #include "test_support.h"
 

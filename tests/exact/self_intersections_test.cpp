@@ -1,5 +1,7 @@
 // The exact self-intersection count, against the counts the shared MANIFEST records (computed by
 // an independent exact-predicate checker on the files' own indices).
+#include "exact/self_intersections.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
-#include "exact/self_intersections.h"
 #include "test_support.h"
 
 namespace meshpro {
@@ -26,9 +27,13 @@ TEST(SelfIntersections, CleanMeshesHaveNone) {
 
 TEST(SelfIntersections, MatchTheManifestCounts) {
   EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/selfintersect/bad-stl-wing.stl"))), 53u);
-  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj"))), 338u);
-  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/degenerate/issue1580-zero-area-triangle.stl"))), 3u);
-  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/degenerate/cgal_overlapping_triangles.off"))), 1u);
+  EXPECT_EQ(exact::count_self_intersections(
+                read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj"))),
+            338u);
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/degenerate/issue1580-zero-area-triangle.stl"))),
+            3u);
+  EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/degenerate/cgal_overlapping_triangles.off"))),
+            1u);
   EXPECT_EQ(exact::count_self_intersections(read_mesh(mesh_path("real/degenerate/adns2610_dev_circuit_inv.stl"))), 34u);
 }
 
@@ -46,7 +51,8 @@ Mesh overlapping_spheres(int frequency, const Vec3& offset) {
   const uint32_t base = static_cast<uint32_t>(a.points.size());
   a.points.insert(a.points.end(), b.points.begin(), b.points.end());
   for (size_t f = 0; f < b.num_faces(); ++f) {
-    for (uint32_t i = b.face_offsets[f]; i < b.face_offsets[f + 1]; ++i) a.face_vertices.push_back(b.face_vertices[i] + base);
+    for (uint32_t i = b.face_offsets[f]; i < b.face_offsets[f + 1]; ++i)
+      a.face_vertices.push_back(b.face_vertices[i] + base);
     a.close_face();
   }
   return Mesh::from_soup(a);

@@ -1,10 +1,11 @@
+#include "exact/volume.h"
+
 #include <gtest/gtest.h>
 
 #include "approx/analysis/mesh_report.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
-#include "exact/volume.h"
 #include "test_support.h"
 
 namespace meshpro {

@@ -13,8 +13,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* bytes, size_t size) {
   std::vector<std::string> args(1);
   for (size_t i = 0; i < size; ++i) {
     const char c = static_cast<char>(bytes[i]);
-    if (c == '\0' || c == '\n') args.emplace_back();
-    else args.back().push_back(c);
+    if (c == '\0' || c == '\n')
+      args.emplace_back();
+    else
+      args.back().push_back(c);
   }
   try {
     meshpro::cli::Invocation inv = meshpro::cli::parse_arguments(args);

@@ -1,27 +1,28 @@
 // The viewer's camera, keys, mouse, picking, operations and files, driven through the same
 // functions GLFW's callbacks call; no display needed.
 #define GLFW_INCLUDE_NONE
+#include "viewer/controls.h"
+
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 #include <stb_image.h>
 
 #include <chrono>
 #include <cmath>
-#include <thread>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
+#include "approx/analysis/normals_curvature.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/bounding_box.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "cli/registry.h"
 #include "test_support.h"
-#include "viewer/controls.h"
 #include "viewer/curvature_colours.h"
 #include "viewer/image_file.h"
 #include "viewer/shading_normals.h"
-#include "approx/mesh/bounding_box.h"
-#include "approx/analysis/normals_curvature.h"
 
 namespace meshpro::viewer {
 namespace {
@@ -125,10 +126,10 @@ TEST(Keys, EachLetterTogglesItsDisplay) {
   c.on_key(GLFW_KEY_E, GLFW_PRESS, GLFW_MOD_SHIFT);  // either case
   EXPECT_FALSE(c.display.edges);
   const std::pair<int, bool DisplayOptions::*> toggles[] = {
-      {GLFW_KEY_F, &DisplayOptions::faces},          {GLFW_KEY_V, &DisplayOptions::vertices},
-      {GLFW_KEY_I, &DisplayOptions::vertex_ids},     {GLFW_KEY_N, &DisplayOptions::normals},
-      {GLFW_KEY_C, &DisplayOptions::curvature},      {GLFW_KEY_B, &DisplayOptions::bounding_box},
-      {GLFW_KEY_P, &DisplayOptions::show_pick},      {GLFW_KEY_S, &DisplayOptions::smooth}};
+      {GLFW_KEY_F, &DisplayOptions::faces},      {GLFW_KEY_V, &DisplayOptions::vertices},
+      {GLFW_KEY_I, &DisplayOptions::vertex_ids}, {GLFW_KEY_N, &DisplayOptions::normals},
+      {GLFW_KEY_C, &DisplayOptions::curvature},  {GLFW_KEY_B, &DisplayOptions::bounding_box},
+      {GLFW_KEY_P, &DisplayOptions::show_pick},  {GLFW_KEY_S, &DisplayOptions::smooth}};
   for (const auto& [key, member] : toggles) {
     const bool before = c.display.*member;
     c.on_key(key, GLFW_PRESS, 0);
@@ -158,10 +159,10 @@ TEST(Picking, SpacePrintsTheFaceUnderTheCursorWithItsAreaAndHitPoint) {
   expect_near(c.pick->point, {(box.min.x + box.max.x) / 2, (box.min.y + box.max.y) / 2, box.max.z}, 1e-12);
   EXPECT_NEAR(c.pick->area, 1.0, 1e-12);
   // The front face (+z) is the one whose vertices all have z = max.
-  session.mesh().for_each_face_halfedge(c.pick->face, [&](Index h) {
-    EXPECT_EQ(session.mesh().position(session.mesh().to_vertex(h)).z, box.max.z);
-  });
-  EXPECT_NE(out.str().find("face " + std::to_string(c.pick->face) + ": area 1, hit point ("), std::string::npos) << out.str();
+  session.mesh().for_each_face_halfedge(
+      c.pick->face, [&](Index h) { EXPECT_EQ(session.mesh().position(session.mesh().to_vertex(h)).z, box.max.z); });
+  EXPECT_NE(out.str().find("face " + std::to_string(c.pick->face) + ": area 1, hit point ("), std::string::npos)
+      << out.str();
   // Off the mesh: nothing picked, and it says so.
   c.on_cursor(5, 5);
   c.pick_at_cursor();
@@ -220,10 +221,14 @@ TEST(Session, SettingsAndReportsKeepTheirEffect) {
 std::string simplest_accepted_word(cli::Param::Bound bound) {
   switch (bound) {
     case cli::Param::Bound::Positive:
-    case cli::Param::Bound::PositiveAtMostHalf: return "0.5";
-    case cli::Param::Bound::Count: return "2";
-    case cli::Param::Bound::NonZeroDirection: return "1";
-    default: return "0";
+    case cli::Param::Bound::PositiveAtMostHalf:
+      return "0.5";
+    case cli::Param::Bound::Count:
+      return "2";
+    case cli::Param::Bound::NonZeroDirection:
+      return "1";
+    default:
+      return "0";
   }
 }
 
@@ -265,8 +270,8 @@ TEST(Session, ALongOperationShowsItsProgressWhileItRuns) {
 
 TEST(CurvatureColours, NegativeZeroAndPositiveAreDistinctAndASphereIsOneColour) {
   const CurvatureColours c = curvature_colours({-2, -1, 0, 1, 2, 1, 1, 1, 1, 1});
-  EXPECT_GT(c.colours[0][2], c.colours[0][0] + 0.3f);  // negative: blue
-  EXPECT_GT(c.colours[4][0], c.colours[4][2] + 0.3f);  // positive: red
+  EXPECT_GT(c.colours[0][2], c.colours[0][0] + 0.3f);   // negative: blue
+  EXPECT_GT(c.colours[4][0], c.colours[4][2] + 0.3f);   // positive: red
   EXPECT_NEAR(c.colours[2][0], c.colours[2][2], 1e-6);  // zero: grey-white
   EXPECT_GT(c.colours[2][1], 0.9f);
   EXPECT_EQ(c.min, -2);

@@ -1,5 +1,7 @@
 // The operations panel driven as a person drives it, frame by frame without a display: pick each
 // operation in the list in turn, type its parameters, run it, wait for it, undo it.
+#include "viewer/panel.h"
+
 #include <gtest/gtest.h>
 #include <imgui.h>
 
@@ -12,7 +14,6 @@
 #include "cli/registry.h"
 #include "test_support.h"
 #include "viewer/controls.h"
-#include "viewer/panel.h"
 #include "viewer/session.h"
 
 namespace meshpro::viewer {

@@ -225,8 +225,10 @@ TEST_F(RenderTest, SmoothShadingKeepsSharpEdgesSharpAndTheKeyTurnsItOff) {
   // 30, 45, 60, 90, then off: smooth across every edge, the cube a shaded blob.
   for (int k = 0; k < 4; ++k) blob.on_key(GLFW_KEY_A, GLFW_PRESS, 0);
   ASSERT_EQ(blob.display.crease_degrees, 180);
-  const Image smooth_image = render(session, smooth), flat_image = render(session, flat), blob_image = render(session, blob);
-  EXPECT_LT(differing_fraction(smooth_image, flat_image), 0.005) << "the cube's faces are not flat under smooth shading";
+  const Image smooth_image = render(session, smooth), flat_image = render(session, flat),
+              blob_image = render(session, blob);
+  EXPECT_LT(differing_fraction(smooth_image, flat_image), 0.005)
+      << "the cube's faces are not flat under smooth shading";
   EXPECT_GT(differing_fraction(blob_image, flat_image), 0.05) << "turning sharp edges off changed nothing";
 }
 
@@ -276,7 +278,10 @@ TEST(Meshview, WritesAnEightHundredSquareImageInEachFormatAndTheMesh) {
   std::ifstream a(dir + "mv.png", std::ios::binary), b(dir + "mv2.png", std::ios::binary);
   EXPECT_TRUE(std::equal(std::istreambuf_iterator<char>(a), {}, std::istreambuf_iterator<char>(b)));
   // Ours beyond the spec: -image_size, and -keys pressed before the frame.
-  ASSERT_EQ(run_meshview({spot, "-image_size", "200", "-keys", "EC", "-output_image", dir + "small.png", "-exit_immediately"}).exit_code, 0);
+  ASSERT_EQ(
+      run_meshview({spot, "-image_size", "200", "-keys", "EC", "-output_image", dir + "small.png", "-exit_immediately"})
+          .exit_code,
+      0);
   int w = 0, h = 0, channels = 0;
   unsigned char* small = stbi_load((dir + "small.png").c_str(), &w, &h, &channels, 3);
   ASSERT_NE(small, nullptr);
@@ -291,7 +296,8 @@ TEST(Meshview, WritesAnEightHundredSquareImageInEachFormatAndTheMesh) {
 TEST(Meshview, WithoutADisplayItFailsWithOneLineAndExitTwo) {
   const std::string out = ::testing::TempDir() + "no_display.png";
   std::filesystem::remove(out);
-  const ProgramRun run = run_meshview({testing::mesh_path("cos426/cube.off"), "-output_image", out, "-exit_immediately"}, false);
+  const ProgramRun run =
+      run_meshview({testing::mesh_path("cos426/cube.off"), "-output_image", out, "-exit_immediately"}, false);
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_EQ(run.err.rfind("meshview: error: cannot open a window: ", 0), 0u) << run.err;
   EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1);
@@ -315,7 +321,8 @@ TEST(Meshview, HelpPrintsTheUsageOptionsAndKeysAndExitsZero) {
     std::ifstream in(out_path);
     std::stringstream text;
     text << in.rdbuf();
-    for (const char* word : {"usage: meshview IN", "-output_image", "-exit_immediately", "keys:", "curvature", "mouse:"})
+    for (const char* word :
+         {"usage: meshview IN", "-output_image", "-exit_immediately", "keys:", "curvature", "mouse:"})
       EXPECT_NE(text.str().find(word), std::string::npos) << word << " not in:\n" << text.str();
   }
 }

@@ -2,8 +2,6 @@
 // within 2 voxels of each other. Built only without the sanitizers: these tests spend their time
 // in OpenVDB and CGAL at sizes the sanitizer run leaves out, and CGAL's corefinement here is the
 // slowest file of the suite to compile.
-#include <gtest/gtest.h>
-
 #include <CGAL/AABB_traits.h>
 #include <CGAL/AABB_tree.h>
 #include <CGAL/AABB_triangle_primitive.h>
@@ -11,6 +9,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Surface_mesh.h>
+#include <gtest/gtest.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
@@ -20,9 +19,9 @@
 #include <string>
 #include <vector>
 
-#include "approx/mesh/bounding_box.h"
 #include "approx/analysis/normals_curvature.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/bounding_box.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "test_support.h"
@@ -49,15 +48,18 @@ FarSamples samples_farther_than(const Mesh& from, const Mesh& to, double bound) 
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, Triangles::const_iterator>>>;
   const double longest = 4 * bound;
   Triangles triangles;
-  std::function<void(const K::Point_3&, const K::Point_3&, const K::Point_3&)> add = [&](const K::Point_3& p, const K::Point_3& q, const K::Point_3& r) {
-    const double pq = CGAL::squared_distance(p, q), qr = CGAL::squared_distance(q, r), rp = CGAL::squared_distance(r, p);
-    if (std::max({pq, qr, rp}) <= longest * longest) return triangles.emplace_back(p, q, r), void();
-    if (pq >= qr && pq >= rp) return add(p, CGAL::midpoint(p, q), r), add(CGAL::midpoint(p, q), q, r);
-    if (qr >= rp) return add(q, CGAL::midpoint(q, r), p), add(CGAL::midpoint(q, r), r, p);
-    add(r, CGAL::midpoint(r, p), q), add(CGAL::midpoint(r, p), p, q);
-  };
+  std::function<void(const K::Point_3&, const K::Point_3&, const K::Point_3&)> add =
+      [&](const K::Point_3& p, const K::Point_3& q, const K::Point_3& r) {
+        const double pq = CGAL::squared_distance(p, q), qr = CGAL::squared_distance(q, r),
+                     rp = CGAL::squared_distance(r, p);
+        if (std::max({pq, qr, rp}) <= longest * longest) return triangles.emplace_back(p, q, r), void();
+        if (pq >= qr && pq >= rp) return add(p, CGAL::midpoint(p, q), r), add(CGAL::midpoint(p, q), q, r);
+        if (qr >= rp) return add(q, CGAL::midpoint(q, r), p), add(CGAL::midpoint(q, r), r, p);
+        add(r, CGAL::midpoint(r, p), q), add(CGAL::midpoint(r, p), p, q);
+      };
   auto point = [&](Index v) { return K::Point_3(to.position(v).x, to.position(v).y, to.position(v).z); };
-  for (Index f = 0; f < to.num_faces(); ++f) to.for_each_fan_triangle(f, [&](Index a, Index b, Index c) { add(point(a), point(b), point(c)); });
+  for (Index f = 0; f < to.num_faces(); ++f)
+    to.for_each_fan_triangle(f, [&](Index a, Index b, Index c) { add(point(a), point(b), point(c)); });
   const Tree tree(triangles.begin(), triangles.end());
   std::vector<Vec3> samples;
   for (Index i = 0; i < from.num_vertices(); ++i) samples.push_back(from.position(i));
@@ -125,8 +127,11 @@ TEST(VoxelBoolean, AgreesWithTheExactPathOnShippedPairs) {
       {"real/booleans/mcut_057/src-mesh057.off", "real/booleans/mcut_057/cut-mesh057.off", 0.01},
       // Its operands coincide to 1e-7 over a face: the intersection keeps a fin that thin and 0.31 wide.
       {"real/booleans/mcut_042/src-mesh042.off", "real/booleans/mcut_042/cut-mesh042.off", 0.01, true},
-      {"real/booleans/manifold_havocglass8/Havocglass8_left.obj", "real/booleans/manifold_havocglass8/Havocglass8_right.obj",
-       0.002, true, {BooleanOp::Union, BooleanOp::Difference}},
+      {"real/booleans/manifold_havocglass8/Havocglass8_left.obj",
+       "real/booleans/manifold_havocglass8/Havocglass8_right.obj",
+       0.002,
+       true,
+       {BooleanOp::Union, BooleanOp::Difference}},
   };
   for (const ShippedPair& pair : pairs) {
     const Mesh a = read_mesh(testing::mesh_path(pair.first)), b = read_mesh(testing::mesh_path(pair.second));
@@ -152,14 +157,17 @@ std::array<Mesh, 3> cgal_union_intersection_difference(const Mesh& a, const Mesh
   auto to_cgal = [](const Mesh& m) {
     SM out;
     std::vector<SM::Vertex_index> v;
-    for (Index i = 0; i < m.num_vertices(); ++i) v.push_back(out.add_vertex({m.position(i).x, m.position(i).y, m.position(i).z}));
-    for (Index f = 0; f < m.num_faces(); ++f) m.for_each_fan_triangle(f, [&](Index p, Index q, Index r) { out.add_face(v[p], v[q], v[r]); });
+    for (Index i = 0; i < m.num_vertices(); ++i)
+      v.push_back(out.add_vertex({m.position(i).x, m.position(i).y, m.position(i).z}));
+    for (Index f = 0; f < m.num_faces(); ++f)
+      m.for_each_fan_triangle(f, [&](Index p, Index q, Index r) { out.add_face(v[p], v[q], v[r]); });
     return out;
   };
   SM x = to_cgal(a), y = to_cgal(b);
   std::array<SM, 3> results;
   const std::array<boost::optional<SM*>, 4> outputs = {&results[0], &results[1], &results[2], boost::none};
-  const std::array<bool, 4> done = CGAL::Polygon_mesh_processing::corefine_and_compute_boolean_operations(x, y, outputs);
+  const std::array<bool, 4> done =
+      CGAL::Polygon_mesh_processing::corefine_and_compute_boolean_operations(x, y, outputs);
   std::array<Mesh, 3> meshes;
   for (size_t k = 0; k < 3; ++k) {
     EXPECT_TRUE(done[k]) << "CGAL's operation " << k;
@@ -169,7 +177,8 @@ std::array<Mesh, 3> cgal_union_intersection_difference(const Mesh& a, const Mesh
       soup.points.push_back({CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())});
     }
     for (SM::Face_index face : results[k].faces()) {
-      for (SM::Vertex_index vertex : vertices_around_face(results[k].halfedge(face), results[k])) soup.face_vertices.push_back(vertex);
+      for (SM::Vertex_index vertex : vertices_around_face(results[k].halfedge(face), results[k]))
+        soup.face_vertices.push_back(vertex);
       soup.close_face();
     }
     meshes[k] = Mesh::from_soup(soup);

@@ -1,5 +1,7 @@
 // The voxel path: volumes against the lens formula and the exact path, broken operands, offsets,
 // and the memory ceiling. Agreement with exact results on real pairs: exact_agreement_test.cpp.
+#include "voxel/level_set_operations.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -17,7 +19,6 @@
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "test_support.h"
-#include "voxel/level_set_operations.h"
 #include "voxel_test_support.h"
 
 namespace meshpro {
@@ -28,7 +29,9 @@ using namespace voxel_testing;
 constexpr double kPi = 3.14159265358979323846;
 
 // Two unit balls whose centres are d apart: union, intersection (the lens) and difference.
-struct BallPair { double union_volume, lens, difference; };
+struct BallPair {
+  double union_volume, lens, difference;
+};
 BallPair balls_at(double d) {
   const double ball = 4.0 / 3.0 * kPi, lens = kPi / 12 * (4 + d) * (2 - d) * (2 - d);
   return {2 * ball - lens, lens, ball - lens};
@@ -61,8 +64,10 @@ TEST(VoxelBoolean, VolumeErrorDecreasesAsTheVoxelSizeHalves) {
   const BallPair expected = balls_at(1);
   double previous_union = INFINITY, previous_lens = INFINITY;
   for (double h : {0.16, 0.08, 0.04}) {
-    const double union_error = std::abs(volume(voxel::voxel_boolean(a, b, BooleanOp::Union, settings(h))) - expected.union_volume);
-    const double lens_error = std::abs(volume(voxel::voxel_boolean(a, b, BooleanOp::Intersection, settings(h))) - expected.lens);
+    const double union_error =
+        std::abs(volume(voxel::voxel_boolean(a, b, BooleanOp::Union, settings(h))) - expected.union_volume);
+    const double lens_error =
+        std::abs(volume(voxel::voxel_boolean(a, b, BooleanOp::Intersection, settings(h))) - expected.lens);
     EXPECT_LT(union_error, previous_union) << "h = " << h;
     EXPECT_LT(lens_error, previous_lens) << "h = " << h;
     previous_union = union_error;
@@ -217,11 +222,13 @@ TEST(VoxelBoolean, MemoryEstimateBoundsThePeakOfALargeDefaultCase) {
   GTEST_SKIP() << "AddressSanitizer's shadow memory and quarantine inflate the peak being measured";
 #endif
   const Mesh a = geodesic_sphere(100), b = geodesic_sphere(100, 1.0, {0.6, 0.2, 0.1});
-  const std::string path_a = ::testing::TempDir() + "meshpro_peak_a.ply", path_b = ::testing::TempDir() + "meshpro_peak_b.ply";
+  const std::string path_a = ::testing::TempDir() + "meshpro_peak_a.ply",
+                    path_b = ::testing::TempDir() + "meshpro_peak_b.ply";
   write_mesh(a, path_a);
   write_mesh(b, path_b);
   const auto union_peak = [&](double voxel_size) {
-    return meshpro_peak_bytes({path_a, "/dev/null", "-boolean", "voxel", "-voxelsize", std::to_string(voxel_size), "-union", path_b});
+    return meshpro_peak_bytes(
+        {path_a, "/dev/null", "-boolean", "voxel", "-voxelsize", std::to_string(voxel_size), "-union", path_b});
   };
   const auto estimate = [&](double h) {
     return voxel::estimated_level_set_bytes(a, h, 6) + voxel::estimated_level_set_bytes(b, h, 6);
@@ -234,8 +241,9 @@ TEST(VoxelBoolean, MemoryEstimateBoundsThePeakOfALargeDefaultCase) {
     ASSERT_GT(fine, 0);
     const double peak = fine - coarse;
     const double estimated = estimate(h * relative_size / kDefaultRelativeVoxel);
-    std::printf("voxel union of 2 x 200k faces at voxel size %g x radius: peak %.0f MB above reading, estimate %.0f MB\n",
-                relative_size, peak / 1e6, estimated / 1e6);
+    std::printf(
+        "voxel union of 2 x 200k faces at voxel size %g x radius: peak %.0f MB above reading, estimate %.0f MB\n",
+        relative_size, peak / 1e6, estimated / 1e6);
     EXPECT_LT(peak, estimated);
     if (relative_size < kDefaultRelativeVoxel) {
       EXPECT_LT(estimated, 3 * peak);

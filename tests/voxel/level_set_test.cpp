@@ -1,3 +1,5 @@
+#include "voxel/level_set.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -9,7 +11,6 @@
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "test_support.h"
-#include "voxel/level_set.h"
 
 namespace meshpro {
 namespace {
@@ -36,8 +37,8 @@ TEST(LevelSet, UnitCubeVolumeWithinOnePercent) {
 // (0.5, 1 - depth). Caps are fanned from the apex, which sees every corner of the notched square.
 Mesh grooved_cube(double degrees, double depth) {
   const double half_width = depth * std::tan(degrees / 2 * kPi / 180);
-  const std::vector<std::array<double, 2>> outline = {
-      {0.5, 1 - depth}, {0.5 - half_width, 1}, {0, 1}, {0, 0}, {1, 0}, {1, 1}, {0.5 + half_width, 1}};
+  const std::vector<std::array<double, 2>> outline = {{0.5, 1 - depth}, {0.5 - half_width, 1}, {0, 1}, {0, 0}, {1, 0},
+                                                      {1, 1},           {0.5 + half_width, 1}};
   const uint32_t n = static_cast<uint32_t>(outline.size());
   std::vector<Vec3> points;
   for (double z : {0.0, 1.0})

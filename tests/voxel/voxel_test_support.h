@@ -18,7 +18,8 @@ inline ::testing::AssertionResult is_valid_solid(const Mesh& m) {
   if (::testing::AssertionResult valid = testing::is_valid(m); !valid) return valid;
   if (!m.is_closed()) return ::testing::AssertionFailure() << "not closed";
   if (m.num_faces() > 0 && !(volume(m) > 0)) return ::testing::AssertionFailure() << "not outward";
-  if (const size_t n = exact::count_self_intersections(m)) return ::testing::AssertionFailure() << n << " self-intersections";
+  if (const size_t n = exact::count_self_intersections(m))
+    return ::testing::AssertionFailure() << n << " self-intersections";
   return ::testing::AssertionSuccess();
 }
 

@@ -22,7 +22,8 @@ struct Chunk {
 };
 
 uint32_t read_u32(const std::string& s, size_t at) {
-  return (uint32_t(uint8_t(s[at])) << 24) | (uint32_t(uint8_t(s[at + 1])) << 16) | (uint32_t(uint8_t(s[at + 2])) << 8) | uint8_t(s[at + 3]);
+  return (uint32_t(uint8_t(s[at])) << 24) | (uint32_t(uint8_t(s[at + 1])) << 16) | (uint32_t(uint8_t(s[at + 2])) << 8) |
+         uint8_t(s[at + 3]);
 }
 
 std::string u32(uint32_t v) { return {char(v >> 24), char(v >> 16), char(v >> 8), char(v)}; }
@@ -45,7 +46,8 @@ void write_chunk(std::string& out, const std::string& type, const std::string& d
   out += u32(static_cast<uint32_t>(data.size()));
   const std::string body = type + data;
   out += body;
-  out += u32(static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+  out +=
+      u32(static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
 }
 }  // namespace
 
@@ -73,12 +75,15 @@ int main(int argc, char** argv) {
       }
       // fcTL: sequence, width, height, x and y offsets, delay as a fraction of a second,
       // dispose (none) and blend (source: each frame replaces the last).
-      write_chunk(out, "fcTL", u32(sequence++) + header.substr(0, 8) + u32(0) + u32(0) + u16(static_cast<uint16_t>(delay_ms)) + u16(1000) +
-                                   std::string(1, '\0') + std::string(1, '\0'));
+      write_chunk(out, "fcTL",
+                  u32(sequence++) + header.substr(0, 8) + u32(0) + u32(0) + u16(static_cast<uint16_t>(delay_ms)) +
+                      u16(1000) + std::string(1, '\0') + std::string(1, '\0'));
       for (const Chunk& c : chunks)
         if (c.type == "IDAT") {
-          if (k == 0) write_chunk(out, "IDAT", c.data);
-          else write_chunk(out, "fdAT", u32(sequence++) + c.data);
+          if (k == 0)
+            write_chunk(out, "IDAT", c.data);
+          else
+            write_chunk(out, "fdAT", u32(sequence++) + c.data);
         }
     }
     write_chunk(out, "IEND", "");

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numeric>
 
-#include "approx/analysis/normals_curvature.h"
 #include "approx/analysis/mesh_report.h"
+#include "approx/analysis/normals_curvature.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "test_support.h"
@@ -68,8 +68,10 @@ TEST(GaussBonnet, AngleDefectsSumToTwoPiChiForGenusZeroOneTwo) {
   const Mesh genus_one = slab_with_holes(1);
   const Mesh genus_two = slab_with_holes(2);
   const Mesh bob = read_mesh(mesh_path("real/clean/bob_small.ply"));
-  struct Case { const Mesh* mesh; long long genus; } cases[] = {
-      {&sphere, 0}, {&cube, 0}, {&torus_mesh, 1}, {&genus_one, 1}, {&genus_two, 2}, {&bob, 1}};
+  struct Case {
+    const Mesh* mesh;
+    long long genus;
+  } cases[] = {{&sphere, 0}, {&cube, 0}, {&torus_mesh, 1}, {&genus_one, 1}, {&genus_two, 2}, {&bob, 1}};
   for (const Case& c : cases) {
     const MeshReport r = report_mesh(*c.mesh);
     EXPECT_TRUE(r.closed);

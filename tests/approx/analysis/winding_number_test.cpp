@@ -1,10 +1,11 @@
+#include "approx/analysis/winding_number.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
 #include "approx/surfaces/primitive_shapes.h"
-#include "approx/analysis/winding_number.h"
 
 namespace meshpro {
 namespace {
@@ -50,9 +51,11 @@ TEST(WindingNumber, HalfOnTheDiskSpanningAHole) {
   upper.points = soup.points;
   for (size_t f = 0; f < soup.num_faces(); ++f) {
     double z = 0;
-    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k) z += soup.points[soup.face_vertices[k]].z;
+    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k)
+      z += soup.points[soup.face_vertices[k]].z;
     if (z < 0) continue;
-    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k) upper.face_vertices.push_back(soup.face_vertices[k]);
+    for (uint32_t k = soup.face_offsets[f]; k < soup.face_offsets[f + 1]; ++k)
+      upper.face_vertices.push_back(soup.face_vertices[k]);
     upper.close_face();
   }
   const WindingNumber w(Mesh::from_soup(upper));
@@ -64,7 +67,8 @@ TEST(WindingNumber, HalfOnTheDiskSpanningAHole) {
 TEST(WindingNumber, InsideOutSurfaceGivesMinusOne) {
   PolygonSoup soup = geodesic_sphere(8).to_soup();
   for (size_t f = 0; f < soup.num_faces(); ++f)
-    std::reverse(soup.face_vertices.begin() + soup.face_offsets[f], soup.face_vertices.begin() + soup.face_offsets[f + 1]);
+    std::reverse(soup.face_vertices.begin() + soup.face_offsets[f],
+                 soup.face_vertices.begin() + soup.face_offsets[f + 1]);
   EXPECT_NEAR(WindingNumber(Mesh::from_soup(soup))({0.1, 0, 0}), -1.0, 0.03);
 }
 

@@ -1,12 +1,13 @@
+#include "approx/filters/smooth_sharpen_bilateral.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "approx/mesh/bounding_box.h"
 #include "approx/analysis/normals_curvature.h"
-#include "approx/filters/smooth_sharpen_bilateral.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/bounding_box.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/noise_inflate_twist.h"
 #include "test_support.h"

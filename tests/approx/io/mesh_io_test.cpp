@@ -1,19 +1,19 @@
 // File formats: every shipped mesh reads, every format round-trips bit-identically, and the
 // original OFF reader's leniencies are kept.
+#include "approx/io/mesh_io.h"
+
 #include <gtest/gtest.h>
+#include <stb/stb_image_write.h>
 
 #include <cstring>
 #include <fstream>
 #include <string>
 #include <vector>
 
-#include <stb/stb_image_write.h>
-
-#include "approx/analysis/normals_curvature.h"
 #include "approx/analysis/mesh_report.h"
+#include "approx/analysis/normals_curvature.h"
 #include "approx/common/errors.h"
 #include "approx/io/file_access.h"
-#include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "test_support.h"
 
@@ -88,9 +88,10 @@ TEST(RoundTrip, StlStoresTheNearestFloat) {
 }
 
 TEST(RoundTrip, ShippedMeshesRoundTripInEveryFormat) {
-  for (const char* file : {"cos426/cube.off", "cos426/cube.ray", "cos426/dodeca.off", "real/clean/spot.obj",
-                           "real/clean/bob_small.ply", "real/polygon/dodecahedron_poly.obj", "real/holes/hole_capsule.off",
-                           "real/polygon/wallhole.obj", "real/selfintersect/bad-stl-wing.stl"}) {
+  for (const char* file :
+       {"cos426/cube.off", "cos426/cube.ray", "cos426/dodeca.off", "real/clean/spot.obj", "real/clean/bob_small.ply",
+        "real/polygon/dodecahedron_poly.obj", "real/holes/hole_capsule.off", "real/polygon/wallhole.obj",
+        "real/selfintersect/bad-stl-wing.stl"}) {
     SCOPED_TRACE(file);
     const Mesh m = read_mesh(mesh_path(file));
     EXPECT_GT(m.num_faces(), 0u);
@@ -137,7 +138,8 @@ TEST(RoundTrip, NormalsAndCurvatureAreWrittenWhereTheFormatCarriesThem) {
 Mesh off(const std::string& text) { return Mesh::from_soup(parse_off(text, "test.off")); }
 
 TEST(OffReader, CommentsBlankLinesAndCrLf) {
-  const Mesh m = off("# a comment\r\n\r\nOFF\r\n# counts next\r\n3 1 0\r\n\r\n0 0 0\r\n1 0 0 # trailing\r\n0 1 0\r\n3 0 1 2\r\n");
+  const Mesh m =
+      off("# a comment\r\n\r\nOFF\r\n# counts next\r\n3 1 0\r\n\r\n0 0 0\r\n1 0 0 # trailing\r\n0 1 0\r\n3 0 1 2\r\n");
   EXPECT_EQ(m.num_vertices(), 3u);
   EXPECT_EQ(m.num_faces(), 1u);
   EXPECT_EQ(m.position(1), Vec3(1, 0, 0));
@@ -147,9 +149,7 @@ TEST(OffReader, KeywordAndCountsOnOneLine) {
   EXPECT_EQ(off("OFF 3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").num_faces(), 1u);
 }
 
-TEST(OffReader, NoKeywordAndNoEdgeCount) {
-  EXPECT_EQ(off("3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").num_faces(), 1u);
-}
+TEST(OffReader, NoKeywordAndNoEdgeCount) { EXPECT_EQ(off("3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n").num_faces(), 1u); }
 
 TEST(OffReader, ColouredVerticesAndFaces) {
   const Mesh m = off("COFF\n3 1 0\n0 0 0 255 0 0 255\n1 0 0 0 255 0 255\n0 1 0 0 0 255 255\n3 0 1 2 0.5 0.5 0.5\n");
@@ -242,8 +242,10 @@ std::string binary_ply(bool big, bool extra) {
 }
 
 TEST(PlyReader, AsciiLittleAndBigEndianWithExtraPropertiesSkipped) {
-  const std::string ascii = ply_header("ascii", true) + "0 0 0 7 2 11 12\n1.5 0 0 7 2 11 12\n0 2.25 0 7 0\n3 0 1 2 5\n0 1\n";
-  for (const std::string& data : {ascii, binary_ply(false, true), binary_ply(true, true), binary_ply(false, false), binary_ply(true, false)}) {
+  const std::string ascii =
+      ply_header("ascii", true) + "0 0 0 7 2 11 12\n1.5 0 0 7 2 11 12\n0 2.25 0 7 0\n3 0 1 2 5\n0 1\n";
+  for (const std::string& data :
+       {ascii, binary_ply(false, true), binary_ply(true, true), binary_ply(false, false), binary_ply(true, false)}) {
     const Mesh m = Mesh::from_soup(parse_ply(data, "t.ply"));
     ASSERT_EQ(m.num_vertices(), 3u);
     ASSERT_EQ(m.num_faces(), 1u);
@@ -255,10 +257,12 @@ TEST(PlyReader, AsciiLittleAndBigEndianWithExtraPropertiesSkipped) {
 TEST(PlyReader, RejectsTruncatedDataAndHugeCounts) {
   const std::string good = binary_ply(false, false);
   EXPECT_THROW(parse_ply(good.substr(0, good.size() - 3), "t.ply"), InputError);
-  EXPECT_THROW(parse_ply("ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float x\nproperty float y\n"
-                         "property float z\nend_header\n",
-                         "t.ply"),
-               InputError);
+  EXPECT_THROW(
+      parse_ply(
+          "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\nproperty float x\nproperty float y\n"
+          "property float z\nend_header\n",
+          "t.ply"),
+      InputError);
 }
 
 // --- STL ----------------------------------------------------------------------------------
@@ -266,7 +270,8 @@ TEST(PlyReader, RejectsTruncatedDataAndHugeCounts) {
 TEST(StlReader, AsciiIsWelded) {
   const std::string text =
       "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 1 0\n endloop\nendfacet\n"
-      "facet normal 0 0 1\n outer loop\n  vertex 1 0 0\n  vertex 1 1 0\n  vertex 0 1 0\n endloop\nendfacet\nendsolid t\n";
+      "facet normal 0 0 1\n outer loop\n  vertex 1 0 0\n  vertex 1 1 0\n  vertex 0 1 0\n endloop\nendfacet\nendsolid "
+      "t\n";
   const Mesh m = Mesh::from_soup(parse_stl(text, "t.stl"));
   EXPECT_EQ(m.num_vertices(), 4u);
   EXPECT_EQ(m.num_faces(), 2u);
@@ -342,7 +347,8 @@ TEST(HeightField, SixteenBitPnmSamplesAreBigEndian) {
   EXPECT_NEAR(soup.points[3].z, 0.1 * 0.7152, 1e-12);
   // The same in grey (P5): stb converting its one channel to three read past its buffer.
   std::string pgm = "P5 2 2 1000\n";
-  for (unsigned v : {1000, 500, 0, 250}) pgm.push_back(static_cast<char>(v >> 8)), pgm.push_back(static_cast<char>(v & 255));
+  for (unsigned v : {1000, 500, 0, 250})
+    pgm.push_back(static_cast<char>(v >> 8)), pgm.push_back(static_cast<char>(v & 255));
   const PolygonSoup grey = parse_height_field(pgm, "field.pgm");
   ASSERT_EQ(grey.points.size(), 4u);
   EXPECT_NEAR(grey.points[1].z, 0.05, 1e-12);
@@ -359,9 +365,13 @@ TEST(HeightField, SixteenBitPnmSamplesAreBigEndian) {
 
 std::string encode_image(bool png, int width, int height, const std::vector<unsigned char>& grey) {
   std::string out;
-  auto append = [](void* context, void* data, int size) { static_cast<std::string*>(context)->append(static_cast<char*>(data), size); };
-  if (png) stbi_write_png_to_func(append, &out, width, height, 1, grey.data(), width);
-  else stbi_write_jpg_to_func(append, &out, width, height, 1, grey.data(), 100);
+  auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<char*>(data), size);
+  };
+  if (png)
+    stbi_write_png_to_func(append, &out, width, height, 1, grey.data(), width);
+  else
+    stbi_write_jpg_to_func(append, &out, width, height, 1, grey.data(), 100);
   return out;
 }
 
@@ -381,15 +391,18 @@ TEST(HeightField, ForgedAndForeignImagesAreRefusedBeforeDecoding) {
   std::string jpeg = encode_image(false, 64, 64, std::vector<unsigned char>(64 * 64, 128));
   const size_t frame = jpeg.find("\xff\xc0");
   ASSERT_NE(frame, std::string::npos);
-  for (size_t k : {frame + 5, frame + 7}) jpeg[k] = static_cast<char>(8000 >> 8), jpeg[k + 1] = static_cast<char>(8000 & 255);
+  for (size_t k : {frame + 5, frame + 7})
+    jpeg[k] = static_cast<char>(8000 >> 8), jpeg[k + 1] = static_cast<char>(8000 & 255);
   try {
     parse_height_field(jpeg, "forged.jpg");
     ADD_FAILURE() << "a forged JPEG was decoded";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("declares 8000 x 8000 pixels, more than a file of"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("declares 8000 x 8000 pixels, more than a file of"), std::string::npos)
+        << e.what();
   }
   // TGA data (which stb would also decode) under any name.
-  EXPECT_THROW(parse_height_field(std::string("\0\0\2\0\0\0\0\0\0\0\0\0\x40\x1f\x40\x1f\x18\0", 18), "a.png"), InputError);
+  EXPECT_THROW(parse_height_field(std::string("\0\0\2\0\0\0\0\0\0\0\0\0\x40\x1f\x40\x1f\x18\0", 18), "a.png"),
+               InputError);
 }
 
 // --- Writing ------------------------------------------------------------------------------

@@ -1,15 +1,16 @@
 // Building the mesh from polygon soups: what is repaired, what is counted, and that the result
 // always satisfies the structure's invariants.
+#include "approx/mesh/mesh.h"
+
 #include <gtest/gtest.h>
+
+#include <limits>
 
 #include "approx/analysis/components.h"
 #include "approx/analysis/mesh_report.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
-#include "approx/mesh/mesh.h"
 #include "approx/surfaces/primitive_shapes.h"
-
-#include <limits>
 #include "test_support.h"
 
 namespace meshpro {
@@ -35,8 +36,9 @@ TEST(MeshBuild, TetrahedronIsClosedWithExactCounts) {
 
 // The fast path builds exactly what the repairing builder builds when nothing needs repair.
 TEST(ClosedManifoldBuild, AgreesWithTheRepairingBuilderOnCleanSoups) {
-  for (const Mesh& reference : {Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}})), geodesic_sphere(12),
-                                read_mesh(mesh_path("cos426/cube.off")), torus(12, 8, 1.0, 0.3, false)}) {
+  for (const Mesh& reference :
+       {Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}})), geodesic_sphere(12),
+        read_mesh(mesh_path("cos426/cube.off")), torus(12, 8, 1.0, 0.3, false)}) {
     const PolygonSoup soup = reference.to_soup();
     const std::optional<Mesh> fast = Mesh::from_closed_manifold_soup(soup);
     ASSERT_TRUE(fast.has_value());
@@ -63,7 +65,8 @@ TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
   // Two tetrahedra sharing one vertex: closed and oriented, but the vertex has two fans.
   std::vector<Vec3> two = kTetra;
   for (const Vec3& p : kTetra) two.push_back(p * -1.0);
-  PolygonSoup pinched = soup_of(two, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 6, 5}, {0, 5, 7}, {0, 7, 6}, {5, 6, 7}});
+  PolygonSoup pinched =
+      soup_of(two, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {0, 6, 5}, {0, 5, 7}, {0, 7, 6}, {5, 6, 7}});
   EXPECT_TRUE(Mesh::from_soup(pinched).num_vertices() == 8u);  // the repairing builder splits it
   EXPECT_TRUE(refused(pinched));
   PolygonSoup infinite = soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}});
@@ -80,7 +83,8 @@ TEST(MeshBuild, KeepsFaceVertexOrder) {
 TEST(MeshBuild, MergesExactDuplicateVerticesAndCountsThem) {
   // Two triangles of a square, each with its own copy of the shared diagonal.
   BuildReport r;
-  const Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {3, 4, 5}}), &r);
+  const Mesh m = Mesh::from_soup(
+      soup_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {{0, 1, 2}, {3, 4, 5}}), &r);
   EXPECT_TRUE(is_valid(m));
   EXPECT_EQ(r.merged_duplicate_vertices, 2u);
   EXPECT_EQ(m.num_vertices(), 4u);
@@ -105,7 +109,8 @@ TEST(MeshBuild, DropsDegenerateFaces) {
 TEST(MeshBuild, SplitsAPolygonThatVisitsAVertexTwice) {
   // 0 1 2 0 3 4: a bow tie through vertex 0.
   BuildReport r;
-  const Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}}, {{0, 1, 2, 0, 3, 4}}), &r);
+  const Mesh m =
+      Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {-1, 0, 0}, {-1, -1, 0}}, {{0, 1, 2, 0, 3, 4}}), &r);
   EXPECT_TRUE(is_valid(m));
   EXPECT_EQ(r.split_pinched_faces, 1u);
   EXPECT_EQ(m.num_faces(), 2u);
@@ -113,7 +118,8 @@ TEST(MeshBuild, SplitsAPolygonThatVisitsAVertexTwice) {
 
 TEST(MeshBuild, DropsDuplicateFaces) {
   BuildReport r;
-  const Mesh m = Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {2, 1, 0}, {3, 1, 2}}), &r);
+  const Mesh m =
+      Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}, {2, 1, 0}, {3, 1, 2}}), &r);
   EXPECT_TRUE(is_valid(m));
   EXPECT_EQ(r.dropped_duplicate_faces, 2u);
   EXPECT_EQ(m.num_faces(), 4u);
@@ -188,16 +194,29 @@ TEST(MeshBuild, RejectsIndicesOutOfRangeAndNonFiniteCoordinates) {
 
 // Every shipped mesh, however broken, becomes a structurally valid mesh.
 TEST(MeshBuild, EveryShippedMeshBuildsValid) {
-  for (const char* f : {"cos426/cube.off", "cos426/dodeca.off", "real/clean/spot.obj", "real/clean/bob_small.ply",
-                        "real/holes/hole_capsule.off", "real/cracks/cgal_incidence_3.off", "real/cracks/cgal_deg_border.off",
-                        "real/cracks/cgal_nm_cubes.off", "real/nonmanifold/cgal_nm_vertices_real.off",
-                        "real/nonmanifold/cgal_many_umbrellas.off", "real/nonmanifold/joined_tetrahedra.obj",
-                        "real/selfintersect/openscad-nonmanifold-crash.obj", "real/selfintersect/bad-stl-wing.stl",
-                        "real/degenerate/cgal_degtri_nullface.off", "real/degenerate/cgal_caps_and_needles.off",
-                        "real/degenerate/cgal_all_degen.off", "real/degenerate/cgal_degtri_on_border.off",
-                        "real/degenerate/cgal_overlapping_triangles.off", "real/degenerate/issue1580-zero-area-triangle.stl",
-                        "real/degenerate/adns2610_dev_circuit_inv.stl", "real/polygon/fandisk_quads.off",
-                        "real/polygon/dodecahedron_poly.obj", "real/polygon/cgal_incompatible_orientation.off",
+  for (const char* f : {"cos426/cube.off",
+                        "cos426/dodeca.off",
+                        "real/clean/spot.obj",
+                        "real/clean/bob_small.ply",
+                        "real/holes/hole_capsule.off",
+                        "real/cracks/cgal_incidence_3.off",
+                        "real/cracks/cgal_deg_border.off",
+                        "real/cracks/cgal_nm_cubes.off",
+                        "real/nonmanifold/cgal_nm_vertices_real.off",
+                        "real/nonmanifold/cgal_many_umbrellas.off",
+                        "real/nonmanifold/joined_tetrahedra.obj",
+                        "real/selfintersect/openscad-nonmanifold-crash.obj",
+                        "real/selfintersect/bad-stl-wing.stl",
+                        "real/degenerate/cgal_degtri_nullface.off",
+                        "real/degenerate/cgal_caps_and_needles.off",
+                        "real/degenerate/cgal_all_degen.off",
+                        "real/degenerate/cgal_degtri_on_border.off",
+                        "real/degenerate/cgal_overlapping_triangles.off",
+                        "real/degenerate/issue1580-zero-area-triangle.stl",
+                        "real/degenerate/adns2610_dev_circuit_inv.stl",
+                        "real/polygon/fandisk_quads.off",
+                        "real/polygon/dodecahedron_poly.obj",
+                        "real/polygon/cgal_incompatible_orientation.off",
                         "real/polygon/wallhole.obj"}) {
     SCOPED_TRACE(f);
     const Mesh m = read_mesh(mesh_path(f));

@@ -1,10 +1,11 @@
+#include "approx/remeshing/edge_split_collapse.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "approx/analysis/normals_curvature.h"
 #include "approx/analysis/mesh_report.h"
-#include "approx/remeshing/edge_split_collapse.h"
+#include "approx/analysis/normals_curvature.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
@@ -92,7 +93,10 @@ TEST(CollapseShortEdges, NeverFlipsAFace) {
   for (Index f = 0; f < m.num_faces(); ++f) {
     Vec3 c;
     size_t k = 0;
-    m.for_each_face_halfedge(f, [&](Index h) { c += m.position(m.to_vertex(h)); ++k; });
+    m.for_each_face_halfedge(f, [&](Index h) {
+      c += m.position(m.to_vertex(h));
+      ++k;
+    });
     EXPECT_GT(dot(face_area_vector(m, f), c), 0.0);
   }
   EXPECT_GT(r.collapsed, 0u);

@@ -1,11 +1,12 @@
+#include "approx/remeshing/truncate_bevel.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <string>
 
-#include "approx/analysis/normals_curvature.h"
 #include "approx/analysis/mesh_report.h"
-#include "approx/remeshing/truncate_bevel.h"
+#include "approx/analysis/normals_curvature.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
 #include "test_support.h"
@@ -29,9 +30,13 @@ double worst_non_planarity(const Mesh& m) {
     const Vec3 n = normalized(face_area_vector(m, f));
     Vec3 c;
     size_t k = 0;
-    m.for_each_face_halfedge(f, [&](Index h) { c += m.position(m.to_vertex(h)); ++k; });
+    m.for_each_face_halfedge(f, [&](Index h) {
+      c += m.position(m.to_vertex(h));
+      ++k;
+    });
     c = c / static_cast<double>(k);
-    m.for_each_face_halfedge(f, [&](Index h) { worst = std::max(worst, std::abs(dot(m.position(m.to_vertex(h)) - c, n))); });
+    m.for_each_face_halfedge(
+        f, [&](Index h) { worst = std::max(worst, std::abs(dot(m.position(m.to_vertex(h)) - c, n))); });
   }
   return worst;
 }
@@ -46,15 +51,22 @@ void expect_solid(const Mesh& m, double input_volume, double planarity) {
   EXPECT_LT(worst_non_planarity(m), planarity);
 }
 
-double planarity_for(const char* file) { return std::string(file).find("dodeca") != std::string::npos || std::string(file).find("ico") != std::string::npos ? 1e-7 : 1e-12; }
+double planarity_for(const char* file) {
+  return std::string(file).find("dodeca") != std::string::npos || std::string(file).find("ico") != std::string::npos
+             ? 1e-7
+             : 1e-12;
+}
 
 TEST(Truncate, PlatonicSolidsGiveTheArchimedeanCounts) {
-  const struct { const char* file; Counts expected; } cases[] = {
-      {"cos426/tetra.off", {12, 18, 8}},   // truncated tetrahedron
-      {"cos426/cube.off", {24, 36, 14}},   // truncated cube
-      {"cos426/octa.off", {24, 36, 14}},   // truncated octahedron
-      {"cos426/dodeca.off", {60, 90, 32}}, // truncated dodecahedron
-      {"cos426/ico.off", {60, 90, 32}},    // truncated icosahedron
+  const struct {
+    const char* file;
+    Counts expected;
+  } cases[] = {
+      {"cos426/tetra.off", {12, 18, 8}},    // truncated tetrahedron
+      {"cos426/cube.off", {24, 36, 14}},    // truncated cube
+      {"cos426/octa.off", {24, 36, 14}},    // truncated octahedron
+      {"cos426/dodeca.off", {60, 90, 32}},  // truncated dodecahedron
+      {"cos426/ico.off", {60, 90, 32}},     // truncated icosahedron
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.file);

@@ -1,10 +1,11 @@
+#include "approx/remeshing/vertex_cluster.h"
+
 #include <gtest/gtest.h>
 
 #include "approx/analysis/mesh_report.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
-#include "approx/remeshing/vertex_cluster.h"
 #include "test_support.h"
 
 namespace meshpro {

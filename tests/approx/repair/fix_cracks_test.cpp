@@ -1,14 +1,15 @@
 // Stitching cracks: seams with duplicated, jittered vertices and T-junctions close up.
+#include "approx/repair/fix_cracks.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
-#include "approx/mesh/bounding_box.h"
-#include "approx/analysis/normals_curvature.h"
 #include "approx/analysis/components.h"
-#include "approx/repair/fix_cracks.h"
+#include "approx/analysis/normals_curvature.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/bounding_box.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "test_support.h"
 
@@ -53,15 +54,25 @@ TEST(FixCracks, SphereCutAlongSeamsComesBackClosed) {
     EXPECT_TRUE(pieces.is_closed());
     EXPECT_EQ(r.boundary_loops_after, 0u);
     EXPECT_EQ(pieces.num_vertices(), sphere.num_vertices());
-    EXPECT_EQ(static_cast<long>(pieces.num_vertices()) - static_cast<long>(pieces.num_edges()) + static_cast<long>(pieces.num_faces()), 2);
+    EXPECT_EQ(static_cast<long>(pieces.num_vertices()) - static_cast<long>(pieces.num_edges()) +
+                  static_cast<long>(pieces.num_faces()),
+              2);
   }
 }
 
 TEST(FixCracks, TJunctionIsStitched) {
   // One quad above the x axis; below it, two quads whose shared corner (0.5, 0) lies on the
   // upper quad's edge: a T-junction, with a gap of 1e-7.
-  Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
-                                    {0, -1e-7, 0}, {0.5, -1e-7, 0}, {1, -1e-7, 0}, {0, -1, 0}, {0.5, -1, 0}, {1, -1, 0}},
+  Mesh m = Mesh::from_soup(soup_of({{0, 0, 0},
+                                    {1, 0, 0},
+                                    {1, 1, 0},
+                                    {0, 1, 0},
+                                    {0, -1e-7, 0},
+                                    {0.5, -1e-7, 0},
+                                    {1, -1e-7, 0},
+                                    {0, -1, 0},
+                                    {0.5, -1, 0},
+                                    {1, -1, 0}},
                                    {{0, 1, 2, 3}, {7, 8, 5, 4}, {8, 9, 6, 5}}));
   ASSERT_EQ(count_boundary_loops(m), 2u);
   const CrackReport r = fix_cracks(m, 1e-6);
@@ -83,8 +94,8 @@ TEST(FixCracks, ToleranceBelowTheGapLeavesItOpen) {
 }
 
 TEST(FixCracks, ShippedCrackMeshesStayValidAndDoNotOpen) {
-  for (const char* path : {"real/cracks/cgal_incidence_3.off", "real/cracks/cgal_deg_border.off", "real/cracks/cgal_nm_cubes.off",
-                           "real/cracks/cubevt.obj"}) {
+  for (const char* path : {"real/cracks/cgal_incidence_3.off", "real/cracks/cgal_deg_border.off",
+                           "real/cracks/cgal_nm_cubes.off", "real/cracks/cubevt.obj"}) {
     SCOPED_TRACE(path);
     Mesh m = read_mesh(mesh_path(path));
     const size_t before = count_boundary_loops(m);

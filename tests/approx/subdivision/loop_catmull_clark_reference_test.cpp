@@ -1,16 +1,15 @@
 // Loop and Catmull-Clark against the reference implementations: CGAL's Subdivision_method_3 and
 // OpenMesh's subdividers (linked only here and in benchmarks/), on closed meshes, to 1e-12.
-#include <gtest/gtest.h>
-
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
 #include "approx/io/mesh_io.h"
-#include "approx/surfaces/primitive_shapes.h"
 #include "approx/subdivision/loop_catmull_clark.h"
+#include "approx/surfaces/primitive_shapes.h"
 #include "benchmarks/peers.h"
 #include "test_support.h"
 
@@ -28,7 +27,9 @@ using bench::to_openmesh;
 void expect_same_points(const std::vector<Vec3>& ours, const std::vector<Vec3>& theirs, double tol) {
   ASSERT_EQ(ours.size(), theirs.size());
   std::multimap<std::array<long long, 3>, Vec3> grid;
-  auto cell = [](const Vec3& p) { return std::array<long long, 3>{std::llround(p.x * 1e6), std::llround(p.y * 1e6), std::llround(p.z * 1e6)}; };
+  auto cell = [](const Vec3& p) {
+    return std::array<long long, 3>{std::llround(p.x * 1e6), std::llround(p.y * 1e6), std::llround(p.z * 1e6)};
+  };
   for (const Vec3& p : theirs) grid.emplace(cell(p), p);
   double worst = 0;
   for (const Vec3& p : ours) {
@@ -79,7 +80,8 @@ TEST(SubdivisionReference, LoopMatchesCgalAndOpenMesh) {
   expect_matches_references<OpenMesh::Subdivider::Uniform::LoopT, OpenMeshTri>(
       {read_mesh(testing::mesh_path("cos426/ico.off")), geodesic_sphere(5, 2.0), torus(10, 7, 2, 0.7, true),
        read_mesh(testing::mesh_path("real/clean/bob_small.ply"))},
-      loop_subdivision, [](CgalMesh& c) { CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(2)); });
+      loop_subdivision,
+      [](CgalMesh& c) { CGAL::Subdivision_method_3::Loop_subdivision(c, CGAL::parameters::number_of_iterations(2)); });
 }
 
 // Open meshes: the boundary rules (edge midpoints; boundary vertices 3/4 and 1/8 of their two
@@ -108,7 +110,8 @@ TEST(SubdivisionReference, LoopOnOpenMeshesMatchesOpenMesh) {
   PolygonSoup kept;
   std::vector<uint32_t> index(holed.points.size(), UINT32_MAX);
   for (const uint32_t v : holed.face_vertices)
-    if (index[v] == UINT32_MAX) index[v] = static_cast<uint32_t>(kept.points.size()), kept.points.push_back(holed.points[v]);
+    if (index[v] == UINT32_MAX)
+      index[v] = static_cast<uint32_t>(kept.points.size()), kept.points.push_back(holed.points[v]);
   for (const uint32_t v : holed.face_vertices) kept.face_vertices.push_back(index[v]);
   kept.face_offsets = holed.face_offsets;
   const Mesh hemisphere = Mesh::from_soup(kept);
@@ -127,10 +130,12 @@ TEST(SubdivisionReference, LoopOnOpenMeshesMatchesOpenMesh) {
 
 TEST(SubdivisionReference, CatmullClarkMatchesCgalAndOpenMesh) {
   expect_matches_references<OpenMesh::Subdivider::Uniform::CatmullClarkT, OpenMeshPoly>(
-      {read_mesh(testing::mesh_path("cos426/cube.off")), read_mesh(testing::mesh_path("real/polygon/fandisk_quads.off")),
-       torus(9, 6, 2, 0.6, false), read_mesh(testing::mesh_path("cos426/dodeca.off"))},
-      catmull_clark_subdivision,
-      [](CgalMesh& c) { CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(2)); });
+      {read_mesh(testing::mesh_path("cos426/cube.off")),
+       read_mesh(testing::mesh_path("real/polygon/fandisk_quads.off")), torus(9, 6, 2, 0.6, false),
+       read_mesh(testing::mesh_path("cos426/dodeca.off"))},
+      catmull_clark_subdivision, [](CgalMesh& c) {
+        CGAL::Subdivision_method_3::CatmullClark_subdivision(c, CGAL::parameters::number_of_iterations(2));
+      });
 }
 
 }  // namespace

@@ -1,13 +1,14 @@
+#include "approx/subdivision/loop_catmull_clark.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "approx/analysis/normals_curvature.h"
 #include "approx/analysis/mesh_report.h"
+#include "approx/analysis/normals_curvature.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
-#include "approx/subdivision/loop_catmull_clark.h"
 #include "test_support.h"
 
 namespace meshpro {

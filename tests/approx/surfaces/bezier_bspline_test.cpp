@@ -1,3 +1,5 @@
+#include "approx/surfaces/bezier_bspline.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -5,7 +7,6 @@
 #include "approx/analysis/components.h"
 #include "approx/common/errors.h"
 #include "approx/mesh/mesh_append.h"
-#include "approx/surfaces/bezier_bspline.h"
 #include "test_support.h"
 
 namespace meshpro {

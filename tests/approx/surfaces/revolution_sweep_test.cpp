@@ -1,10 +1,11 @@
+#include "approx/surfaces/revolution_sweep.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "approx/analysis/mesh_report.h"
 #include "approx/common/errors.h"
-#include "approx/surfaces/revolution_sweep.h"
 #include "test_support.h"
 
 namespace meshpro {
@@ -17,7 +18,8 @@ PointList circle(double r, int n, const Vec3& centre, bool in_xz) {
   c.closed = true;
   for (int i = 0; i < n; ++i) {
     const double a = 2 * kPi * i / n;
-    c.points.push_back(in_xz ? centre + Vec3(r * std::cos(a), 0, r * std::sin(a)) : centre + Vec3(r * std::cos(a), r * std::sin(a), 0));
+    c.points.push_back(in_xz ? centre + Vec3(r * std::cos(a), 0, r * std::sin(a))
+                             : centre + Vec3(r * std::cos(a), r * std::sin(a), 0));
   }
   return c;
 }

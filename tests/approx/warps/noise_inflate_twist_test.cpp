@@ -1,3 +1,5 @@
+#include "approx/warps/noise_inflate_twist.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
-#include "approx/warps/noise_inflate_twist.h"
 #include "test_support.h"
 
 namespace meshpro {
@@ -81,7 +82,9 @@ TEST(Twist, BottomStaysTopTurnsAQuarter) {
     const Vec3 a = original.position(v) - Vec3(1, 1, 1), b = m.position(v) - Vec3(1, 1, 1);
     EXPECT_DOUBLE_EQ(b.y, a.y);
     EXPECT_NEAR(std::hypot(b.x, b.z), std::hypot(a.x, a.z), 1e-12);  // a rotation about y
-    if (a.y == -1) EXPECT_NEAR(distance(a, b), 0, 1e-12);
+    if (a.y == -1) {
+      EXPECT_NEAR(distance(a, b), 0, 1e-12);
+    }
     if (a.y == 1) {
       EXPECT_NEAR(b.x, a.z, 1e-12);
       EXPECT_NEAR(b.z, -a.x, 1e-12);

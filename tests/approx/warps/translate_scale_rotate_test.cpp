@@ -1,11 +1,12 @@
 // Transforms against hand-computed coordinates.
+#include "approx/warps/translate_scale_rotate.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
-#include "approx/warps/translate_scale_rotate.h"
 #include "test_support.h"
 
 namespace meshpro {
