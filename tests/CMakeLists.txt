@@ -38,7 +38,7 @@ meshpro_test(approx_tests
 # Agreement with reference implementations (CGAL, OpenMesh), linked only here and in benchmarks/.
 find_package(OpenMesh CONFIG REQUIRED)
 meshpro_test(reference_tests
-  SOURCES approx/subdivision/loop_catmull_clark_reference_test.cpp
+  SOURCES approx/mesh/mesh_editing_reference_test.cpp approx/subdivision/loop_catmull_clark_reference_test.cpp
   LIBS meshpro_approx CGAL::CGAL OpenMeshCore OpenMeshTools)
 meshpro_test(exact_tests
   SOURCES exact/boolean_test.cpp exact/crop_test.cpp exact/hole_filling_test.cpp exact/self_intersection_removal_test.cpp exact/self_intersections_test.cpp exact/volume_test.cpp
