@@ -12,6 +12,7 @@
 
 #include "approx/mesh/mesh.h"
 #include "approx/surfaces/primitive_shapes.h"
+#include "test_shapes.h"
 
 namespace meshpro::testing {
 

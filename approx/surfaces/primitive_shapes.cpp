@@ -2,7 +2,6 @@
 
 #include <array>
 #include <cmath>
-#include <set>
 
 namespace meshpro {
 
@@ -52,63 +51,6 @@ Mesh geodesic_sphere(int frequency, double radius, const Vec3& center) {
             soup.face_vertices.push_back(static_cast<uint32_t>(v));
           soup.close_face();
         }
-      }
-  }
-  return Mesh::from_soup(soup);
-}
-
-Mesh torus(int u_segments, int v_segments, double major_radius, double minor_radius, bool triangulate) {
-  PolygonSoup soup;
-  for (int i = 0; i < u_segments; ++i)
-    for (int j = 0; j < v_segments; ++j) {
-      const double u = 2 * kPi * i / u_segments, v = 2 * kPi * j / v_segments;
-      const double ring = major_radius + minor_radius * std::cos(v);
-      soup.points.push_back({ring * std::cos(u), ring * std::sin(u), minor_radius * std::sin(v)});
-    }
-  auto id = [&](int i, int j) {
-    return static_cast<uint32_t>(((i + u_segments) % u_segments) * v_segments + (j + v_segments) % v_segments);
-  };
-  for (int i = 0; i < u_segments; ++i)
-    for (int j = 0; j < v_segments; ++j) {
-      const uint32_t a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-      if (triangulate) {
-        for (uint32_t x : {a, b, c}) soup.face_vertices.push_back(x);
-        soup.close_face();
-        for (uint32_t x : {a, c, d}) soup.face_vertices.push_back(x);
-        soup.close_face();
-      } else {
-        for (uint32_t x : {a, b, c, d}) soup.face_vertices.push_back(x);
-        soup.close_face();
-      }
-    }
-  return Mesh::from_soup(soup);
-}
-
-Mesh voxel_surface(const std::vector<std::array<int, 3>>& cells) {
-  const std::set<std::array<int, 3>> filled(cells.begin(), cells.end());
-  PolygonSoup soup;
-  // Corner points are integers, so equal corners are equal doubles and the builder welds them.
-  for (const auto& c : filled) {
-    for (int axis = 0; axis < 3; ++axis)
-      for (int side = 0; side < 2; ++side) {
-        std::array<int, 3> n = c;
-        n[axis] += side ? 1 : -1;
-        if (filled.count(n)) continue;
-        const int u = (axis + 1) % 3, w = (axis + 2) % 3;
-        std::array<std::array<int, 3>, 4> q;
-        for (int k = 0; k < 4; ++k) {
-          q[k] = c;
-          q[k][axis] += side;
-        }
-        q[1][u] += 1;
-        q[2][u] += 1, q[2][w] += 1;
-        q[3][w] += 1;
-        if (!side) std::swap(q[1], q[3]);  // outward orientation on the negative side
-        for (const auto& p : q) {
-          soup.face_vertices.push_back(static_cast<uint32_t>(soup.points.size()));
-          soup.points.push_back({double(p[0]), double(p[1]), double(p[2])});
-        }
-        soup.close_face();
       }
   }
   return Mesh::from_soup(soup);

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "approx/surfaces/primitive_shapes.h"
+#include "test_shapes.h"
 
 namespace meshpro {
 namespace {
