@@ -231,16 +231,18 @@ void Mesh::collapse_edge(Index h) {
 
 void Mesh::garbage_collection() {
   if (!has_garbage_) return;
-  auto renumber = [](const std::vector<char>& deleted, size_t size) {
+  // Each survivor's new index (kept in order), kInvalid for the deleted; and how many survive.
+  auto renumber = [](const std::vector<char>& deleted, size_t size, Index& survivors) {
     std::vector<Index> map(size, kInvalid);
-    Index n = 0;
+    survivors = 0;
     for (size_t i = 0; i < size; ++i)
-      if (deleted.empty() || !deleted[i]) map[i] = n++;
-    return std::make_pair(std::move(map), n);
+      if (deleted.empty() || !deleted[i]) map[i] = survivors++;
+    return map;
   };
-  const auto [vertex_map, nv] = renumber(vertex_deleted_, positions_.size());
-  const auto [edge_map, ne] = renumber(edge_deleted_, num_edges());
-  const auto [face_map, nf] = renumber(face_deleted_, face_halfedge_.size());
+  Index nv = 0, ne = 0, nf = 0;
+  const std::vector<Index> vertex_map = renumber(vertex_deleted_, positions_.size(), nv);
+  const std::vector<Index> edge_map = renumber(edge_deleted_, num_edges(), ne);
+  const std::vector<Index> face_map = renumber(face_deleted_, face_halfedge_.size(), nf);
   auto halfedge = [&](Index h) { return h == kInvalid ? kInvalid : 2 * edge_map[h >> 1] + (h & 1u); };
   auto face_of = [&](Index f) { return f == kInvalid ? kInvalid : face_map[f]; };
   for (size_t v = 0; v < positions_.size(); ++v)
