@@ -36,7 +36,7 @@ using CgalExactMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
 // oriented), the exact union, and the checked rounding back to doubles.
 Mesh meshpro_union(const Mesh& a, const Mesh& b) {
   exact::ExactMesh x(a), y(b);
-  exact::SolidOperand first{&x, "a", &a}, second{&y, "b", &b};
+  exact::SolidOperand first{&x, "a"}, second{&y, "b"};
   exact::checked_boolean(first, second, BooleanOp::Union);
   return exact::round_to_mesh(x, "union");
 }

@@ -180,7 +180,7 @@ Run run_exact(const Mesh& a, const Mesh& b, const OpSpec& spec, const fs::path& 
   const Mesh& second = spec.swapped ? a : b;
   return guarded_run("exact", spec, folder / ("exact_" + spec.file_stem + ".off"), [&](Run& run) {
     exact::ExactMesh x(first), y(second);
-    exact::SolidOperand p{&x, "A", &first}, q{&y, "B", &second};
+    exact::SolidOperand p{&x, "A"}, q{&y, "B"};
     exact::checked_boolean(p, q, spec.op);
     run.exact_volume = exact::exact_volume(x);
     run.has_exact = true;

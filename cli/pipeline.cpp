@@ -213,6 +213,7 @@ void run_steps(Context& context, const std::vector<Step>& steps) {
     if (step.op->uses == Operation::Uses::Exact) context.exact_producer = step.op->name;
     if (step.op->changes_mesh) {
       context.mesh_is_input = false;
+      context.input_soup.reset();
       if (!context.exact_mesh) check_finite(context.mesh, step.op->name);
     }
     log_line(context, step.op->name, elapsed_text(t0) + " -> " + counts(context));
@@ -234,7 +235,14 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
     context.report = inv.output == "-" ? &err : &out;
     context.log = &err;
     auto t0 = std::chrono::steady_clock::now();
-    context.mesh = read_mesh(inv.input, &context.input_repairs);
+    {
+      auto soup = std::make_shared<const PolygonSoup>(read_soup(inv.input));
+      context.mesh = build_file_mesh(*soup, inv.input, &context.input_repairs);
+      const BuildReport& r = context.input_repairs;
+      if (r.dropped_duplicate_faces || r.split_nonmanifold_edges || r.split_nonmanifold_vertices ||
+          r.cut_nonorientable_edges || r.flipped_faces || r.split_pinched_faces)
+        context.input_soup = std::move(soup);
+    }
     log_line(context, "", "read " + inv.input + ": " + elapsed_text(t0) + " -> " + mesh_counts(context.mesh));
     if (context.input_repairs.any_repair())
       log_line(context, "", inv.input + ": repaired: " + context.input_repairs.summary());

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/operations/families.h"
+#include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 
 namespace meshpro::cli {
@@ -63,6 +64,23 @@ std::string elapsed_text(std::chrono::steady_clock::time_point t0) {
 
 exact::ExactMesh& exact_working_mesh(Context& c) {
   if (!c.exact_mesh) c.exact_mesh = std::make_shared<exact::ExactMesh>(c.mesh);
+  return *c.exact_mesh;
+}
+
+exact::ExactMesh exact_solid(const Mesh& mesh, const PolygonSoup* as_read, bool* as_given) {
+  if (as_given) *as_given = false;
+  exact::ExactMesh repaired(mesh);
+  if (!as_read || exact::closed_in_winding_sense(repaired)) return repaired;
+  exact::ExactMesh given = exact::exact_faces_as_given(*as_read);
+  if (!exact::closed_in_winding_sense(given)) return repaired;
+  if (as_given) *as_given = true;
+  return given;
+}
+
+exact::ExactMesh& exact_working_solid(Context& c) {
+  if (!c.exact_mesh)
+    c.exact_mesh =
+        std::make_shared<exact::ExactMesh>(exact_solid(c.mesh, c.mesh_is_input ? c.input_soup.get() : nullptr));
   return *c.exact_mesh;
 }
 

@@ -63,6 +63,9 @@ struct Context {
   // What reading the input repaired, while the working mesh is still the input.
   BuildReport input_repairs;
   bool mesh_is_input = true;
+  // The input's faces as the file gave them, kept while the working mesh is the input and only
+  // when the reader's repairs changed how faces meet (see exact_working_solid).
+  std::shared_ptr<const PolygonSoup> input_soup;
   // Set while the working mesh is the result of exact operations; `mesh` is stale then.
   // Consecutive exact operations hand it on, and it is rounded to doubles once, checked, when a
   // double-precision operation or the output needs them.
@@ -109,6 +112,12 @@ double seconds_since(std::chrono::steady_clock::time_point t0);
 std::string elapsed_text(std::chrono::steady_clock::time_point t0);
 // The working mesh as an exact mesh, converted from the double one if it is not exact yet.
 exact::ExactMesh& exact_working_mesh(Context& context);
+// The same for the operations that read a solid's meaning from its faces (the exact booleans and
+// -fixintersections): while the working mesh is still the input, the faces as the file gave them
+// when the reader's repairs opened a surface those faces close (see exact::exact_faces_as_given).
+exact::ExactMesh& exact_working_solid(Context& context);
+// The same choice for a file operand; `as_given` says which was taken.
+exact::ExactMesh exact_solid(const Mesh& mesh, const PolygonSoup* as_read, bool* as_given = nullptr);
 const Operation* find_operation(std::string_view name);  // name without '-'; nullptr if unknown
 
 // "-rotate angle px py pz vx vy vz   rotate by ..." for every operation.

@@ -5,8 +5,10 @@ add_library(meshpro_exact STATIC
   crop.cpp
   exact_mesh.cpp
   hole_filling.cpp
+  mesh_arrangement.cpp
   self_intersection_removal.cpp
   self_intersections.cpp
+  solid_mesh_building.cpp
   volume.cpp
 )
 # CGAL's own headers trip GCC 12's maybe-uninitialized analysis.

@@ -1,5 +1,6 @@
 #pragma once
-// Booleans of solids by exact corefinement (CGAL's exact kernel): union, intersection, difference.
+// Booleans of solids by their exact arrangement (exact/mesh_arrangement): union, intersection,
+// difference.
 #include <string>
 
 #include "approx/common/boolean_op.h"
@@ -14,39 +15,41 @@ struct BooleanReport {
   bool reoriented_second = false;
   bool non_manifold_result = false;  // the true result touches itself along edges or at vertices
   size_t split_elements = 0;         // then: vertex copies made so the mesh stays valid
+  struct Arrangement {
+    size_t cut_faces = 0, constructed_points = 0, coplanar_groups = 0, components = 0;
+  } arrangement;  // what the exact work cost: see exact/mesh_arrangement.h
 };
 
-// The precondition of the exact path, checked on one operand: triangulated (fanned), closed, free
-// of self-intersections and bounding a volume; an operand that is only inside-out is reoriented.
-// `op` and `operand` name them in the PreconditionError thrown otherwise. `doubles`, when given,
-// is the double mesh `mesh` was made from, on which intersections are tested faster.
-void prepare_solid(ExactMesh& mesh, const std::string& op, const std::string& operand, bool* reoriented = nullptr,
-                   const Mesh* doubles = nullptr);
+// The precondition of the exact path, checked on one operand: fanned into triangles, and closed
+// in the winding sense (every edge, coincident points welded, used as often one way as the
+// other). It may cross itself, hold several shells and be non-manifold. An operand that faces
+// inwards overall (negative volume) is reoriented. `op` and `operand` name it in the
+// PreconditionError thrown otherwise.
+void prepare_solid(ExactMesh& mesh, const std::string& op, const std::string& operand, bool* reoriented = nullptr);
+
+// Whether every edge of the mesh, coincident points welded, is used as often one way as the other:
+// what prepare_solid requires.
+bool closed_in_winding_sense(const ExactMesh& mesh);
 
 // One operand of checked_boolean: prepare_solid's arguments.
 struct SolidOperand {
   ExactMesh* mesh;
   std::string name;
-  const Mesh* doubles = nullptr;
   bool reoriented = false;  // set by checked_boolean
 };
 
-// prepare_solid on both operands, then `boolean` (first = first OP second), as the pipeline runs
-// a boolean. Both operands' closedness and orientation are checked first; the first failure in that
-// order is the error thrown. Their searches for self-intersections on the double meshes then run on
-// another thread beside the boolean, which on two cores hides most of their time, and the result
-// replaces the first operand only once they have found nothing (refused, it holds the same solid,
-// perhaps cut along the other's surface). The second operand is consumed: corefined in place.
+// prepare_solid on both operands, in order (the first failure is the error thrown), then
+// `boolean` (first = first OP second), as the pipeline runs a boolean.
 void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, BooleanReport* report = nullptr);
 
-// Replaces `a` by a OP b. Both must have passed prepare_solid. The result is closed, free of
-// self-intersections and outward-oriented; where the true result is non-manifold (solids touching
-// at a vertex or along an edge) the touching vertices are duplicated and the report says so;
-// along an edge the faces are paired radially, each with its neighbour across the inside. A result
-// whose faces at an edge cannot be paired so (two of them at one angle) is refused with
+// Replaces `a` by a OP b, both prepared by prepare_solid, through their exact arrangement: the
+// solid is where the winding numbers say (union: inside either; intersection: inside both;
+// difference: inside a and not b), so operands that cross themselves or nest shells have one
+// meaning. The result is closed, free of self-intersections and outward-oriented; where it is
+// non-manifold (solids touching at a vertex or along an edge) the touching vertices are duplicated
+// and the report says so; along an edge the faces are paired radially, each with its neighbour
+// across the inside. A result whose faces at an edge cannot be paired so is refused with
 // PreconditionError.
-// `force_general_path` runs the path used for non-manifold results on every input (for tests).
-void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report = nullptr,
-             bool force_general_path = false);
+void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report = nullptr);
 
 }  // namespace meshpro::exact

@@ -58,6 +58,22 @@ ExactMesh::ExactMesh(const Mesh& mesh, bool triangulate) : impl_(std::make_uniqu
   }
 }
 
+ExactMesh exact_faces_as_given(const PolygonSoup& soup) {
+  ExactMesh result;
+  SurfaceMesh& out = result.impl().mesh;
+  for (size_t f = 0; f < soup.num_faces(); ++f) {
+    const uint32_t begin = soup.face_offsets[f], end = soup.face_offsets[f + 1];
+    if (end - begin < 3) continue;
+    std::vector<SurfaceMesh::Vertex_index> corners;
+    for (uint32_t k = begin; k < end; ++k) {
+      const Vec3& p = soup.points[soup.face_vertices[k]];
+      corners.push_back(out.add_vertex(Point(p.x, p.y, p.z)));
+    }
+    for (size_t k = 1; k + 1 < corners.size(); ++k) out.add_face(corners[0], corners[k], corners[k + 1]);
+  }
+  return result;
+}
+
 size_t ExactMesh::num_vertices() const { return impl_->mesh.number_of_vertices(); }
 size_t ExactMesh::num_edges() const { return impl_->mesh.number_of_edges(); }
 size_t ExactMesh::num_faces() const { return impl_->mesh.number_of_faces(); }
@@ -144,6 +160,46 @@ void fan_triangulate(SurfaceMesh& mesh) {
     for (size_t i = 1; i + 1 < corners.size(); ++i) fanned.add_face(corners[0], corners[i], corners[i + 1]);
   }
   mesh = std::move(fanned);
+}
+
+// The sign of the enclosed volume: from doubles when their error bound (n eps times the sum of the
+// terms' magnitudes, with a wide margin, plus what the intervals' widths can change) cannot change
+// it, exactly otherwise. The doubles are the midpoints of the points' interval approximations:
+// reading those makes no lazy numbers, and for points that are doubles they are exact.
+int volume_sign(const SurfaceMesh& mesh) {
+  auto triangle = [&](SurfaceMesh::Face_index f) {
+    const auto h = mesh.halfedge(f);
+    return std::array<const Point*, 3>{&mesh.point(mesh.source(h)), &mesh.point(mesh.target(h)),
+                                       &mesh.point(mesh.target(mesh.next(h)))};
+  };
+  double sum = 0, magnitude = 0, width_error = 0;
+  for (auto f : mesh.faces()) {
+    const auto t = triangle(f);
+    double c[9], width = 0, largest = 0;
+    for (int k = 0; k < 3; ++k) {
+      const auto& a = t[k]->approx();
+      const CGAL::Interval_nt<false> xyz[3] = {a.x(), a.y(), a.z()};
+      for (int i = 0; i < 3; ++i) {
+        c[3 * k + i] = 0.5 * (xyz[i].inf() + xyz[i].sup());
+        width = std::max(width, xyz[i].sup() - xyz[i].inf());
+        largest = std::max({largest, std::fabs(xyz[i].inf()), std::fabs(xyz[i].sup())});
+      }
+    }
+    // Each of the term's six products moves by at most width x largest per factor.
+    width_error += 6 * width * (2 * largest + width) * (largest + width);
+    const double ax = c[0], ay = c[1], az = c[2], bx = c[3], by = c[4], bz = c[5], cx = c[6], cy = c[7], cz = c[8];
+    const double term = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+    sum += term;
+    magnitude += std::fabs(ax) * (std::fabs(by * cz) + std::fabs(bz * cy)) +
+                 std::fabs(ay) * (std::fabs(bz * cx) + std::fabs(bx * cz)) +
+                 std::fabs(az) * (std::fabs(bx * cy) + std::fabs(by * cx));
+  }
+  const double bound = 1e-6 * magnitude + 2 * width_error + 1e-300;  // far above n eps for any mesh that fits in memory
+  if (sum > bound) return 1;
+  if (sum < -bound) return -1;
+  ExactMesh copy;
+  copy.impl().mesh = mesh;
+  return exact_volume(copy).sign();
 }
 
 double round_coordinate(const Kernel::FT& x) {

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "approx/mesh/mesh.h"
+#include "approx/mesh/polygon_soup.h"
 
 namespace meshpro::exact {
 
@@ -40,6 +41,13 @@ class ExactMesh {
  private:
   std::unique_ptr<Impl> impl_;
 };
+
+// The faces as a file gave them, for the exact arrangement (booleans, -fixintersections), which
+// welds equal points itself and reads meaning from the faces alone: the reader's repairs (a
+// duplicate face dropped, a non-manifold edge split) can open a surface that the file's faces
+// close in the winding sense. Each polygon gets its own corners, fanned into triangles, so any
+// soup is a valid mesh; nothing but the arrangement should take it.
+ExactMesh exact_faces_as_given(const PolygonSoup& soup);
 
 // An exact rational number, for checks that must not round (volume identities).
 class ExactScalar {

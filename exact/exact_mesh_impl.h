@@ -58,6 +58,10 @@ inline bool known_doubles(const Point& p, std::array<double, 3>& xyz) {
 // otherwise from the exact value.
 double round_coordinate(const Kernel::FT& x);
 
+// The sign of the volume the (triangular) faces enclose, from doubles when their error bound
+// decides it, exactly otherwise.
+int volume_sign(const SurfaceMesh& mesh);
+
 // Removes zero-area triangles exactly (collapses and flips that reuse existing points); returns
 // how many zero-area triangles are left.
 size_t remove_degenerate_triangles(SurfaceMesh& mesh);
@@ -65,5 +69,26 @@ size_t remove_degenerate_triangles(SurfaceMesh& mesh);
 // Self-intersection removal on an exact triangle mesh (see self_intersection_removal.cpp): returns
 // whether every intersection was removed.
 bool remove_self_intersections(SurfaceMesh& mesh);
+
+// The order of directions about `axis`, counter-clockwise seen from its tip, starting at `start`;
+// only the components perpendicular to the axis count.
+struct AboutAxis {
+  using Vector = Kernel::Vector_3;
+  Vector axis, start;
+  // 0: along start; 1: the half-turn counter-clockwise of it; 2: opposite start; 3: the rest.
+  int half(const Vector& d) const {
+    const CGAL::Sign turn = CGAL::sign(CGAL::determinant(start, d, axis));
+    if (turn == CGAL::POSITIVE) return 1;
+    if (turn == CGAL::NEGATIVE) return 3;
+    return CGAL::sign((start * d) * (axis * axis) - (start * axis) * (d * axis)) == CGAL::POSITIVE ? 0 : 2;
+  }
+  // -1, 0 or 1 as a comes before, with or after b.
+  int compare(const Vector& a, const Vector& b) const {
+    const int ha = half(a), hb = half(b);
+    if (ha != hb) return ha < hb ? -1 : 1;
+    if (ha == 0 || ha == 2) return 0;
+    return -static_cast<int>(CGAL::sign(CGAL::determinant(a, b, axis)));
+  }
+};
 
 }  // namespace meshpro::exact

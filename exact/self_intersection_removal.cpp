@@ -2,6 +2,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/repair_self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <poll.h>
@@ -25,6 +26,7 @@
 #include "approx/common/errors.h"
 #include "approx/common/progress.h"
 #include "exact/exact_mesh_impl.h"
+#include "exact/mesh_arrangement.h"
 
 namespace meshpro::exact {
 
@@ -283,6 +285,24 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   fan_triangulate(surface);
   if (mesh.free_of_self_intersections || !PMP::does_self_intersect(surface)) {
     surface = input;  // nothing to cut: the mesh passes through untouched
+    mesh.free_of_self_intersections = true;
+    return report;
+  }
+  OpenEdge open;
+  if (!find_open_edge({&surface}, open)) {
+    // Closed in the winding sense: the self-union of its arrangement (where the winding number is
+    // positive), exact everywhere, triple points and coplanar overlaps included.
+    if (volume_sign(surface) < 0) PMP::reverse_face_orientations(surface);
+    SurfaceMesh result;
+    try {
+      report.split_elements =
+          build_solid_mesh(select_cells({&surface}, CellSelection::Inside, &report.arrangement), result);
+    } catch (...) {
+      surface = input;
+      throw;
+    }
+    surface = std::move(result);
+    report.self_union = true;
     mesh.free_of_self_intersections = true;
     return report;
   }

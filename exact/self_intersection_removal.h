@@ -4,11 +4,16 @@
 #include <cstddef>
 #include <string>
 
+#include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 
 namespace meshpro::exact {
 
 struct SelfIntersectionReport {
+  // Closed in the winding sense, the mesh became the self-union of its arrangement (exact).
+  bool self_union = false;
+  size_t split_elements = 0;  // then: vertex copies where the union touches itself
+  BooleanReport::Arrangement arrangement;
   // The faces could not all be cut exactly, so the crossing regions were removed and refilled
   // (CGAL's local repair, in doubles): the shape changes there.
   bool refilled = false;
@@ -16,10 +21,13 @@ struct SelfIntersectionReport {
   size_t refilled_faces = 0;  // net faces the refilling removed
 };
 
-// Triangulates (fans) the mesh if needed, inserts every intersection edge exactly and removes the
-// inner patches (CGAL's autorefine_and_remove_self_intersections). Where that is impossible (three
-// faces meeting at one intersection point, which CGAL 5.5 does not handle), the crossing regions
-// are removed and refilled instead, and the report says so. On success the mesh is marked free of
+// Triangulates (fans) the mesh if needed. A mesh closed in the winding sense (each edge, coincident
+// points welded, used as often one way as the other) becomes the self-union of its exact
+// arrangement: everywhere its winding number is positive, oriented outward first when it faces in
+// overall. An open one has every intersection edge inserted exactly and the inner patches removed
+// (CGAL's autorefine_and_remove_self_intersections); where that is impossible (three faces meeting
+// at one intersection point, which CGAL 5.5 does not handle), the crossing regions are removed and
+// refilled instead, and the report says so. On success the mesh is marked free of
 // self-intersections; otherwise PreconditionError, with the mesh unchanged.
 SelfIntersectionReport fix_self_intersections(ExactMesh& mesh);
 }  // namespace meshpro::exact

@@ -15,60 +15,23 @@
 #include <vector>
 
 #include "approx/mesh/grid_cells.h"
+#include "exact/triangle_contact.h"
 
 namespace meshpro::exact {
 
 namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
-using Triangle = Kernel::Triangle_3;
-using Segment = Kernel::Segment_3;
-using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
-using BoxTraits = CGAL::Box_intersection_d::Box_traits_d<Box>;
-// Below this many boxes CGAL's segment tree stops splitting and scans. Mesh faces are small boxes
-// that meet few others, so scanning much sooner than CGAL's default of 10 pays (the -info rows of
-// benchmarks/RESULTS.md time this search).
-constexpr std::ptrdiff_t kScanCutoff = 1000;
-// From this many triangles the whole-mesh search runs on two threads (below it, starting a thread
-// costs more than it saves).
-constexpr size_t kSplitSearchBoxes = 50000;
+using Box = ContactBox;
 
 struct SoupTriangle {
   std::array<Index, 3> v;  // welded point ids: faces that share a point share its id
   Index face;
 };
 
-// Whether two triangles meet other than through the points they share. The same rules as
-// CGAL's self_intersections: no shared point, any contact; one shared point, the edge opposite it
-// in either triangle meets the other triangle; a shared edge, the triangles are coplanar and fold
-// onto the same side of it.
 bool triangles_intersect(const std::vector<Point>& points, const SoupTriangle& a, const SoupTriangle& b) {
-  int shared = 0;
-  int ia = -1, ib = -1;  // positions of a shared point
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j)
-      if (a.v[i] == b.v[j]) ++shared, ia = i, ib = j;
-  const Point* pa[3] = {&points[a.v[0]], &points[a.v[1]], &points[a.v[2]]};
-  const Point* pb[3] = {&points[b.v[0]], &points[b.v[1]], &points[b.v[2]]};
-  if (shared == 0) return CGAL::do_intersect(Triangle(*pa[0], *pa[1], *pa[2]), Triangle(*pb[0], *pb[1], *pb[2]));
-  if (shared == 1) {
-    const Segment opposite_a(*pa[(ia + 1) % 3], *pa[(ia + 2) % 3]);
-    const Segment opposite_b(*pb[(ib + 1) % 3], *pb[(ib + 2) % 3]);
-    return CGAL::do_intersect(opposite_a, Triangle(*pb[0], *pb[1], *pb[2])) ||
-           CGAL::do_intersect(opposite_b, Triangle(*pa[0], *pa[1], *pa[2]));
-  }
-  if (shared == 2) {
-    int ra = 0, rb = 0;  // the unshared corners
-    for (int i = 0; i < 3; ++i) {
-      if (a.v[i] != b.v[0] && a.v[i] != b.v[1] && a.v[i] != b.v[2]) ra = i;
-      if (b.v[i] != a.v[0] && b.v[i] != a.v[1] && b.v[i] != a.v[2]) rb = i;
-    }
-    const Point& p = *pa[(ra + 1) % 3];
-    const Point& q = *pa[(ra + 2) % 3];
-    return CGAL::coplanar(p, q, *pa[ra], *pb[rb]) &&
-           CGAL::coplanar_orientation(p, q, *pa[ra], *pb[rb]) == CGAL::POSITIVE;
-  }
-  return true;  // the same three points: a duplicate triangle overlaps entirely
+  return triangles_meet<Kernel>(a.v, b.v, {&points[a.v[0]], &points[a.v[1]], &points[a.v[2]]},
+                                {&points[b.v[0]], &points[b.v[1]], &points[b.v[2]]});
 }
 
 // The faces whose boxes may overlap a suspect face's box, flagged; all of them when that cannot be
@@ -181,41 +144,18 @@ std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const 
       if (triangles_intersect(points, a, b)) out.emplace_back(std::min(a.face, b.face), std::max(a.face, b.face));
     };
   };
-  auto on_overlap = collect_into(face_pairs);
-  if (suspect.empty() && boxes.size() >= kSplitSearchBoxes && std::thread::hardware_concurrency() > 1) {
-    // Two halves on two threads, split at the median x: boxes starting at or left of it, and boxes
-    // ending right of it. Two overlapping boxes overlap on an interval that starts left of the
-    // split (then both start there) or right of it (then both end there), so every pair is met in
-    // one half; the few straddling the split in both, which the unique below removes. (CGAL's own
-    // parallel search was slower than its sequential one on two cores.)
-    std::vector<double> starts(boxes.size());
-    for (size_t i = 0; i < boxes.size(); ++i) starts[i] = boxes[i].min_coord(0);
-    std::nth_element(starts.begin(), starts.begin() + starts.size() / 2, starts.end());
-    const double split = starts[starts.size() / 2];
-    std::vector<Box> left, right;
-    for (const Box& box : boxes) {
-      if (box.min_coord(0) <= split) left.push_back(box);
-      if (box.max_coord(0) > split) right.push_back(box);
-    }
-    std::vector<Box>().swap(boxes);  // the halves hold them now
-    std::vector<std::pair<Index, Index>> right_pairs;
-    std::thread other([&] {
-      CGAL::box_self_intersection_d<CGAL::Sequential_tag>(right.begin(), right.end(), collect_into(right_pairs),
-                                                          BoxTraits(), kScanCutoff);
-    });
-    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(left.begin(), left.end(), on_overlap, BoxTraits(), kScanCutoff);
-    other.join();
-    face_pairs.insert(face_pairs.end(), right_pairs.begin(), right_pairs.end());
-  } else if (suspect.empty()) {
-    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), on_overlap, BoxTraits(),
-                                                        kScanCutoff);
+  if (suspect.empty()) {
+    std::vector<std::vector<std::pair<Index, Index>>> found;
+    found.reserve(2);  // one per thread; the references handed out must stay valid
+    for_each_overlapping_box_pair(boxes, [&] { return collect_into(found.emplace_back()); });
+    for (const auto& pairs : found) face_pairs.insert(face_pairs.end(), pairs.begin(), pairs.end());
   } else {
     std::vector<Box> suspect_boxes;
     for (const Box& box : boxes)
       if (suspect[triangles[box.info()].face]) suspect_boxes.push_back(box);
     // A pair of two suspect faces is met twice, once from each side; the unique below keeps one.
     CGAL::box_intersection_d<CGAL::Sequential_tag>(suspect_boxes.begin(), suspect_boxes.end(), boxes.begin(),
-                                                   boxes.end(), on_overlap, kScanCutoff);
+                                                   boxes.end(), collect_into(face_pairs), kBoxScanCutoff);
   }
   std::sort(face_pairs.begin(), face_pairs.end());
   face_pairs.erase(std::unique(face_pairs.begin(), face_pairs.end()), face_pairs.end());

@@ -9,6 +9,19 @@
 
 namespace meshpro {
 
+// The axis-aligned box [lo, hi], six outward quads.
+inline Mesh axis_box(const Vec3& lo, const Vec3& hi) {
+  PolygonSoup soup;
+  soup.points = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {lo.x, hi.y, lo.z},
+                 {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
+  for (const auto& quad : std::vector<std::array<uint32_t, 4>>{
+           {0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}) {
+    for (uint32_t v : quad) soup.face_vertices.push_back(v);
+    soup.close_face();
+  }
+  return Mesh::from_soup(soup);
+}
+
 // Torus around the z axis: major radius R, minor radius r, u x v quads (or 2 u v triangles).
 inline Mesh torus(int u_segments, int v_segments, double major_radius, double minor_radius, bool triangulate) {
   PolygonSoup soup;

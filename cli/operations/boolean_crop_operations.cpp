@@ -41,13 +41,16 @@ void run_voxel_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
 }
 
 void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
-  const bool from_doubles = !c.exact_mesh;
-  exact::ExactMesh& mesh = exact_working_mesh(c);
-  exact::ExactMesh other(*a[0].mesh);
-  exact::SolidOperand first{&mesh, "the working mesh", from_doubles ? &c.mesh : nullptr};
-  exact::SolidOperand second{&other, a[0].text, a[0].mesh.get()};
+  exact::ExactMesh& mesh = exact_working_solid(c);
+  exact::ExactMesh other = exact_solid(*a[0].mesh, a[0].soup.get());
+  exact::SolidOperand first{&mesh, "the working mesh"};
+  exact::SolidOperand second{&other, a[0].text};
   exact::BooleanReport r;
   exact::checked_boolean(first, second, kind, &r);
+  log_line(c, op,
+           "exact arrangement: " + std::to_string(r.arrangement.cut_faces) + " faces cut, " +
+               std::to_string(r.arrangement.constructed_points) + " points constructed, " +
+               std::to_string(r.arrangement.components) + " connected parts");
   if (first.reoriented) log_line(c, op, "the working mesh was inside-out; reoriented to bound its volume");
   if (second.reoriented) log_line(c, op, a[0].text + " was inside-out; reoriented to bound its volume");
   if (r.non_manifold_result)
@@ -95,7 +98,7 @@ void run_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::stri
 }  // namespace
 
 std::vector<Operation> boolean_crop_operations() {
-  const std::string method_note = " (exact corefinement, or level sets after -boolean voxel)";
+  const std::string method_note = " (exact arrangement by winding numbers, or level sets after -boolean voxel)";
   return {
       {"intersect",
        {file("file")},
@@ -130,7 +133,7 @@ std::vector<Operation> boolean_crop_operations() {
        Operation::Uses::Exact},
       {"boolean",
        {choice("method", {"exact", "voxel", "auto"})},
-       "method of the booleans that follow: exact (default; needs closed solids free of self-intersections), "
+       "method of the booleans that follow: exact (default; needs operands closed in the winding sense), "
        "voxel (level sets: takes holes, cracks, self-intersections; rounds sharp edges), or auto (exact "
        "when both operands allow it, else voxel with a warning)",
        [](Context& c, const Arguments& a) {

@@ -36,17 +36,32 @@ std::vector<Operation> repair_operations() {
        }},
       {"fixintersections",
        {},
-       "cut faces along their mutual intersections (exactly) and discard the smaller parts pinched off inside; "
-       "where three faces cross at one point (beyond CGAL 5.5's cutting), remove and refill the crossing regions",
+       "remove self-intersections: a mesh closed in the winding sense becomes its exact self-union (where its "
+       "winding number is positive); an open one is cut exactly along its crossings (CGAL 5.5), its crossing "
+       "regions removed and refilled where three faces cross at one point",
        [](Context& c, const Arguments&) {
          // Faces that meet only at distinct vertices on one point (a seam) do not cross; CGAL's
          // own test calls them crossing. A mesh of doubles with no crossings passes untouched.
          if (!c.exact_mesh && exact::count_self_intersections(c.mesh) == 0) {
-           log_line(c, "fixintersections", "no face crosses another; the mesh is unchanged");
-           return;
+           // Unless the file's own faces, which the reader repaired, mean something else (a
+           // back-to-back sheet it kept one side of).
+           bool as_given = false;
+           exact::ExactMesh given = exact_solid(c.mesh, c.mesh_is_input ? c.input_soup.get() : nullptr, &as_given);
+           if (!as_given) {
+             log_line(c, "fixintersections", "no face crosses another; the mesh is unchanged");
+             return;
+           }
+           c.exact_mesh = std::make_shared<exact::ExactMesh>(std::move(given));
          }
-         exact::ExactMesh& mesh = exact_working_mesh(c);
+         exact::ExactMesh& mesh = exact_working_solid(c);
          const exact::SelfIntersectionReport r = exact::fix_self_intersections(mesh);
+         if (r.self_union)
+           log_line(c, "fixintersections",
+                    "the self-union of the exact arrangement: " + std::to_string(r.arrangement.cut_faces) +
+                        " faces cut, " + std::to_string(r.arrangement.constructed_points) + " points constructed" +
+                        (r.split_elements ? ", " + std::to_string(r.split_elements) +
+                                                " vertex copies where the result touches itself"
+                                          : ""));
          if (r.refilled)
            log_line(c, "fixintersections",
                     r.why_refilled + "; removed and refilled the crossing regions instead (" +

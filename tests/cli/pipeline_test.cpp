@@ -15,6 +15,7 @@
 
 #include "approx/analysis/components.h"
 #include "approx/analysis/mesh_report.h"
+#include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
@@ -26,6 +27,7 @@
 namespace meshpro::cli {
 namespace {
 
+using meshpro::testing::joined;
 using meshpro::testing::mesh_path;
 using testing::Outcome;
 using testing::run;
@@ -214,32 +216,30 @@ PolygonSoup cube_soup(double x, double y, double z, double s) {
   return soup;
 }
 
-PolygonSoup joined(PolygonSoup a, const PolygonSoup& b) {
-  const uint32_t base = static_cast<uint32_t>(a.points.size());
-  a.points.insert(a.points.end(), b.points.begin(), b.points.end());
-  for (size_t f = 0; f < b.num_faces(); ++f) {
-    for (uint32_t k = b.face_offsets[f]; k < b.face_offsets[f + 1]; ++k)
-      a.face_vertices.push_back(base + b.face_vertices[k]);
-    a.close_face();
+TEST(Pipeline, ALibraryExceptionInAnOperationIsOneLinedAsAPreconditionError) {
+  // What a library throws (CGAL's, OpenVDB's, the standard library's) becomes the operation's one
+  // line, exit 3 in meshpro.
+  const Operation thrower{
+      "thrower", {}, "", [](Context&, const Arguments&) { throw std::logic_error("first line\nsecond line"); }};
+  Context c;
+  try {
+    run_operation(thrower, c, {});
+    FAIL() << "nothing thrown";
+  } catch (const PreconditionError& e) {
+    EXPECT_EQ(std::string(e.what()), "-thrower failed: first line second line");
   }
-  return a;
 }
 
-TEST(Pipeline, ALibraryExceptionInAnOperationIsOneLineAndExitThree) {
-  // Two cubes touching along an edge, in one file: reading splits the edge's four faces into two
-  // pairs, and CGAL's corefinement with a box across that edge finds the coincident faces crossing
-  // (a Self_intersection_exception our own check does not raise).
+TEST(ExactPipeline, CubesTouchingAlongAnEdgeInOneFileUniteWithABoxAcrossTheEdge) {
+  // Reading splits the edge's four faces into two pairs; the exact path takes the file's faces
+  // (closed in the winding sense) and the result is pinched along what the box leaves of the edge.
   const std::string cubes = temp("edge_cubes.off"), box = temp("edge_box.off");
   write_soup_off(joined(cube_soup(0, 0, 0, 1), cube_soup(1, 1, 0, 1)), cubes);
   write_soup_off(cube_soup(0.5, 0.5, 0.2, 0.6), box);
-  const Outcome exact = run({cubes, temp("u.off"), "-union", box});
-  EXPECT_EQ(exact.code, 3);
-  EXPECT_EQ(exact.err.rfind("meshpro: error: -union: ", 0), 0u) << exact.err;
-  EXPECT_EQ(std::count(exact.err.begin(), exact.err.end(), '\n'), 1) << exact.err;
-  const Outcome automatic = run({cubes, temp("u.off"), "-boolean", "auto", "-union", box});
-  EXPECT_EQ(automatic.code, 0) << automatic.err;
-  EXPECT_NE(automatic.err.find("using the voxel path (-boolean auto)"), std::string::npos) << automatic.err;
-  EXPECT_TRUE(read_mesh(temp("u.off")).is_closed());
+  const Outcome exact = run({cubes, temp("u.off"), "-union", box, "-info"});
+  ASSERT_EQ(exact.code, 0) << exact.err;
+  EXPECT_NE(exact.out.find("closed: yes"), std::string::npos) << exact.out;
+  EXPECT_NE(exact.out.find("volume: 2.06\n"), std::string::npos) << exact.out;  // two cubes and 2 x 0.1 x 0.5 x 0.6
 }
 
 TEST(Output, RefusesToOverwriteTheInput) {
@@ -361,11 +361,10 @@ TEST(ExactPipeline, PreconditionFailuresNameTheOperandAndExitThree) {
       run({mesh_path("real/holes/hole_capsule.off"), temp("open.off"), "-union", mesh_path("cos426/cube.off")});
   EXPECT_EQ(open.code, 3);
   EXPECT_NE(open.err.find("meshpro: error: -union: the working mesh is not closed"), std::string::npos) << open.err;
+  // An operand that crosses itself means its self-union: taken.
   const Outcome crossing = run({mesh_path("cos426/cube.off"), temp("si.off"), "-intersect",
                                 mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj")});
-  EXPECT_EQ(crossing.code, 3);
-  EXPECT_NE(crossing.err.find("self_intersectA.obj intersects itself"), std::string::npos) << crossing.err;
-  EXPECT_EQ(std::count(crossing.err.begin(), crossing.err.end(), '\n'), 1);
+  EXPECT_EQ(crossing.code, 0) << crossing.err;
   const Outcome cap = run({mesh_path("real/holes/hole_capsule.off"), temp("cap.off"), "-cropcap", "0", "0", "1", "0"});
   EXPECT_EQ(cap.code, 3);
   struct stat st;

@@ -24,17 +24,7 @@ using meshpro::testing::is_valid;
 using meshpro::testing::mesh_path;
 using meshpro::testing::soup_of;
 
-Mesh box(const Vec3& lo, const Vec3& hi) {
-  return Mesh::from_soup(soup_of({{lo.x, lo.y, lo.z},
-                                  {hi.x, lo.y, lo.z},
-                                  {hi.x, hi.y, lo.z},
-                                  {lo.x, hi.y, lo.z},
-                                  {lo.x, lo.y, hi.z},
-                                  {hi.x, lo.y, hi.z},
-                                  {hi.x, hi.y, hi.z},
-                                  {lo.x, hi.y, hi.z}},
-                                 {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}}));
-}
+Mesh box(const Vec3& lo, const Vec3& hi) { return axis_box(lo, hi); }
 Mesh unit_cube() { return box({0, 0, 0}, {1, 1, 1}); }
 
 Mesh rotated(Mesh m, double angle, const Vec3& center, const Vec3& axis) {
@@ -62,9 +52,9 @@ ExactMesh solid(const Mesh& m) {
   return e;
 }
 
-ExactMesh compute(const ExactMesh& a, const ExactMesh& b, BooleanOp op, bool general = false) {
+ExactMesh compute(const ExactMesh& a, const ExactMesh& b, BooleanOp op) {
   ExactMesh r = a;
-  boolean(r, b, op, nullptr, general);
+  boolean(r, b, op);
   return r;
 }
 
@@ -82,20 +72,20 @@ ExactMesh compute(const ExactMesh& a, const ExactMesh& b, BooleanOp op, bool gen
 
 // Union, intersection and both differences of a and b: each valid; vol(A u B) + vol(A n B) =
 // vol(A) + vol(B) and vol(A - B) + vol(A n B) = vol(A) exactly, and to 1e-9 after rounding.
-void check_pair_unguarded(const Mesh& mesh_a, const Mesh& mesh_b, bool general);
-void check_pair(const Mesh& mesh_a, const Mesh& mesh_b, bool general = false) {
+void check_pair_unguarded(const Mesh& mesh_a, const Mesh& mesh_b);
+void check_pair(const Mesh& mesh_a, const Mesh& mesh_b) {
   try {
-    check_pair_unguarded(mesh_a, mesh_b, general);
+    check_pair_unguarded(mesh_a, mesh_b);
   } catch (const std::exception& e) {
     ADD_FAILURE() << "threw: " << e.what();
   }
 }
-void check_pair_unguarded(const Mesh& mesh_a, const Mesh& mesh_b, bool general) {
+void check_pair_unguarded(const Mesh& mesh_a, const Mesh& mesh_b) {
   const ExactMesh a = solid(mesh_a), b = solid(mesh_b);
-  const ExactMesh u = compute(a, b, BooleanOp::Union, general);
-  const ExactMesh i = compute(a, b, BooleanOp::Intersection, general);
-  const ExactMesh d = compute(a, b, BooleanOp::Difference, general);
-  const ExactMesh e = compute(b, a, BooleanOp::Difference, general);
+  const ExactMesh u = compute(a, b, BooleanOp::Union);
+  const ExactMesh i = compute(a, b, BooleanOp::Intersection);
+  const ExactMesh d = compute(a, b, BooleanOp::Difference);
+  const ExactMesh e = compute(b, a, BooleanOp::Difference);
   for (const ExactMesh* r : {&u, &i, &d, &e}) EXPECT_TRUE(is_valid_solid(*r));
   const ExactScalar va = exact_volume(a), vb = exact_volume(b);
   EXPECT_TRUE(exact_volume(u) + exact_volume(i) == va + vb) << "union + intersection != A + B";
@@ -197,20 +187,6 @@ TEST(BooleanStress, CoplanarOverlappingFaces) {
   check_pair(unit_cube(), box({0.5, 0.5, 0.5}, {1.5, 1.5, 1.5}));
 }
 
-TEST(BooleanStress, GeneralPathAgreesWithCorefinementBuilder) {
-  // The path that handles non-manifold results, run on inputs CGAL's builder also handles.
-  const Mesh sphere = geodesic_sphere(5);
-  const Mesh pairs[][2] = {{unit_cube(), rotated(unit_cube(), 1e-9, {0.5, 0.5, 0.5}, {1, 0, 0})},
-                           {unit_cube(), box({0.5, 0, 0}, {1.5, 1, 1})},
-                           {sphere, rotated(sphere, 0.3, {0.2, 0, 0}, {0, 0, 1})}};
-  for (const auto& pair : pairs) {
-    check_pair(pair[0], pair[1], true);
-    const ExactMesh a = solid(pair[0]), b = solid(pair[1]);
-    for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference})
-      EXPECT_TRUE(exact_volume(compute(a, b, op, true)) == exact_volume(compute(a, b, op, false)));
-  }
-}
-
 TEST(BooleanStress, ChainOfTenBooleans) {
   ExactMesh r = solid(unit_cube());
   std::mt19937_64 rng(7);
@@ -303,7 +279,7 @@ TEST(BooleanReal, EdgeTangentDifferenceIsPinchedAlongTheEdge) {
   EXPECT_EQ(count_self_intersections(rounded), 0u);
 }
 
-TEST(BooleanPreconditions, RefusesOpenAndSelfIntersectingOperands) {
+TEST(BooleanPreconditions, RefusesOpenOperandsAndTakesSelfIntersectingOnes) {
   Mesh open = read_mesh(mesh_path("real/holes/hole_capsule.off"));
   ASSERT_FALSE(open.is_closed());
   ExactMesh e(open);
@@ -313,8 +289,9 @@ TEST(BooleanPreconditions, RefusesOpenAndSelfIntersectingOperands) {
   } catch (const PreconditionError& error) {
     EXPECT_NE(std::string(error.what()).find("-union: capsule.off is not closed"), std::string::npos) << error.what();
   }
+  // Closed in the winding sense but crossing itself: accepted, as it has one meaning.
   ExactMesh crossing(read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj")));
-  EXPECT_THROW(prepare_solid(crossing, "-union", "A"), PreconditionError);
+  EXPECT_NO_THROW(prepare_solid(crossing, "-union", "A"));
 }
 
 TEST(BooleanPreconditions, InsideOutOperandIsReoriented) {
@@ -328,22 +305,14 @@ TEST(BooleanPreconditions, InsideOutOperandIsReoriented) {
   EXPECT_EQ(exact_volume(e).to_double(), 1.0);
 }
 
-// checked_boolean searches the operands beside the boolean and keeps its result only if they pass.
+// checked_boolean prepares both operands, in order, then runs the boolean.
 struct CheckedCase {
   Mesh first, second;
   ExactMesh x, y;
   SolidOperand a, b;
   CheckedCase(Mesh f, Mesh s)
-      : first(std::move(f)), second(std::move(s)), x(first), y(second), a{&x, "A", &first}, b{&y, "B", &second} {}
+      : first(std::move(f)), second(std::move(s)), x(first), y(second), a{&x, "A"}, b{&y, "B"} {}
 };
-
-// A unit cube at `at` with its top corner pulled down through its bottom face: one closed,
-// outward-facing shell (so it passes the orientation checks) that crosses itself.
-Mesh dented_cube(const Vec3& at) {
-  Mesh m = box(at, at + Vec3{1, 1, 1});
-  m.set_position(6, at + Vec3{0.8, 0.8, -0.6});
-  return m;
-}
 
 TEST(CheckedBoolean, AgreesWithPrepareThenBoolean) {
   CheckedCase c(unit_cube(), rotated(unit_cube(), 0.4, {0.5, 0.5, 0.5}, {1, 1, 0}));
@@ -355,37 +324,21 @@ TEST(CheckedBoolean, AgreesWithPrepareThenBoolean) {
   EXPECT_EQ(c.x.num_faces(), expected.num_faces());
 }
 
-TEST(CheckedBoolean, SelfIntersectingOperandIsRefusedAndTheFirstKept) {
-  // Crossing where the operands meet (CGAL's own guard sees it) and far from it (only the search does).
-  for (const Vec3& at : {Vec3{0.5, 0.2, 0.3}, Vec3{5, 5, 5}}) {
-    ASSERT_GT(count_self_intersections(dented_cube(at)), 0u);
-    Mesh second = box({0.5, 0.5, 0.5}, {1.5, 1.5, 1.5});
-    append_mesh(second, dented_cube(at));
-    CheckedCase c(unit_cube(), second);
-    try {
-      checked_boolean(c.a, c.b, BooleanOp::Union);
-      FAIL() << "accepted a self-intersecting operand";
-    } catch (const PreconditionError& error) {
-      EXPECT_NE(std::string(error.what()).find("-union: B intersects itself"), std::string::npos) << error.what();
-    }
-    // Not replaced: the same closed unit cube, perhaps cut along the other's surface.
-    EXPECT_TRUE(c.x.is_closed());
-    EXPECT_EQ(exact_volume(c.x).to_double(), 1.0);
-    EXPECT_EQ(bounding_box(round_to_mesh(c.x, "test")).max, (Vec3{1, 1, 1}));
-  }
-}
-
-TEST(CheckedBoolean, OpenOperandIsNamedBeforeTheOthersCrossings) {
+TEST(CheckedBoolean, TheFirstOpenOperandIsNamed) {
   Mesh open = unit_cube();
   PolygonSoup s = open.to_soup();
   s.face_offsets.pop_back();  // drop the last face
   s.face_vertices.resize(s.face_offsets.back());
-  CheckedCase c(dented_cube({0, 0, 0}), Mesh::from_soup(s));
+  Mesh first = unit_cube();
+  PolygonSoup t = first.to_soup();
+  t.face_offsets.pop_back();
+  t.face_vertices.resize(t.face_offsets.back());
+  CheckedCase c(Mesh::from_soup(t), Mesh::from_soup(s));
   try {
     checked_boolean(c.a, c.b, BooleanOp::Intersection);
     FAIL() << "accepted an open operand";
   } catch (const PreconditionError& error) {
-    EXPECT_NE(std::string(error.what()).find("-intersect: B is not closed"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("-intersect: A is not closed"), std::string::npos) << error.what();
   }
 }
 

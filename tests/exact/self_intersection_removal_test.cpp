@@ -46,17 +46,15 @@ TEST(FixIntersections, ShippedSelfIntersectingSolid) {
   EXPECT_EQ(count_self_intersections(result), 0u);
 }
 
-TEST(FixIntersections, TriplePointsAreRemovedAndRefilled) {
-  // Three faces cross at one point here, which CGAL 5.5's autorefinement cannot cut: the crossing
-  // regions are removed and refilled, and the solid stays closed with nearly its volume.
+TEST(FixIntersections, TriplePointsAreCutExactly) {
+  // Three faces cross at one point here, which CGAL 5.5's autorefinement cannot cut (the previous
+  // path removed and refilled the crossing regions). The arrangement cuts them exactly.
   const Mesh wing = read_mesh(mesh_path("real/selfintersect/bad-stl-wing.stl"));
   ASSERT_EQ(count_self_intersections(wing), 53u);
   ExactMesh e(wing);
   const SelfIntersectionReport report = fix_self_intersections(e);
-  EXPECT_TRUE(report.refilled);
-  // Release builds stop at CGAL's "Non-handled triple intersection"; with CGAL's assertions on
-  // (the sanitizer build) an internal assertion fires first. Either way the cut was impossible.
-  EXPECT_NE(report.why_refilled.find("CGAL's autorefinement cannot cut"), std::string::npos) << report.why_refilled;
+  EXPECT_TRUE(report.self_union);
+  EXPECT_FALSE(report.refilled);
   const Mesh result = round_to_mesh(e, "fixintersections");
   EXPECT_TRUE(is_valid(result));
   EXPECT_TRUE(result.is_closed());

@@ -137,8 +137,8 @@ TEST(VoxelBoolean, AgreesWithTheExactPathOnShippedPairs) {
     const Mesh a = read_mesh(testing::mesh_path(pair.first)), b = read_mesh(testing::mesh_path(pair.second));
     const double h = pair.voxel_size * bounding_box(a).radius();
     exact::ExactMesh first(a), second(b);
-    exact::prepare_solid(first, "-test", pair.first, nullptr, &a);
-    exact::prepare_solid(second, "-test", pair.second, nullptr, &b);
+    exact::prepare_solid(first, "-test", pair.first);
+    exact::prepare_solid(second, "-test", pair.second);
     for (BooleanOp op : pair.ops) {
       exact::ExactMesh x = first;
       exact::boolean(x, second, op);

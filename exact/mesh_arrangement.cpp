@@ -1,0 +1,693 @@
+#include "exact/mesh_arrangement.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_face_base_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_data_structure_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <deque>
+#include <stdexcept>
+#include <unordered_map>
+#include <utility>
+
+#include "approx/common/errors.h"
+#include "approx/mesh/disjoint_sets.h"
+#include "exact/triangle_contact.h"
+
+namespace meshpro::exact {
+
+namespace {
+
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Point2 = Kernel::Point_2;
+using Vector = Kernel::Vector_3;
+using Id = uint32_t;
+constexpr Id kNone = 0xFFFFFFFFu;
+using Corners = std::array<Id, 3>;
+using Winding = std::array<int, 2>;  // per operand; at most two
+
+Winding operator+(Winding a, const Winding& b) { return {a[0] + b[0], a[1] + b[1]}; }
+Winding operator-(Winding a, const Winding& b) { return {a[0] - b[0], a[1] - b[1]}; }
+Winding times(int s, const Winding& w) { return {s * w[0], s * w[1]}; }
+
+// Welding key: the nearest-or-truncated double of each exact coordinate. Equal points get equal
+// keys; different points rarely do, and are then told apart exactly.
+struct PointKey {
+  double xyz[3];
+  bool operator==(const PointKey& o) const { return xyz[0] == o.xyz[0] && xyz[1] == o.xyz[1] && xyz[2] == o.xyz[2]; }
+};
+struct PointKeyHash {
+  size_t operator()(const PointKey& k) const {
+    size_t h = 0;
+    for (double d : k.xyz) {
+      uint64_t bits;
+      std::memcpy(&bits, &d, sizeof bits);
+      h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+    }
+    return h ^ (h >> 29);
+  }
+};
+
+PointKey key_of(const Point& p) {
+  std::array<double, 3> d;
+  if (!known_doubles(p, d)) {
+    const auto& e = CGAL::exact(p);
+    d = {CGAL::to_double(e.x()), CGAL::to_double(e.y()), CGAL::to_double(e.z())};
+  }
+  return {{d[0] + 0.0, d[1] + 0.0, d[2] + 0.0}};  // + 0.0: -0.0 and 0.0 are one point
+}
+
+// Every point of the arrangement once: input points welded where exactly equal, constructed points
+// merged with any equal point, input or constructed.
+class PointTable {
+ public:
+  void reserve(size_t n) {
+    points.reserve(n);
+    boxes.reserve(n);
+    next_.reserve(n);
+    first_.reserve(n);
+  }
+  Id index_of(const Point& p) {
+    const auto [it, inserted] = first_.emplace(key_of(p), static_cast<Id>(points.size()));
+    if (inserted) return add(p);
+    for (Id i = it->second;; i = next_[i]) {
+      if (points[i] == p) return i;
+      if (next_[i] == kNone) return next_[i] = add(p);
+    }
+  }
+  std::vector<Point> points;
+  std::vector<CGAL::Bbox_3> boxes;  // enclose the exact points
+
+ private:
+  Id add(const Point& p) {
+    points.push_back(p);
+    boxes.push_back(p.bbox());
+    next_.push_back(kNone);
+    return static_cast<Id>(points.size() - 1);
+  }
+  std::unordered_map<PointKey, Id, PointKeyHash> first_;
+  std::vector<Id> next_;  // the next point with the same key
+};
+
+// Calls visit(corners, operand) for each triangle of the operands with three distinct corners,
+// its points welded into `table` (a triangle with two equal corners has no area, and its uses of
+// an edge cancel).
+template <class Visit>
+void for_each_welded_triangle(const std::vector<const SurfaceMesh*>& operands, PointTable& table, Visit visit) {
+  for (size_t o = 0; o < operands.size(); ++o) {
+    const SurfaceMesh& mesh = *operands[o];
+    std::vector<Id> id(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), kNone);
+    for (auto v : mesh.vertices()) id[v] = table.index_of(mesh.point(v));
+    for (auto f : mesh.faces()) {
+      const auto h = mesh.halfedge(f);
+      const Corners c{id[mesh.source(h)], id[mesh.target(h)], id[mesh.target(mesh.next(h))]};
+      if (c[0] != c[1] && c[1] != c[2] && c[2] != c[0]) visit(c, static_cast<uint8_t>(o));
+    }
+  }
+}
+
+bool is_double(const CGAL::Bbox_3& b) { return b.xmin() == b.xmax() && b.ymin() == b.ymax() && b.zmin() == b.zmax(); }
+
+// The triangles around each point (compressed rows).
+struct Star {
+  std::vector<Id> offset, triangle;
+  Star(const std::vector<Corners>& triangles, size_t num_points) : offset(num_points + 1, 0) {
+    for (const Corners& t : triangles)
+      for (Id v : t) ++offset[v + 1];
+    for (size_t v = 0; v < num_points; ++v) offset[v + 1] += offset[v];
+    triangle.resize(offset.back());
+    std::vector<Id> fill(offset.begin(), offset.end() - 1);
+    for (size_t t = 0; t < triangles.size(); ++t)
+      for (Id v : triangles[t]) triangle[fill[v]++] = static_cast<Id>(t);
+  }
+};
+
+// The first edge whose uses, weighted by each triangle's winding change, do not cancel: a point
+// of a closed surface has its edges used as often one way as the other.
+template <class DeltaOf>
+bool find_unbalanced_edge(const std::vector<Corners>& triangles, size_t num_points, DeltaOf delta_of, Id& from, Id& to,
+                          size_t& operand, int& excess) {
+  const Star star(triangles, num_points);
+  std::vector<std::pair<Id, Winding>> uses;
+  for (Id a = 0; a < num_points; ++a) {
+    uses.clear();
+    for (Id k = star.offset[a]; k < star.offset[a + 1]; ++k) {
+      const Id t = star.triangle[k];
+      const Corners& c = triangles[t];
+      const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
+      const Id next = c[(at + 1) % 3], previous = c[(at + 2) % 3];
+      if (next > a) uses.push_back({next, delta_of(t)});
+      if (previous > a) uses.push_back({previous, times(-1, delta_of(t))});
+    }
+    std::sort(uses.begin(), uses.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (size_t i = 0; i < uses.size();) {
+      Winding sum{0, 0};
+      size_t j = i;
+      for (; j < uses.size() && uses[j].first == uses[i].first; ++j) sum = sum + uses[j].second;
+      for (size_t o = 0; o < 2; ++o)
+        if (sum[o] != 0) {
+          from = a, to = uses[i].first, operand = o, excess = sum[o];
+          return true;
+        }
+      i = j;
+    }
+  }
+  return false;
+}
+
+// A segment or a point where another face meets a triangle: the pieces must have it as edges or
+// corners.
+struct Constraint {
+  Point from, to;
+  bool segment;
+};
+
+// The vertex info of the triangulations: the arrangement's point id, once known.
+struct VertexId {
+  Id id = kNone;
+};
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexId, Kernel>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using Triangulation = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_intersections_tag>;
+
+// A triangle of the arrangement, with how crossing it from front to back changes each operand's
+// winding number (+1 for one copy of the operand's face with this orientation, -1 reversed).
+struct Piece {
+  Corners v;
+  Winding delta;
+};
+
+// Sorted corners as a hashable key (the hash of PointKey reused on the ids' bits).
+struct CornerKeyHash {
+  size_t operator()(const std::array<Id, 3>& k) const {
+    return PointKeyHash()(PointKey{{double(k[0]), double(k[1]), double(k[2])}});
+  }
+};
+using CoincidentPieces = std::unordered_map<std::array<Id, 3>, Id, CornerKeyHash>;
+
+class Arrangement {
+ public:
+  Arrangement(const std::vector<const SurfaceMesh*>& operands, ArrangementReport& report);
+  ArrangementSolid select(CellSelection keep) const;
+
+ private:
+  void weld(const std::vector<const SurfaceMesh*>& operands);
+  void find_contacts();
+  void meet_triangles(Id a, Id b);
+  void meet_degenerate(Id degenerate, Id t);
+  void cut();
+  void triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident);
+  void label();
+  Winding seed_winding(Id piece) const;
+
+  const std::array<const Point*, 3> corners_of(const Corners& c) const {
+    return {&table_.points[c[0]], &table_.points[c[1]], &table_.points[c[2]]};
+  }
+  CGAL::Bbox_3 box_of(const Corners& c) const { return table_.boxes[c[0]] + table_.boxes[c[1]] + table_.boxes[c[2]]; }
+
+  ArrangementReport& report_;
+  PointTable table_;
+  size_t input_points_ = 0;
+  std::vector<Corners> triangles_;  // proper input triangles
+  std::vector<uint8_t> operand_;
+  std::vector<Corners> degenerate_;  // collinear input triangles: they add no area, only corners on edges
+  std::vector<uint8_t> degenerate_operand_;
+  std::unordered_map<Id, std::vector<Constraint>> constraints_;
+  DisjointSets coplanar_{0};  // overlapping coplanar triangles, triangulated together
+  std::vector<char> in_group_;
+  std::vector<Piece> pieces_;
+  std::vector<Winding> front_;  // winding numbers in front of each piece
+};
+
+Arrangement::Arrangement(const std::vector<const SurfaceMesh*>& operands, ArrangementReport& report) : report_(report) {
+  weld(operands);
+  find_contacts();
+  cut();
+  label();
+}
+
+void Arrangement::weld(const std::vector<const SurfaceMesh*>& operands) {
+  size_t points = 0, faces = 0;
+  for (const SurfaceMesh* mesh : operands) points += mesh->number_of_vertices(), faces += mesh->number_of_faces();
+  table_.reserve(points + points / 8);  // and room for the constructed points
+  triangles_.reserve(faces);
+  operand_.reserve(faces);
+  for_each_welded_triangle(operands, table_, [&](const Corners& c, uint8_t o) {
+    const auto p = corners_of(c);
+    if (CGAL::collinear(*p[0], *p[1], *p[2])) {
+      degenerate_.push_back(c);
+      degenerate_operand_.push_back(o);
+    } else {
+      triangles_.push_back(c);
+      operand_.push_back(o);
+    }
+  });
+  input_points_ = table_.points.size();
+  coplanar_ = DisjointSets(triangles_.size());
+  in_group_.assign(triangles_.size(), 0);
+}
+
+void Arrangement::find_contacts() {
+  const size_t proper = triangles_.size();
+  std::vector<ContactBox> boxes;
+  boxes.reserve(proper + degenerate_.size());
+  for (size_t t = 0; t < proper; ++t) boxes.emplace_back(box_of(triangles_[t]), t);
+  for (size_t d = 0; d < degenerate_.size(); ++d) boxes.emplace_back(box_of(degenerate_[d]), proper + d);
+  // Input points that are doubles, for the fast filtered tests on doubles.
+  std::vector<Epick::Point_3> doubles(input_points_);
+  std::vector<char> exact_double(input_points_);
+  for (size_t i = 0; i < input_points_; ++i) {
+    const CGAL::Bbox_3& b = table_.boxes[i];
+    exact_double[i] = is_double(b);
+    doubles[i] = Epick::Point_3(b.xmin(), b.ymin(), b.zmin());
+  }
+  // Pairs that meet (decided on doubles) or may (points not doubles, or a degenerate triangle),
+  // one list per thread of the box search.
+  struct Found {
+    std::vector<std::pair<size_t, size_t>> meeting, undecided;
+  };
+  std::vector<Found> found;
+  found.reserve(2);
+  for_each_overlapping_box_pair(boxes, [&] {
+    Found* out = &found.emplace_back();
+    return [&, out](const ContactBox& x, const ContactBox& y) {
+      size_t a = x.info(), b = y.info();
+      if (a > b) std::swap(a, b);
+      if (a >= proper) return;  // two degenerate triangles: neither has area to cut
+      if (b >= proper) return out->undecided.push_back({a, b});
+      const Corners& ca = triangles_[a];
+      const Corners& cb = triangles_[b];
+      const bool all_doubles = exact_double[ca[0]] && exact_double[ca[1]] && exact_double[ca[2]] &&
+                               exact_double[cb[0]] && exact_double[cb[1]] && exact_double[cb[2]];
+      if (!all_doubles) return out->undecided.push_back({a, b});
+      if (triangles_meet<Epick>(ca, cb, {&doubles[ca[0]], &doubles[ca[1]], &doubles[ca[2]]},
+                                {&doubles[cb[0]], &doubles[cb[1]], &doubles[cb[2]]}))
+        out->meeting.push_back({a, b});
+    };
+  });
+  std::vector<std::pair<size_t, size_t>> meeting, undecided;
+  for (const Found& f : found) {
+    meeting.insert(meeting.end(), f.meeting.begin(), f.meeting.end());
+    undecided.insert(undecided.end(), f.undecided.begin(), f.undecided.end());
+  }
+  for (auto* list : {&meeting, &undecided}) {
+    std::sort(list->begin(), list->end());  // the two-thread search meets a few pairs twice
+    list->erase(std::unique(list->begin(), list->end()), list->end());
+  }
+  for (const auto& [a, b] : undecided) {
+    if (b >= proper) {
+      meet_degenerate(static_cast<Id>(b - proper), static_cast<Id>(a));
+      continue;
+    }
+    if (triangles_meet<Kernel>(triangles_[a], triangles_[b], corners_of(triangles_[a]), corners_of(triangles_[b])))
+      meeting.push_back({a, b});
+  }
+  for (const auto& [a, b] : meeting) meet_triangles(static_cast<Id>(a), static_cast<Id>(b));
+}
+
+void Arrangement::meet_triangles(Id a, Id b) {
+  auto group = [&] {
+    coplanar_.unite(a, b);
+    in_group_[a] = in_group_[b] = 1;
+  };
+  if (shared_corners(triangles_[a], triangles_[b]).count == 3) return group();
+  const auto pa = corners_of(triangles_[a]);
+  const auto pb = corners_of(triangles_[b]);
+  const Kernel::Triangle_3 ta(*pa[0], *pa[1], *pa[2]), tb(*pb[0], *pb[1], *pb[2]);
+  const auto meet = CGAL::intersection(ta, tb);
+  if (!meet) return;
+  if (const Point* p = boost::get<Point>(&*meet)) {
+    constraints_[a].push_back({*p, *p, false});
+    constraints_[b].push_back({*p, *p, false});
+  } else if (const Kernel::Segment_3* s = boost::get<Kernel::Segment_3>(&*meet)) {
+    constraints_[a].push_back({s->source(), s->target(), true});
+    constraints_[b].push_back({s->source(), s->target(), true});
+  } else {
+    group();  // coplanar, overlapping with area
+  }
+}
+
+void Arrangement::meet_degenerate(Id degenerate, Id t) {
+  const auto pd = corners_of(degenerate_[degenerate]);
+  const auto pt = corners_of(triangles_[t]);
+  const Kernel::Triangle_3 triangle(*pt[0], *pt[1], *pt[2]);
+  // The collinear corners' hull: the two outer ones.
+  int middle = 0;
+  for (int k = 0; k < 3; ++k)
+    if (CGAL::collinear_are_ordered_along_line(*pd[(k + 1) % 3], *pd[k], *pd[(k + 2) % 3])) middle = k;
+  const Kernel::Segment_3 hull(*pd[(middle + 1) % 3], *pd[(middle + 2) % 3]);
+  std::vector<Constraint>& c = constraints_[t];
+  if (const auto meet = CGAL::intersection(hull, triangle)) {
+    if (const Point* p = boost::get<Point>(&*meet))
+      c.push_back({*p, *p, false});
+    else if (const Kernel::Segment_3* s = boost::get<Kernel::Segment_3>(&*meet))
+      c.push_back({s->source(), s->target(), true});
+  }
+  for (int k = 0; k < 3; ++k)
+    if (triangle.has_on(*pd[k])) c.push_back({*pd[k], *pd[k], false});
+  if (c.empty()) constraints_.erase(t);
+}
+
+void Arrangement::cut() {
+  std::unordered_map<Id, std::vector<Id>> groups;  // by the group's representative
+  for (Id t = 0; t < triangles_.size(); ++t)
+    if (in_group_[t] || constraints_.count(t)) groups[coplanar_.find(t)].push_back(t);
+  report_.cut_faces = 0;
+  pieces_.reserve(triangles_.size() + triangles_.size() / 8);
+  std::vector<char> cut(triangles_.size(), 0);
+  for (const auto& group : groups)
+    for (Id t : group.second) cut[t] = 1;
+  for (Id t = 0; t < triangles_.size(); ++t) {
+    if (cut[t]) {
+      ++report_.cut_faces;
+      continue;
+    }
+    Piece piece{triangles_[t], {0, 0}};
+    piece.delta[operand_[t]] = 1;
+    pieces_.push_back(piece);
+  }
+  // Pieces of coplanar groups can coincide (one per overlapping face): merged into one piece with
+  // the sum of their winding changes.
+  CoincidentPieces coincident;
+  // Groups in the order of their smallest member, so that the output does not depend on hashing.
+  std::vector<const std::vector<Id>*> ordered;
+  for (const auto& group : groups) ordered.push_back(&group.second);
+  std::sort(ordered.begin(), ordered.end(), [](const auto* x, const auto* y) { return x->front() < y->front(); });
+  for (const auto* members : ordered) {
+    if (members->size() > 1) ++report_.coplanar_groups;
+    triangulate_group(*members, members->size() > 1 ? &coincident : nullptr);
+  }
+  report_.constructed_points = table_.points.size() - input_points_;
+  // Coincident copies that cancel (back-to-back faces) bound nothing.
+  pieces_.erase(
+      std::remove_if(pieces_.begin(), pieces_.end(), [](const Piece& p) { return p.delta[0] == 0 && p.delta[1] == 0; }),
+      pieces_.end());
+}
+
+void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident) {
+  // Projected along the axis the plane's normal is largest on (exactly non-zero there), with the
+  // other two axes in cyclic order, so that a triangle's 2D orientation is its normal's sign there.
+  const auto p = corners_of(triangles_[members.front()]);
+  const Vector normal = CGAL::cross_product(*p[1] - *p[0], *p[2] - *p[0]);
+  int axis = 0;
+  for (int k = 1; k < 3; ++k)
+    if (std::fabs(CGAL::to_double(normal[k])) > std::fabs(CGAL::to_double(normal[axis]))) axis = k;
+  if (CGAL::sign(normal[axis]) == CGAL::ZERO)
+    for (int k = 0; k < 3; ++k)
+      if (CGAL::sign(normal[k]) != CGAL::ZERO) axis = k;
+  const int i = (axis + 1) % 3, j = (axis + 2) % 3;
+  auto project = [&](const Point& q) { return Point2(q[i], q[j]); };
+  const Kernel::FT offset = normal * (*p[0] - CGAL::ORIGIN);
+  auto lift = [&](const Point2& q) {
+    Kernel::FT xyz[3];
+    xyz[i] = q.x(), xyz[j] = q.y();
+    xyz[axis] = (offset - normal[i] * q.x() - normal[j] * q.y()) / normal[axis];
+    return Point(xyz[0], xyz[1], xyz[2]);
+  };
+
+  Triangulation cdt;
+  auto insert = [&](const Point& q, Id id) {
+    const auto vertex = cdt.insert(project(q));
+    if (vertex->info().id == kNone) vertex->info().id = id;
+    return vertex;
+  };
+  std::vector<std::array<Point2, 3>> projected;
+  for (Id t : members) {
+    const Corners& c = triangles_[t];
+    const auto q = corners_of(c);
+    Triangulation::Vertex_handle v[3];
+    for (int k = 0; k < 3; ++k) v[k] = insert(*q[k], c[k]);
+    for (int k = 0; k < 3; ++k) cdt.insert_constraint(v[k], v[(k + 1) % 3]);
+    projected.push_back({v[0]->point(), v[1]->point(), v[2]->point()});
+  }
+  for (Id t : members) {
+    const auto found = constraints_.find(t);
+    if (found == constraints_.end()) continue;
+    for (const Constraint& c : found->second) {
+      const auto from = insert(c.from, table_.index_of(c.from));
+      if (!c.segment) continue;
+      const auto to = insert(c.to, table_.index_of(c.to));
+      if (from != to) cdt.insert_constraint(from, to);
+    }
+  }
+  // Where constraints cross, the triangulation made the crossing point: lifted to the plane.
+  for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v)
+    if (v->info().id == kNone) v->info().id = table_.index_of(lift(v->point()));
+
+  std::vector<CGAL::Orientation> facing_of;
+  for (const auto& tri : projected) facing_of.push_back(CGAL::orientation(tri[0], tri[1], tri[2]));
+  for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+    const Corners ccw{f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id};
+    const Point2 centroid =
+        coincident ? CGAL::centroid(f->vertex(0)->point(), f->vertex(1)->point(), f->vertex(2)->point()) : Point2();
+    for (size_t m = 0; m < members.size(); ++m) {
+      const auto& tri = projected[m];
+      const CGAL::Orientation facing = facing_of[m];
+      if (coincident) {
+        // Every member's edges are constraints, so a face is inside a member or outside it.
+        bool inside = true;
+        for (int k = 0; k < 3 && inside; ++k) inside = CGAL::orientation(tri[k], tri[(k + 1) % 3], centroid) == facing;
+        if (!inside) continue;
+      }
+      const Corners v = facing == CGAL::POSITIVE ? ccw : Corners{ccw[0], ccw[2], ccw[1]};
+      const int o = operand_[members[m]];
+      if (!coincident) {
+        Piece piece{v, {0, 0}};
+        piece.delta[o] = 1;
+        pieces_.push_back(piece);
+        continue;
+      }
+      std::array<Id, 3> key = v;
+      std::sort(key.begin(), key.end());
+      const auto [it, inserted] = coincident->emplace(key, static_cast<Id>(pieces_.size()));
+      if (inserted) {
+        Piece piece{v, {0, 0}};
+        piece.delta[o] = 1;
+        pieces_.push_back(piece);
+        continue;
+      }
+      // The same corners: the same orientation if v is a rotation of the piece's corners.
+      const Corners& w = pieces_[it->second].v;
+      const int at = w[0] == v[0] ? 0 : w[1] == v[0] ? 1 : 2;
+      pieces_[it->second].delta[o] += w[(at + 1) % 3] == v[1] ? 1 : -1;
+    }
+  }
+}
+
+void Arrangement::label() {
+  std::vector<Corners> corners;
+  corners.reserve(pieces_.size());
+  for (const Piece& p : pieces_) corners.push_back(p.v);
+  Id from, to;
+  size_t operand;
+  int excess;
+  if (find_unbalanced_edge(
+          corners, table_.points.size(), [&](Id t) { return pieces_[t].delta; }, from, to, operand, excess))
+    throw std::logic_error("the arrangement of closed surfaces is open at an edge (a bug in its cutting)");
+  front_.assign(pieces_.size(), {0, 0});
+  std::vector<char> known(pieces_.size(), 0);
+  const Star star(corners, table_.points.size());
+
+  std::deque<Id> queue;
+  std::vector<std::pair<Id, bool>> around;  // pieces at an edge, and whether they run along it
+  report_.components = 0;
+  for (Id seed = 0; seed < pieces_.size(); ++seed) {
+    if (known[seed]) continue;
+    ++report_.components;
+    front_[seed] = seed_winding(seed);
+    known[seed] = 1;
+    queue.push_back(seed);
+    while (!queue.empty()) {
+      const Id t = queue.front();
+      queue.pop_front();
+      for (int e = 0; e < 3; ++e) {
+        const Id a = pieces_[t].v[e], b = pieces_[t].v[(e + 1) % 3];
+        around.clear();
+        bool all_known = true;
+        for (Id k = star.offset[a]; k < star.offset[a + 1]; ++k) {
+          const Id q = star.triangle[k];
+          const Corners& c = pieces_[q].v;
+          const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
+          if (c[(at + 1) % 3] == b)
+            around.push_back({q, true});
+          else if (c[(at + 2) % 3] == b)
+            around.push_back({q, false});
+          else
+            continue;
+          all_known = all_known && known[q];
+        }
+        if (all_known) continue;
+        if (around.size() > 2) {
+          // Sorted counter-clockwise about a -> b from t, which comes first.
+          const Point& pa = table_.points[a];
+          auto third = [&](Id q) {
+            const Corners& c = pieces_[q].v;
+            for (Id v : c)
+              if (v != a && v != b) return table_.points[v] - pa;
+            return Vector();
+          };
+          const AboutAxis order{table_.points[b] - pa, third(t)};
+          std::vector<std::pair<Vector, std::pair<Id, bool>>> keyed;
+          for (const auto& x : around) keyed.push_back({third(x.first), x});
+          std::sort(keyed.begin(), keyed.end(), [&](const auto& x, const auto& y) {
+            if (x.second.first == t) return y.second.first != t;
+            if (y.second.first == t) return false;
+            return order.compare(x.first, y.first) < 0;
+          });
+          for (size_t k = 0; k < keyed.size(); ++k) {
+            around[k] = keyed[k].second;
+            if (k > 0 && order.compare(keyed[k - 1].first, keyed[k].first) == 0)
+              throw std::logic_error("two pieces of the arrangement overlap at an edge (a bug in its cutting)");
+          }
+        } else if (around[0].first != t) {
+          std::swap(around[0], around[1]);
+        }
+        // Walking counter-clockwise: a piece running along the axis has its front ahead.
+        Winding wedge = front_[t];
+        for (size_t k = 1; k < around.size(); ++k) {
+          const auto [q, forward] = around[k];
+          const Winding front = forward ? wedge - pieces_[q].delta : wedge;
+          wedge = forward ? front : wedge + pieces_[q].delta;
+          if (known[q]) {
+            if (front_[q] != front) throw std::logic_error("the arrangement's winding numbers disagree (a bug)");
+            continue;
+          }
+          front_[q] = front;
+          known[q] = 1;
+          queue.push_back(q);
+        }
+      }
+    }
+  }
+}
+
+// The winding numbers in front of a piece that nothing labelled yet reaches: counted exactly along
+// a ray from its centroid parallel to an axis, the ray's start perturbed symbolically (by e along
+// the next axis, e^2 along the one after) so that it meets no edge or corner.
+Winding Arrangement::seed_winding(Id seed) const {
+  const auto s = corners_of(pieces_[seed].v);
+  const Vector n = CGAL::cross_product(*s[1] - *s[0], *s[2] - *s[0]);
+  int a = 0;  // the ray's axis: the one the normal is smallest on, so that it is not along the normal
+  for (int k = 1; k < 3; ++k)
+    if (std::fabs(CGAL::to_double(n[k])) < std::fabs(CGAL::to_double(n[a]))) a = k;
+  const int i = (a + 1) % 3, j = (a + 2) % 3;
+  const Point p = CGAL::centroid(*s[0], *s[1], *s[2]);
+  const CGAL::Bbox_3 pb = p.bbox();
+  const Point2 q(p[i], p[j]);
+  // Perturbed, the start is off every line through two projected corners.
+  auto turn = [&](const Point2& u, const Point2& v) {
+    const CGAL::Orientation o = CGAL::orientation(u, v, q);
+    if (o != CGAL::COLLINEAR) return static_cast<int>(o);
+    const CGAL::Comparison_result y = CGAL::compare_y(u, v);
+    return y != CGAL::EQUAL ? static_cast<int>(y) : static_cast<int>(CGAL::compare_x(v, u));
+  };
+  Winding w{0, 0};
+  for (Id t = 0; t < pieces_.size(); ++t) {
+    if (t == seed) continue;
+    const CGAL::Bbox_3 b = box_of(pieces_[t].v);
+    if (b.max(a) < pb.min(a) || b.max(i) < pb.min(i) || b.min(i) > pb.max(i) || b.max(j) < pb.min(j) ||
+        b.min(j) > pb.max(j))
+      continue;
+    const auto c = corners_of(pieces_[t].v);
+    const Point2 u(c[0]->cartesian(i), c[0]->cartesian(j)), v(c[1]->cartesian(i), c[1]->cartesian(j)),
+        x(c[2]->cartesian(i), c[2]->cartesian(j));
+    const int facing = static_cast<int>(CGAL::orientation(u, v, x));  // the sign of the normal along the ray
+    if (facing == 0 || turn(u, v) != facing || turn(v, x) != facing || turn(x, u) != facing) continue;
+    const int side = static_cast<int>(
+        CGAL::sign((p - *c[0]) * CGAL::cross_product(*c[1] - *c[0], *c[2] - *c[0])));  // where p is from its plane
+    if (side == 0) throw std::logic_error("a piece's centroid lies on another piece (a bug in the arrangement)");
+    // The ray meets the plane ahead of p when p is behind it along the ray's direction.
+    if (side != facing) w = w + times(facing, pieces_[t].delta);
+  }
+  const int along = static_cast<int>(CGAL::sign(n[a]));
+  const int offside =
+      CGAL::sign(n[i]) != CGAL::ZERO ? static_cast<int>(CGAL::sign(n[i])) : static_cast<int>(CGAL::sign(n[j]));
+  // The perturbed start is off the seed's plane, on the side `offside` says; the ray crosses the
+  // seed itself when it heads back through the plane.
+  if (along != 0 && offside != along) w = w + times(along, pieces_[seed].delta);
+  return offside > 0 ? w : w - pieces_[seed].delta;
+}
+
+ArrangementSolid Arrangement::select(CellSelection keep) const {
+  auto inside = [keep](const Winding& w) {
+    switch (keep) {
+      case CellSelection::Union:
+        return w[0] > 0 || w[1] > 0;
+      case CellSelection::Intersection:
+        return w[0] > 0 && w[1] > 0;
+      case CellSelection::Difference:
+        return w[0] > 0 && w[1] <= 0;
+      case CellSelection::Inside:
+        return w[0] > 0;
+    }
+    return false;
+  };
+  ArrangementSolid solid;
+  std::vector<size_t> index(table_.points.size(), SIZE_MAX);
+  auto point = [&](Id v) {
+    if (index[v] == SIZE_MAX) {
+      index[v] = solid.points.size();
+      solid.points.push_back(table_.points[v]);
+    }
+    return index[v];
+  };
+  for (size_t t = 0; t < pieces_.size(); ++t) {
+    const bool in_front = inside(front_[t]), behind = inside(front_[t] + pieces_[t].delta);
+    if (in_front == behind) continue;
+    const Corners& v = pieces_[t].v;
+    // Facing out: the kept side behind.
+    if (behind)
+      solid.triangles.push_back({point(v[0]), point(v[1]), point(v[2])});
+    else
+      solid.triangles.push_back({point(v[0]), point(v[2]), point(v[1])});
+  }
+  return solid;
+}
+
+}  // namespace
+
+bool find_open_edge(const std::vector<const SurfaceMesh*>& operands, OpenEdge& open) {
+  // A halfedge mesh without border edges uses each edge once each way: closed already.
+  bool any_border = false;
+  for (const SurfaceMesh* mesh : operands)
+    for (auto h : mesh->halfedges())
+      if (mesh->is_border(h)) {
+        any_border = true;
+        break;
+      }
+  if (!any_border) return false;
+  PointTable table;
+  std::vector<Corners> triangles;
+  std::vector<uint8_t> operand;
+  for_each_welded_triangle(operands, table, [&](const Corners& c, uint8_t o) {
+    triangles.push_back(c);
+    operand.push_back(o);
+  });
+  Id from, to;
+  auto unit = [&](Id t) {
+    Winding w{0, 0};
+    w[operand[t]] = 1;
+    return w;
+  };
+  if (!find_unbalanced_edge(triangles, table.points.size(), unit, from, to, open.operand, open.excess)) return false;
+  open.from = table.points[from];
+  open.to = table.points[to];
+  return true;
+}
+
+ArrangementSolid select_cells(const std::vector<const SurfaceMesh*>& operands, CellSelection keep,
+                              ArrangementReport* report) {
+  if (operands.empty() || operands.size() > 2) throw std::invalid_argument("select_cells takes one or two operands");
+  ArrangementReport r;
+  const Arrangement arrangement(operands, r);
+  ArrangementSolid solid = arrangement.select(keep);
+  if (report) *report = r;
+  return solid;
+}
+
+}  // namespace meshpro::exact

@@ -1,0 +1,113 @@
+// Building the mesh of an arrangement's selected surface (exact/mesh_arrangement.h), where it
+// may touch itself along edges and at points.
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <algorithm>
+#include <map>
+#include <vector>
+
+#include "approx/common/errors.h"
+#include "approx/mesh/disjoint_sets.h"
+#include "exact/mesh_arrangement.h"
+
+namespace meshpro::exact {
+
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+namespace {
+using Vector = Kernel::Vector_3;
+
+// A closed, consistently oriented triangle soup whose surface touches itself along edges (four or
+// more faces at an edge, as where a solid is pinched along a line) as a valid mesh: at each such
+// edge the faces are paired radially, each face with its neighbour across the solid's inside,
+// and every vertex gets one copy per fan of faces joined through edges. Returns false when the
+// soup is not of that kind (an odd or unbalanced edge, faces at one angle), leaving `out` alone.
+bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std::array<size_t, 3>>& faces,
+                         SurfaceMesh& out) {
+  // Each face's directed edges, grouped by undirected edge.
+  std::map<std::pair<size_t, size_t>, std::vector<std::pair<size_t, int>>> edge_faces;  // -> (face, corner)
+  for (size_t f = 0; f < faces.size(); ++f) {
+    for (int k = 0; k < 3; ++k) {
+      const size_t u = faces[f][k], v = faces[f][(k + 1) % 3];
+      edge_faces[{std::min(u, v), std::max(u, v)}].push_back({f, k});
+    }
+  }
+  DisjointSets corners(3 * faces.size());  // corner 3f + k is vertex faces[f][k] in face f
+  auto join = [&](size_t f, int k, size_t g, int l) {
+    // Directed edges (k -> k+1) in f and (l -> l+1) in g run opposite ways: f's corner k meets
+    // g's corner l + 1, and f's k + 1 meets g's l.
+    corners.unite(static_cast<Index>(3 * f + k), static_cast<Index>(3 * g + (l + 1) % 3));
+    corners.unite(static_cast<Index>(3 * f + (k + 1) % 3), static_cast<Index>(3 * g + l));
+  };
+  for (const auto& [edge, incident] : edge_faces) {
+    const size_t u = edge.first, v = edge.second;  // not a structured binding: lambdas capture u
+    auto runs_forward = [&](const std::pair<size_t, int>& c) { return faces[c.first][c.second] == u; };
+    size_t forward = 0;
+    for (const auto& c : incident) forward += runs_forward(c);
+    if (2 * forward != incident.size()) return false;
+    if (incident.size() == 2) {
+      join(incident[0].first, incident[0].second, incident[1].first, incident[1].second);
+      continue;
+    }
+    // Around the axis u -> v: a face running v -> u has the inside counter-clockwise of it, up to
+    // the next face, which must run u -> v.
+    const Vector axis = points[v] - points[u];
+    auto third = [&](const std::pair<size_t, int>& c) {
+      return points[faces[c.first][(c.second + 2) % 3]] - points[u];
+    };
+    const AboutAxis order{axis, third(incident[0])};
+    std::vector<std::pair<size_t, int>> sorted = incident;
+    std::sort(sorted.begin(), sorted.end(),
+              [&](const auto& a, const auto& b) { return order.compare(third(a), third(b)) < 0; });
+    for (size_t i = 0; i < sorted.size(); ++i) {
+      const auto& next = sorted[(i + 1) % sorted.size()];
+      if (order.compare(third(sorted[i]), third(next)) >= 0 && i + 1 < sorted.size())
+        return false;  // two faces at one angle
+      if (runs_forward(sorted[i]) == runs_forward(next)) return false;
+      if (!runs_forward(sorted[i])) join(sorted[i].first, sorted[i].second, next.first, next.second);
+    }
+  }
+  // One point copy per fan.
+  std::map<Index, size_t> copy_of_fan;
+  std::vector<Point> copies;
+  std::vector<std::vector<size_t>> manifold_faces(faces.size(), std::vector<size_t>(3));
+  for (size_t f = 0; f < faces.size(); ++f)
+    for (int k = 0; k < 3; ++k) {
+      const auto [it, inserted] = copy_of_fan.emplace(corners.find(static_cast<Index>(3 * f + k)), copies.size());
+      if (inserted) copies.push_back(points[faces[f][k]]);
+      manifold_faces[f][k] = it->second;
+    }
+  SurfaceMesh built;
+  if (!PMP::is_polygon_soup_a_polygon_mesh(manifold_faces)) return false;
+  PMP::polygon_soup_to_polygon_mesh(copies, manifold_faces, built);
+  out = std::move(built);
+  return true;
+}
+
+}  // namespace
+
+size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out) {
+  std::vector<std::vector<size_t>> faces;
+  faces.reserve(solid.triangles.size());
+  for (const auto& t : solid.triangles) faces.push_back({t[0], t[1], t[2]});
+  // Consistently oriented already: only where the result touches itself does the soup need the
+  // orienting builder's vertex copies.
+  if (PMP::is_polygon_soup_a_polygon_mesh(faces)) {
+    out.clear();
+    PMP::polygon_soup_to_polygon_mesh(solid.points, faces, out);
+    return 0;
+  }
+  build_from_soup(solid.points, faces, out);
+  bool closed = true;
+  for (auto h : out.halfedges()) closed &= !out.is_border(h);
+  // Orienting the soup pairs the faces at an edge of four arbitrarily and can leave it open;
+  // pairing them radially keeps it closed.
+  if (!closed && !build_pinched_solid(solid.points, solid.triangles, out))
+    throw PreconditionError(
+        "the result is non-manifold along edges where more than two of its faces meet, and cannot be written as a "
+        "closed mesh");
+  // Where the result touches itself, a point has one copy per fan of faces.
+  return out.number_of_vertices() - solid.points.size();
+}
+
+}  // namespace meshpro::exact

@@ -1,0 +1,181 @@
+// The exact arrangement behind the booleans and -fixintersections, on what corefinement refused:
+// solids crossing themselves (triple points, coplanar overlaps), overlapping and nested shells in
+// one file, back-to-back sheets. Each result is closed, outward, a valid (edge-manifold) mesh, free
+// of exact crossings once rounded, and its volume is checked exactly before rounding.
+#include <gtest/gtest.h>
+
+#include <initializer_list>
+
+#include "approx/io/mesh_io.h"
+#include "approx/mesh/mesh_append.h"
+#include "approx/surfaces/primitive_shapes.h"
+#include "approx/warps/translate_scale_rotate.h"
+#include "exact/boolean.h"
+#include "exact/exact_mesh.h"
+#include "exact/self_intersection_removal.h"
+#include "exact/self_intersections.h"
+#include "test_support.h"
+
+namespace meshpro::exact {
+namespace {
+using meshpro::testing::is_valid;
+using meshpro::testing::mesh_path;
+
+Mesh merged(std::initializer_list<Mesh> parts) {
+  Mesh m;
+  for (const Mesh& part : parts) append_mesh(m, part);
+  return m;
+}
+
+Mesh reversed(const Mesh& m) {
+  PolygonSoup s = m.to_soup();
+  for (size_t f = 0; f < s.num_faces(); ++f)
+    std::reverse(s.face_vertices.begin() + s.face_offsets[f], s.face_vertices.begin() + s.face_offsets[f + 1]);
+  return Mesh::from_soup(s);
+}
+
+ExactScalar volume_of(const Mesh& m) { return exact_volume(ExactMesh(m, true)); }
+
+// What every result must be once rounded.
+::testing::AssertionResult is_clean_solid(const ExactMesh& result) {
+  const Mesh m = round_to_mesh(result, "test");
+  if (!is_valid(m)) return ::testing::AssertionFailure() << "invalid mesh";
+  if (!m.is_closed()) return ::testing::AssertionFailure() << "not closed";
+  if (const size_t crossings = count_self_intersections(m))
+    return ::testing::AssertionFailure() << crossings << " crossing face pairs";
+  if (count_zero_area_faces(m)) return ::testing::AssertionFailure() << "zero-area faces";
+  if (!(exact_volume(result).sign() > 0)) return ::testing::AssertionFailure() << "not outward";
+  return ::testing::AssertionSuccess();
+}
+
+ExactMesh self_union(const Mesh& m) {
+  ExactMesh e(m);
+  const SelfIntersectionReport report = fix_self_intersections(e);
+  EXPECT_TRUE(report.self_union);
+  EXPECT_FALSE(report.refilled);
+  return e;
+}
+
+ExactMesh boolean_of(ExactMesh a, const Mesh& b, BooleanOp op) {
+  ExactMesh other(b);
+  prepare_solid(a, "-test", "a");
+  prepare_solid(other, "-test", "b");
+  boolean(a, other, op);
+  return a;
+}
+ExactMesh boolean_of(const Mesh& a, const Mesh& b, BooleanOp op) { return boolean_of(ExactMesh(a), b, op); }
+
+constexpr double kHalf = 0.2;  // the bars' half width
+Mesh bar(int axis) {
+  Vec3 lo{-kHalf, -kHalf, -kHalf}, hi{kHalf, kHalf, kHalf};
+  (&lo.x)[axis] = -1, (&hi.x)[axis] = 1;
+  return axis_box(lo, hi);
+}
+
+TEST(Arrangement, ThreeOrthogonalBarsInOneFileBecomeOneSolid) {
+  // Coplanar overlapping faces and triple points everywhere the bars meet.
+  const Mesh bars = merged({bar(0), bar(1), bar(2)});
+  const ExactMesh u = self_union(bars);
+  EXPECT_TRUE(is_clean_solid(u));
+  // Three bars less twice the cube all three share: 0.832, exactly for the doubles given.
+  const ExactScalar one_bar = volume_of(bar(0)),
+                    core = volume_of(axis_box({-kHalf, -kHalf, -kHalf}, {kHalf, kHalf, kHalf}));
+  EXPECT_TRUE(exact_volume(u) == one_bar + one_bar + one_bar - core - core);
+  EXPECT_NEAR(exact_volume(u).to_double(), 0.832, 1e-15);
+  // After a generic rigid rotation the faces are only nearly coplanar and the points inexact.
+  Mesh turned = bars;
+  rotate(turned, 0.7, {0.1, 0.2, 0.3}, {0.3, 0.5, 0.8});
+  const ExactMesh v = self_union(turned);
+  EXPECT_TRUE(is_clean_solid(v));
+  EXPECT_NEAR(exact_volume(v).to_double(), 0.832, 1e-12);
+}
+
+TEST(Arrangement, TwoSpheresInOneFileAreTheirUnionAndOneOperand) {
+  const Mesh a = geodesic_sphere(8, 1.0, {0, 0, 0}), b = geodesic_sphere(8, 1.0, {0.7, 0.2, 0.1});
+  const Mesh both = merged({a, b});
+  const ExactMesh fixed = self_union(both);
+  EXPECT_TRUE(is_clean_solid(fixed));
+  const ExactMesh u = boolean_of(a, b, BooleanOp::Union);
+  EXPECT_TRUE(exact_volume(fixed) == exact_volume(u));
+  EXPECT_EQ(fixed.num_faces(), u.num_faces());
+  // The file as an operand means its union: each boolean with a box equals the one built from the
+  // clean union, exactly.
+  const Mesh slab = axis_box({0.2, -2, -0.3}, {3, 2, 0.4});
+  for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
+    SCOPED_TRACE(static_cast<int>(op));
+    const ExactMesh from_file = boolean_of(both, slab, op);
+    EXPECT_TRUE(is_clean_solid(from_file));
+    EXPECT_TRUE(exact_volume(from_file) == exact_volume(boolean_of(u, slab, op)));
+  }
+  const ExactMesh slab_minus_file = boolean_of(slab, both, BooleanOp::Difference);
+  EXPECT_TRUE(is_clean_solid(slab_minus_file));
+  ExactMesh clean_union = u;
+  ExactMesh slab_exact(slab);
+  prepare_solid(slab_exact, "-test", "slab");
+  boolean(slab_exact, clean_union, BooleanOp::Difference);
+  EXPECT_TRUE(exact_volume(slab_minus_file) == exact_volume(slab_exact));
+}
+
+TEST(Arrangement, NestedShellAddsToTheSolidOrIsACavity) {
+  const Mesh outer = geodesic_sphere(8, 1.0), inner = geodesic_sphere(6, 0.5, {0.1, 0, 0});
+  const Mesh rod = axis_box({0, -0.2, -0.15}, {2, 0.25, 0.2});  // through both shells
+  // The same orientation: a doubly covered core, still the outer ball.
+  const Mesh doubled = merged({outer, inner});
+  for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
+    SCOPED_TRACE(static_cast<int>(op));
+    const ExactMesh r = boolean_of(doubled, rod, op);
+    EXPECT_TRUE(is_clean_solid(r));
+    EXPECT_TRUE(exact_volume(r) == exact_volume(boolean_of(outer, rod, op)));
+  }
+  // Reversed: a cavity, the hollow ball.
+  const Mesh hollow = merged({outer, reversed(inner)});
+  const ExactMesh shell = boolean_of(outer, inner, BooleanOp::Difference);
+  EXPECT_TRUE(exact_volume(shell) == volume_of(outer) - volume_of(inner));
+  for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
+    SCOPED_TRACE(static_cast<int>(op));
+    const ExactMesh r = boolean_of(hollow, rod, op);
+    EXPECT_TRUE(is_clean_solid(r));
+    EXPECT_TRUE(exact_volume(r) == exact_volume(boolean_of(shell, rod, op)));
+  }
+}
+
+TEST(Arrangement, BackToBackSheetIsRemoved) {
+  // A square sheet given twice, facing both ways, through a cube: winding number zero on both
+  // sides, so nothing of it bounds the solid.
+  const Mesh cube = axis_box({0, 0, 0}, {1, 1, 1});
+  const Mesh sheet = Mesh::from_soup(meshpro::testing::soup_of(
+      {{-0.5, -0.5, 0.5}, {1.5, -0.5, 0.5}, {1.5, 1.5, 0.5}, {-0.5, 1.5, 0.5}}, {{0, 1, 2, 3}}));
+  // Built from the soup as given: the mesh builder would drop the second copy.
+  const PolygonSoup file =
+      meshpro::testing::joined(meshpro::testing::joined(cube.to_soup(), sheet.to_soup()), reversed(sheet).to_soup());
+  ExactMesh u = exact_faces_as_given(file);
+  const SelfIntersectionReport report = fix_self_intersections(u);
+  EXPECT_TRUE(report.self_union);
+  EXPECT_TRUE(is_clean_solid(u));
+  EXPECT_EQ(exact_volume(u).to_double(), 1.0);
+  const Mesh m = round_to_mesh(u, "test");
+  for (Index v = 0; v < m.num_vertices(); ++v) {
+    const Vec3& p = m.position(v);
+    const bool on_cube = p.x == 0 || p.x == 1 || p.y == 0 || p.y == 1 || p.z == 0 || p.z == 1;
+    EXPECT_TRUE(on_cube) << p.x << " " << p.y << " " << p.z;
+  }
+}
+
+TEST(Arrangement, SelfIntersectingOperandsMeanTheirSelfUnion) {
+  const Mesh a = read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj"));
+  const Mesh b = read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectB.obj"));
+  ASSERT_GT(count_self_intersections(a), 0u);
+  const ExactMesh clean_a = self_union(a), clean_b = self_union(b);
+  EXPECT_TRUE(is_clean_solid(clean_a));
+  for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
+    SCOPED_TRACE(static_cast<int>(op));
+    const ExactMesh r = boolean_of(a, b, op);
+    EXPECT_TRUE(is_clean_solid(r));
+    ExactMesh expected = clean_a;
+    boolean(expected, clean_b, op);
+    EXPECT_TRUE(exact_volume(r) == exact_volume(expected));
+  }
+}
+
+}  // namespace
+}  // namespace meshpro::exact
