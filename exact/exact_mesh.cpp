@@ -37,8 +37,44 @@ ExactMesh& ExactMesh::operator=(const ExactMesh& other) {
 ExactMesh& ExactMesh::operator=(ExactMesh&& other) noexcept = default;
 ExactMesh::~ExactMesh() = default;
 
+namespace {
+// Both meshes are halfedge meshes with halfedges in opposite pairs (h, h ^ 1) and explicit
+// border halfedges, so the connectivity is copied as it is, without rebuilding it face by face.
+void copy_connectivity(const Mesh& mesh, SurfaceMesh& out) {
+  using HalfedgeIndex = SurfaceMesh::Halfedge_index;
+  out.reserve(mesh.num_vertices(), mesh.num_edges(), mesh.num_faces());
+  std::vector<SurfaceMesh::Vertex_index> vertex(mesh.num_vertices());
+  for (Index v = 0; v < mesh.num_vertices(); ++v) {
+    if (mesh.is_isolated(v)) continue;  // nothing exact operations could use
+    const Vec3& p = mesh.position(v);
+    vertex[v] = out.add_vertex(Point(p.x, p.y, p.z));
+  }
+  for (size_t e = 0; e < mesh.num_edges(); ++e) out.add_edge();
+  for (size_t f = 0; f < mesh.num_faces(); ++f) out.add_face();
+  for (Index h = 0; h < mesh.num_halfedges(); ++h) {
+    const HalfedgeIndex sh(h);
+    out.set_target(sh, vertex[mesh.to_vertex(h)]);
+    out.set_next(sh, HalfedgeIndex(mesh.next(h)));
+    out.set_face(sh, mesh.face(h) == kInvalid ? SurfaceMesh::null_face() : SurfaceMesh::Face_index(mesh.face(h)));
+  }
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    out.set_halfedge(SurfaceMesh::Face_index(f), HalfedgeIndex(mesh.face_halfedge(f)));
+  // CGAL's vertex halfedge is an incoming one, a border one on the border.
+  for (Index v = 0; v < mesh.num_vertices(); ++v)
+    if (!mesh.is_isolated(v)) out.set_halfedge(vertex[v], HalfedgeIndex(Mesh::opposite(mesh.vertex_halfedge(v))));
+  for (Index h = 0; h < mesh.num_halfedges(); ++h)
+    if (mesh.is_boundary_halfedge(h)) out.set_halfedge(vertex[mesh.to_vertex(h)], HalfedgeIndex(h));
+}
+}  // namespace
+
 ExactMesh::ExactMesh(const Mesh& mesh, bool triangulate) : impl_(std::make_unique<Impl>()) {
   SurfaceMesh& out = impl_->mesh;
+  size_t face_halfedges = 0;
+  for (Index h = 0; h < mesh.num_halfedges(); ++h) face_halfedges += !mesh.is_boundary_halfedge(h);
+  if (!triangulate || face_halfedges == 3 * mesh.num_faces()) {
+    copy_connectivity(mesh, out);
+    return;
+  }
   std::vector<SurfaceMesh::Vertex_index> vertex(mesh.num_vertices());
   out.reserve(mesh.num_vertices(), mesh.num_edges() + (triangulate ? mesh.num_faces() : 0), mesh.num_faces());
   for (Index v = 0; v < mesh.num_vertices(); ++v) {

@@ -16,6 +16,7 @@
 
 #include "approx/common/errors.h"
 #include "approx/mesh/disjoint_sets.h"
+#include "exact/point_table.h"
 #include "exact/triangle_contact.h"
 
 namespace meshpro::exact {
@@ -25,73 +26,14 @@ namespace {
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point2 = Kernel::Point_2;
 using Vector = Kernel::Vector_3;
-using Id = uint32_t;
-constexpr Id kNone = 0xFFFFFFFFu;
+using Id = PointId;
+constexpr Id kNone = kNoPoint;
 using Corners = std::array<Id, 3>;
 using Winding = std::array<int, 2>;  // per operand; at most two
 
 Winding operator+(Winding a, const Winding& b) { return {a[0] + b[0], a[1] + b[1]}; }
 Winding operator-(Winding a, const Winding& b) { return {a[0] - b[0], a[1] - b[1]}; }
 Winding times(int s, const Winding& w) { return {s * w[0], s * w[1]}; }
-
-// Welding key: the nearest-or-truncated double of each exact coordinate. Equal points get equal
-// keys; different points rarely do, and are then told apart exactly.
-struct PointKey {
-  double xyz[3];
-  bool operator==(const PointKey& o) const { return xyz[0] == o.xyz[0] && xyz[1] == o.xyz[1] && xyz[2] == o.xyz[2]; }
-};
-struct PointKeyHash {
-  size_t operator()(const PointKey& k) const {
-    size_t h = 0;
-    for (double d : k.xyz) {
-      uint64_t bits;
-      std::memcpy(&bits, &d, sizeof bits);
-      h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
-    }
-    return h ^ (h >> 29);
-  }
-};
-
-PointKey key_of(const Point& p) {
-  std::array<double, 3> d;
-  if (!known_doubles(p, d)) {
-    const auto& e = CGAL::exact(p);
-    d = {CGAL::to_double(e.x()), CGAL::to_double(e.y()), CGAL::to_double(e.z())};
-  }
-  return {{d[0] + 0.0, d[1] + 0.0, d[2] + 0.0}};  // + 0.0: -0.0 and 0.0 are one point
-}
-
-// Every point of the arrangement once: input points welded where exactly equal, constructed points
-// merged with any equal point, input or constructed.
-class PointTable {
- public:
-  void reserve(size_t n) {
-    points.reserve(n);
-    boxes.reserve(n);
-    next_.reserve(n);
-    first_.reserve(n);
-  }
-  Id index_of(const Point& p) {
-    const auto [it, inserted] = first_.emplace(key_of(p), static_cast<Id>(points.size()));
-    if (inserted) return add(p);
-    for (Id i = it->second;; i = next_[i]) {
-      if (points[i] == p) return i;
-      if (next_[i] == kNone) return next_[i] = add(p);
-    }
-  }
-  std::vector<Point> points;
-  std::vector<CGAL::Bbox_3> boxes;  // enclose the exact points
-
- private:
-  Id add(const Point& p) {
-    points.push_back(p);
-    boxes.push_back(p.bbox());
-    next_.push_back(kNone);
-    return static_cast<Id>(points.size() - 1);
-  }
-  std::unordered_map<PointKey, Id, PointKeyHash> first_;
-  std::vector<Id> next_;  // the next point with the same key
-};
 
 // Calls visit(corners, operand) for each triangle of the operands with three distinct corners,
 // its points welded into `table` (a triangle with two equal corners has no area, and its uses of
@@ -157,6 +99,35 @@ bool find_unbalanced_edge(const std::vector<Corners>& triangles, size_t num_poin
     }
   }
   return false;
+}
+
+// Where a triangle meets the plane of another: its corners on the plane and the points where its
+// edges cross the plane, each crossing built from the corners by one short formula (so that its
+// exact value, when a comparison needs it, costs a few rational operations).
+struct PlaneCut {
+  Point ends[2];
+  int count = 0;          // 0: all corners on one side; 1 or 2: the cut, a point or a segment
+  bool in_plane = false;  // every corner on the plane: coplanar
+};
+PlaneCut cut_by_plane(const std::array<const Point*, 3>& t, const std::array<const Point*, 3>& plane) {
+  PlaneCut cut;
+  int side[3];
+  for (int k = 0; k < 3; ++k) side[k] = static_cast<int>(CGAL::orientation(*plane[0], *plane[1], *plane[2], *t[k]));
+  if (side[0] == 0 && side[1] == 0 && side[2] == 0) {
+    cut.in_plane = true;
+    return cut;
+  }
+  if (side[0] == side[1] && side[1] == side[2]) return cut;
+  const Vector normal = CGAL::cross_product(*plane[1] - *plane[0], *plane[2] - *plane[0]);
+  for (int k = 0; k < 3; ++k) {
+    const int l = (k + 1) % 3;
+    if (side[k] == 0) cut.ends[cut.count++] = *t[k];
+    if (side[k] * side[l] < 0) {
+      const Kernel::FT dk = normal * (*t[k] - *plane[0]), dl = normal * (*t[l] - *plane[0]);
+      cut.ends[cut.count++] = *t[k] + (*t[l] - *t[k]) * (dk / (dk - dl));
+    }
+  }
+  return cut;
 }
 
 // A segment or a point where another face meets a triangle: the pieces must have it as edges or
@@ -318,6 +289,31 @@ void Arrangement::meet_triangles(Id a, Id b) {
   if (shared_corners(triangles_[a], triangles_[b]).count == 3) return group();
   const auto pa = corners_of(triangles_[a]);
   const auto pb = corners_of(triangles_[b]);
+  const PlaneCut cut_a = cut_by_plane(pa, pb);
+  if (!cut_a.in_plane) {
+    // Not coplanar: both cuts lie on the line where the planes meet, and the triangles meet where
+    // the cuts overlap along it.
+    const PlaneCut cut_b = cut_by_plane(pb, pa);
+    if (cut_a.count == 0 || cut_b.count == 0) return;
+    const Vector along = CGAL::cross_product(CGAL::cross_product(*pa[1] - *pa[0], *pa[2] - *pa[0]),
+                                             CGAL::cross_product(*pb[1] - *pb[0], *pb[2] - *pb[0]));
+    auto order = [&](const Point& p, const Point& q) { return CGAL::sign(along * (p - q)); };  // p after q: +1
+    auto sorted = [&](const PlaneCut& c) {
+      std::pair<Point, Point> ends{c.ends[0], c.ends[c.count - 1]};
+      if (order(ends.first, ends.second) > 0) std::swap(ends.first, ends.second);
+      return ends;
+    };
+    const auto [a_first, a_last] = sorted(cut_a);
+    const auto [b_first, b_last] = sorted(cut_b);
+    const Point& first = order(a_first, b_first) >= 0 ? a_first : b_first;
+    const Point& last = order(a_last, b_last) <= 0 ? a_last : b_last;
+    const int length = order(last, first);
+    if (length < 0) return;
+    const Constraint c{first, last, length > 0};
+    constraints_[a].push_back(c);
+    constraints_[b].push_back(c);
+    return;
+  }
   const Kernel::Triangle_3 ta(*pa[0], *pa[1], *pa[2]), tb(*pb[0], *pb[1], *pb[2]);
   const auto meet = CGAL::intersection(ta, tb);
   if (!meet) return;
