@@ -59,13 +59,22 @@ class Cropper {
  public:
   Cropper(const SurfaceMesh& mesh, double a, double b, double c, double d) : mesh_(mesh), a_(a), b_(b), c_(c), d_(d) {
     const size_t n = mesh.number_of_vertices() + mesh.number_of_removed_vertices();
-    value_.resize(n);
     sign_.resize(n);
     out_index_.assign(n, kNone);
     for (auto v : mesh.vertices()) {
-      const Point& p = mesh.point(v);
-      value_[v] = a_ * p.x() + b_ * p.y() + c_ * p.z() + d_;
-      sign_[v] = CGAL::sign(value_[v]);
+      // On doubles, the side is the sign of a double sum whenever it exceeds the sum's rounding
+      // error by far; only points near the plane (or constructed ones) are decided exactly.
+      std::array<double, 3> x;
+      if (known_doubles(mesh.point(v), x)) {
+        const double terms[4] = {a * x[0], b * x[1], c * x[2], d};
+        const double sum = terms[0] + terms[1] + terms[2] + terms[3];
+        const double magnitude = std::fabs(terms[0]) + std::fabs(terms[1]) + std::fabs(terms[2]) + std::fabs(terms[3]);
+        if (magnitude > 1e-280 && magnitude < 1e280 && std::fabs(sum) > 1e-14 * magnitude) {
+          sign_[v] = sum > 0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
+          continue;
+        }
+      }
+      sign_[v] = CGAL::sign(value_of(v));
     }
   }
 
@@ -124,7 +133,8 @@ class Cropper {
     if (inserted) {
       const Point& p = mesh_.point(u);
       const Point& q = mesh_.point(w);
-      const FT t = value_[u] / (value_[u] - value_[w]);
+      const FT value_u = value_of(u), value_w = value_of(w);
+      const FT t = value_u / (value_u - value_w);
       Point x = p + t * (q - p);
       CGAL::exact(x);  // evaluate now: prunes the expression DAG the next operation would inherit
       points.push_back(x);
@@ -150,9 +160,14 @@ class Cropper {
     if (face.size() >= 3) faces.push_back(std::move(face));
   }
 
+  // Where the point is from the plane, scaled: exactly.
+  FT value_of(VertexIndex v) const {
+    const Point& p = mesh_.point(v);
+    return a_ * p.x() + b_ * p.y() + c_ * p.z() + d_;
+  }
+
   const SurfaceMesh& mesh_;
   const FT a_, b_, c_, d_;
-  std::vector<FT> value_;
   std::vector<CGAL::Sign> sign_;
   std::vector<size_t> out_index_;
   std::unordered_map<std::pair<uint32_t, uint32_t>, size_t, PairHash> crossing_index_;
@@ -284,7 +299,8 @@ void crop(ExactMesh& exact_mesh, double a, double b, double c, double d, bool ca
   Cropper cropper(exact_mesh.impl().mesh, a, b, c, d);
   cropper.run(r);
   SurfaceMesh result;
-  build_from_soup(cropper.points, cropper.faces, result);
+  if (!build_manifold_mesh(cropper.points, cropper.faces, result))
+    build_from_soup(cropper.points, cropper.faces, result);
   if (cap) {
     // The cut's loops are the border of the cropped mesh; they lie in the plane because the
     // input was closed.
@@ -305,7 +321,7 @@ void crop(ExactMesh& exact_mesh, double a, double b, double c, double d, bool ca
                               "in the plane; try -fixintersections first)");
     }
     weld_equal_points(points, faces);
-    build_from_soup(points, faces, result);
+    if (!build_manifold_mesh(points, faces, result)) build_from_soup(points, faces, result);
     // The promise: a closed solid. Loops that are not simple in the plane (the input touching
     // itself there) can leave the cap short of its rim.
     size_t open_edges = 0;

@@ -39,6 +39,13 @@ struct ExactScalar::Impl {
 // becomes a valid mesh. Returns whether anything had to be duplicated.
 bool build_from_soup(const std::vector<Point>& points, std::vector<std::vector<size_t>>& faces, SurfaceMesh& out);
 
+// Builds `out` directly from consistently oriented faces that form an edge-manifold surface with one
+// fan of faces per point (each directed edge used once, its reverse at most once): the usual
+// output of an exact operation, built without the orienting builder's searches. Returns false,
+// leaving `out` alone, for any other soup.
+bool build_manifold_mesh(const std::vector<Point>& points, const std::vector<std::vector<size_t>>& faces,
+                         SurfaceMesh& out);
+
 // Splits every face of more than three vertices into a fan from its first vertex, as meshpro
 // triangulates everywhere.
 void fan_triangulate(SurfaceMesh& mesh);

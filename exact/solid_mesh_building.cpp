@@ -84,74 +84,21 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std
   return true;
 }
 
-// Builds `out` directly, halfedge by halfedge, when the triangles form a closed surface in which
-// every directed edge is used once, its reverse once, and every point has one fan of triangles:
-// the arrangement's usual result. Returns false otherwise, leaving `out` alone.
-bool build_closed_manifold(const std::vector<Point>& points, const std::vector<std::array<size_t, 3>>& triangles,
-                           SurfaceMesh& out) {
-  constexpr uint32_t kNone = 0xFFFFFFFFu;
-  const size_t n = points.size(), m = triangles.size();
-  // Halfedge 3t + k runs from corner k of triangle t to corner k + 1; grouped by where they start.
-  auto from = [&](uint32_t h) { return triangles[h / 3][h % 3]; };
-  auto to = [&](uint32_t h) { return triangles[h / 3][(h % 3 + 1) % 3]; };
-  auto previous = [](uint32_t h) { return h - h % 3 + (h % 3 + 2) % 3; };
-  std::vector<uint32_t> offset(n + 1, 0);
-  for (uint32_t h = 0; h < 3 * m; ++h) ++offset[from(h) + 1];
-  for (size_t v = 0; v < n; ++v) offset[v + 1] += offset[v];
-  std::vector<uint32_t> leaving(3 * m), fill(offset.begin(), offset.end() - 1);
-  for (uint32_t h = 0; h < 3 * m; ++h) leaving[fill[from(h)]++] = h;
-  std::vector<uint32_t> opposite(3 * m, kNone);
-  for (uint32_t h = 0; h < 3 * m; ++h) {
-    const size_t u = from(h), v = to(h);
-    int same = 0, reverse = 0;
-    for (uint32_t k = offset[u]; k < offset[u + 1]; ++k) same += to(leaving[k]) == v;
-    for (uint32_t k = offset[v]; k < offset[v + 1]; ++k)
-      if (to(leaving[k]) == u) ++reverse, opposite[h] = leaving[k];
-    if (same != 1 || reverse != 1) return false;
-  }
-  // One fan: turning about each point through all of its triangles comes back after all of them.
-  for (size_t v = 0; v < n; ++v) {
-    if (offset[v] == offset[v + 1]) return false;  // unused
-    const uint32_t start = leaving[offset[v]];
-    uint32_t h = start, steps = 0;
-    do {
-      h = opposite[previous(h)];
-      ++steps;
-    } while (h != start && steps <= offset[v + 1] - offset[v]);
-    if (steps != offset[v + 1] - offset[v]) return false;
-  }
-  using HalfedgeIndex = SurfaceMesh::Halfedge_index;
-  SurfaceMesh built;
-  built.reserve(n, 3 * m / 2, m);
-  for (const Point& p : points) built.add_vertex(p);
-  std::vector<HalfedgeIndex> mine(3 * m);
-  for (uint32_t h = 0; h < 3 * m; ++h)
-    if (h < opposite[h]) {
-      const HalfedgeIndex g = built.add_edge();
-      mine[h] = g;
-      mine[opposite[h]] = built.opposite(g);
-    }
-  for (size_t t = 0; t < m; ++t) {
-    const auto f = built.add_face();
-    for (uint32_t k = 0; k < 3; ++k) {
-      const uint32_t h = static_cast<uint32_t>(3 * t + k);
-      built.set_target(mine[h], SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(to(h))));
-      built.set_next(mine[h], mine[3 * t + (k + 1) % 3]);
-      built.set_face(mine[h], f);
-      built.set_halfedge(SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(to(h))), mine[h]);
-    }
-    built.set_halfedge(f, mine[3 * t]);
-  }
-  out = std::move(built);
-  return true;
-}
 }  // namespace
 
 size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out) {
-  if (build_closed_manifold(solid.points, solid.triangles, out)) return 0;
   std::vector<std::vector<size_t>> faces;
   faces.reserve(solid.triangles.size());
   for (const auto& t : solid.triangles) faces.push_back({t[0], t[1], t[2]});
+  SurfaceMesh direct;
+  if (build_manifold_mesh(solid.points, faces, direct)) {
+    bool closed = true;
+    for (auto h : direct.halfedges()) closed &= !direct.is_border(h);
+    if (closed) {
+      out = std::move(direct);
+      return 0;
+    }
+  }
   // Where the result touches itself, the orienting builder makes the vertex copies.
   build_from_soup(solid.points, faces, out);
   bool closed = true;

@@ -8,6 +8,7 @@
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
 #include "exact/boolean.h"
+#include "exact/crop.h"
 #include "exact/exact_mesh_impl.h"
 #include "test_support.h"
 
@@ -64,6 +65,21 @@ TEST(ExactMesh, ArrangementResultsAreValidMeshes) {
     EXPECT_TRUE(a.is_closed());
     EXPECT_EQ(exact_volume(a).to_double(), offset.x == 0.5 ? 2 - 0.5 * 0.7 * 0.8 : 2.0);
   }
+}
+
+TEST(ExactMesh, CropResultsBuiltDirectlyAreValidMeshes) {
+  // Open (a border loop where the plane cuts), capped, and cut through vertices and edges.
+  const Mesh sphere = geodesic_sphere(6);
+  for (const bool cap : {false, true})
+    for (const double d : {0.1, 0.0}) {
+      SCOPED_TRACE(std::to_string(cap) + " " + std::to_string(d));
+      ExactMesh e(sphere);
+      crop(e, 0, 0, 1, d, cap);
+      const SurfaceMesh& m = e.impl().mesh;
+      EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
+      EXPECT_EQ(e.is_closed(), cap);
+      EXPECT_GT(m.number_of_faces(), sphere.num_faces() / 3);
+    }
 }
 
 }  // namespace
