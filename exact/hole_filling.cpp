@@ -194,6 +194,19 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
   mesh = to_mesh(sm, mesh, origin);
   return report;
 }
+
+// The faces with a corner on a rim vertex of the input or on a vertex the filling added (beyond
+// the input's vertices, which keep their indices): all the filling can have changed, so the only
+// faces whose crossings can differ.
+std::vector<char> faces_at_rims(const Mesh& mesh, const std::vector<char>& rim) {
+  std::vector<char> near(mesh.num_faces(), 0);
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    mesh.for_each_face_halfedge(f, [&](Index h) {
+      const Index v = mesh.to_vertex(h);
+      if (v >= rim.size() || rim[v]) near[f] = 1;
+    });
+  return near;
+}
 }  // namespace
 
 HoleFillingReport fill_holes(Mesh& mesh) {
@@ -201,8 +214,11 @@ HoleFillingReport fill_holes(Mesh& mesh) {
   Mesh filled = mesh;
   HoleFillingReport report = fill(filled, true);
   // Faired patches of neighbouring holes can bulge into one another (a band cut out of a sphere);
-  // then every patch is made without fairing.
-  if (count_self_intersections(filled) > count_self_intersections(mesh)) {
+  // then every patch is made without fairing. Only crossings at the rims can have changed.
+  std::vector<char> rim(mesh.num_vertices(), 0);
+  for (Index v = 0; v < mesh.num_vertices(); ++v) rim[v] = mesh.is_boundary_vertex(v);
+  if (self_intersecting_face_pairs(filled, faces_at_rims(filled, rim)).size() >
+      self_intersecting_face_pairs(mesh, faces_at_rims(mesh, rim)).size()) {
     filled = mesh;
     report = fill(filled, false);
   }
