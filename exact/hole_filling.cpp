@@ -90,57 +90,59 @@ void remesh_patches(SurfaceMesh& sm, const std::vector<std::vector<SurfaceMesh::
 
 // Back to our mesh: faces that came from one original polygon (fanned for CGAL, which refines
 // only triangle meshes) are written as that polygon again; patch faces as they are.
-Mesh to_mesh(const SurfaceMesh& sm, const Mesh& original,
-             SurfaceMesh::Property_map<SurfaceMesh::Face_index, int64_t> origin) {
-  PolygonSoup soup;
-  std::vector<uint32_t> index(sm.number_of_vertices() + sm.number_of_removed_vertices());
-  for (auto v : sm.vertices()) {
-    const auto& p = sm.point(v);
-    index[v] = static_cast<uint32_t>(soup.points.size());
-    soup.points.push_back({p.x(), p.y(), p.z()});
-  }
-  std::vector<bool> written(original.num_faces(), false);
-  for (auto f : sm.faces()) {
-    const int64_t from = origin[f];
-    if (from >= 0) {
-      if (written[from]) continue;
-      written[from] = true;
-      // Original vertices keep their indices: they were added first and none is removed.
-      original.for_each_face_halfedge(static_cast<Index>(from),
-                                      [&](Index h) { soup.face_vertices.push_back(index[original.to_vertex(h)]); });
-    } else {
-      for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) soup.face_vertices.push_back(index[v]);
+// The faces within kRings rings of a hole's rim: all that filling, refining, fairing (whose
+// bi-Laplacian reaches two rings past the patch) and remeshing the patch read or change.
+constexpr int kRings = 3;
+std::vector<char> surroundings_of_holes(const Mesh& mesh) {
+  std::vector<char> near_vertex(mesh.num_vertices(), 0), near_face(mesh.num_faces(), 0);
+  std::vector<Index> frontier;
+  for (Index v = 0; v < mesh.num_vertices(); ++v)
+    if (mesh.is_boundary_vertex(v)) near_vertex[v] = 1, frontier.push_back(v);
+  for (int ring = 0; ring < kRings; ++ring) {
+    std::vector<Index> next;
+    for (Index v : frontier) {
+      const Index start = mesh.vertex_halfedge(v);
+      Index h = start;
+      do {
+        if (mesh.face(h) != kInvalid) near_face[mesh.face(h)] = 1;
+        const Index w = mesh.to_vertex(h);
+        if (!near_vertex[w]) near_vertex[w] = 1, next.push_back(w);
+        h = mesh.next(Mesh::opposite(h));
+      } while (h != start);
     }
-    soup.close_face();
+    frontier.swap(next);
   }
-  // Vertices keep their identity: copies of a split non-manifold vertex share a point, and merging
-  // them again would undo that split and open the rim it ran through.
-  return Mesh::from_soup(soup, nullptr, /*points_distinct=*/true);
+  return near_face;
 }
 
 HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
   HoleFillingReport report;
+  // Only the holes' surroundings become a CGAL mesh; the rest is passed through.
+  const std::vector<char> near_face = surroundings_of_holes(mesh);
   SurfaceMesh sm;
   std::vector<SurfaceMesh::Vertex_index> vertex(mesh.num_vertices());
-  for (Index v = 0; v < mesh.num_vertices(); ++v) {
-    const Vec3& p = mesh.position(v);
-    vertex[v] = sm.add_vertex(Kernel::Point_3(p.x, p.y, p.z));
-  }
-  auto origin = sm.add_property_map<SurfaceMesh::Face_index, int64_t>("f:meshpro_origin", -1).first;
-  // CGAL refines triangle meshes only, so polygons are fanned. A fan's diagonal must not be an edge
-  // the mesh already has (a quad whose diagonal joins two vertices that a neighbouring triangle
-  // joins too): Surface_mesh would then refuse a face. Each polygon is fanned from the first corner
-  // whose diagonals are all new.
+  std::vector<Index> original_of;  // sm vertex -> mesh vertex, for the surroundings' vertices
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    if (near_face[f])
+      mesh.for_each_face_halfedge(f, [&](Index h) {
+        const Index v = mesh.to_vertex(h);
+        if (vertex[v] != SurfaceMesh::null_vertex()) return;
+        const Vec3& p = mesh.position(v);
+        vertex[v] = sm.add_vertex(Kernel::Point_3(p.x, p.y, p.z));
+        original_of.push_back(v);
+      });
   std::unordered_set<uint64_t> edges;
   const auto key = [](Index u, Index w) { return u < w ? (uint64_t{u} << 32) | w : (uint64_t{w} << 32) | u; };
-  for (Index e = 0; e < mesh.num_edges(); ++e) {
-    const Index h = Mesh::edge_halfedge(e);
-    edges.insert(key(mesh.from_vertex(h), mesh.to_vertex(h)));
-  }
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    if (near_face[f])
+      mesh.for_each_face_halfedge(f, [&](Index h) { edges.insert(key(mesh.from_vertex(h), mesh.to_vertex(h))); });
   std::vector<Index> corners;
   for (Index f = 0; f < mesh.num_faces(); ++f) {
+    if (!near_face[f]) continue;
     corners.clear();
     mesh.for_each_face_halfedge(f, [&](Index h) { corners.push_back(mesh.to_vertex(h)); });
+    // Fanned from a corner whose diagonals are no edges already (on a face that is not convex a
+    // diagonal can coincide with an edge of a neighbour).
     const size_t n = corners.size();
     size_t start = 0;
     for (; start < n && n > 3; ++start) {
@@ -157,16 +159,18 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
         throw PreconditionError("-fixholes: CGAL's surface mesh refused face " + std::to_string(f) +
                                 " (a triangle of it would reuse an edge side another face has, or join fans it cannot "
                                 "relink); -voxelremesh h makes a watertight copy");
-      origin[added] = f;
     }
   }
-  // One border halfedge per loop, collected first: filling changes the border.
+  // The holes are the border loops on boundary edges of the mesh; the others are where the
+  // surroundings end.
   std::vector<SurfaceMesh::Halfedge_index> loops;
   std::vector<bool> seen(sm.number_of_halfedges(), false);
   for (auto h : sm.halfedges()) {
     if (!sm.is_border(h) || seen[h]) continue;
-    loops.push_back(h);
     for (auto g = h; !seen[g]; g = sm.next(g)) seen[g] = true;
+    const Index from = original_of[sm.source(h)], to = original_of[sm.target(h)];
+    const Index e = mesh.find_halfedge(from, to);
+    if (e != kInvalid && mesh.is_boundary_edge(e >> 1)) loops.push_back(h);
   }
   const size_t original_faces = sm.number_of_faces();
   std::vector<std::vector<SurfaceMesh::Face_index>> patches;
@@ -174,8 +178,6 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
     std::vector<SurfaceMesh::Face_index> faces;
     std::vector<SurfaceMesh::Vertex_index> added;
     ++report.holes;
-    // Fairing continues the surrounding surface smoothly, which would bulge a flat cap: a planar
-    // rim gets a patch in its plane.
     const bool planar = is_planar_loop(sm, h);
     if (planar || !allow_fairing) {
       PMP::triangulate_and_refine_hole(sm, h, std::back_inserter(faces), std::back_inserter(added));
@@ -188,10 +190,31 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
     if (!faces.empty()) patches.push_back(std::move(faces));
   }
   remesh_patches(sm, patches);
-  sm.collect_garbage();
-  report.faces_added = sm.number_of_faces() - original_faces;
-  report.vertices_added = sm.number_of_vertices() - mesh.num_vertices();
-  mesh = to_mesh(sm, mesh, origin);
+  sm.collect_garbage();  // the surroundings' vertices stay first, in order
+  // The mesh as it was, plus the patches' faces and vertices.
+  PolygonSoup soup = mesh.to_soup();
+  std::vector<uint32_t> index(sm.number_of_vertices());
+  for (auto v : sm.vertices()) {
+    if (size_t(v) < original_of.size()) {
+      index[v] = original_of[v];
+      continue;
+    }
+    const auto& p = sm.point(v);
+    index[v] = static_cast<uint32_t>(soup.points.size());
+    soup.points.push_back({p.x(), p.y(), p.z()});
+  }
+  size_t added_faces = 0;
+  for (auto f : sm.faces()) {
+    if (size_t(f) < original_faces) continue;  // the surroundings' own (fanned) faces
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) soup.face_vertices.push_back(index[v]);
+    soup.close_face();
+    ++added_faces;
+  }
+  report.faces_added = added_faces;
+  report.vertices_added = sm.number_of_vertices() - original_of.size();
+  // The repairing build: a patch that only doubles a face (the hole of a lone triangle) is
+  // dropped as a duplicate, and the hole stays open, to be refused.
+  mesh = Mesh::from_soup(soup, nullptr, /*points_distinct=*/true);
   return report;
 }
 
