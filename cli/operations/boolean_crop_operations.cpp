@@ -60,9 +60,10 @@ void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
 }
 
 // Runs the exact boolean. Returns "" when it succeeded, else why the exact path cannot take these
-// operands: a failed precondition, or an exception CGAL raised on what our checks let through
-// (faces touching along coincident edges). `intact` is false when CGAL may have left an exact
-// working mesh half cut (a working mesh of doubles is always intact: its copy is discarded).
+// operands: a failed precondition, or an exception raised inside the exact path (CGAL's, or the
+// arrangement's own consistency checks). `intact` is false after such an exception: an exact
+// working mesh is then not relied on (a working mesh of doubles is always intact: its copy is
+// discarded).
 std::string exact_boolean_refusal(Context& c, const Arguments& a, BooleanOp kind, const std::string& op, bool& intact) {
   intact = true;
   try {

@@ -44,9 +44,10 @@ std::vector<Operation> repair_operations() {
          // own test calls them crossing. A mesh of doubles with no crossings passes untouched.
          if (!c.exact_mesh && exact::count_self_intersections(c.mesh) == 0) {
            // Unless the file's own faces, which the reader repaired, mean something else (a
-           // back-to-back sheet it kept one side of).
+           // back-to-back sheet it kept one side of). Only then is an exact mesh made here.
            bool as_given = false;
-           exact::ExactMesh given = exact_solid(c.mesh, c.mesh_is_input ? c.input_soup.get() : nullptr, &as_given);
+           exact::ExactMesh given;
+           if (c.mesh_is_input && c.input_soup) given = exact_solid(c.mesh, c.input_soup.get(), &as_given);
            if (!as_given) {
              log_line(c, "fixintersections", "no face crosses another; the mesh is unchanged");
              return;
