@@ -26,7 +26,9 @@ Mesh read_mesh(const std::string& path, BuildReport* report = nullptr);
 Mesh build_file_mesh(const PolygonSoup& soup, const std::string& path, BuildReport* report = nullptr);
 
 // Parsers on an in-memory file; `name` is used in error messages. Exposed for tests and fuzzers.
-PolygonSoup parse_off(std::string_view data, const std::string& name);
+// OFF files of 4 MB and more are read on two threads; `read_in_parallel` says whether that pass
+// read this one (the in-order pass reads what it could not, and names the first defect).
+PolygonSoup parse_off(std::string_view data, const std::string& name, bool* read_in_parallel = nullptr);
 PolygonSoup parse_ray(std::string_view data, const std::string& name);
 PolygonSoup parse_obj(std::string_view data, const std::string& name);
 PolygonSoup parse_ply(std::string_view data, const std::string& name);

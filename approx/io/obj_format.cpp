@@ -90,19 +90,25 @@ PolygonSoup parse_obj(std::string_view data, const std::string& name) {
 std::string format_obj(const Mesh& mesh) {
   OutputBuffer out(mesh.num_vertices() * 70 + mesh.num_faces() * 40);
   const bool normals = mesh.has_normals();
-  for (Index v = 0; v < mesh.num_vertices(); ++v) out << "v ", out.point(mesh.position(v)) << '\n';
+  out.items_in_parallel(mesh.num_vertices(), 70, [&](OutputBuffer& o, size_t begin, size_t end) {
+    for (size_t v = begin; v < end; ++v) o << "v ", o.point(mesh.position(static_cast<Index>(v))) << '\n';
+  });
   if (normals)
-    for (Index v = 0; v < mesh.num_vertices(); ++v) out << "vn ", out.point(mesh.attributes().normals[v]) << '\n';
-  for (Index f = 0; f < mesh.num_faces(); ++f) {
-    out << 'f';
-    mesh.for_each_face_halfedge(f, [&](Index h) {
-      const uint64_t i = mesh.to_vertex(h) + 1;
-      out << ' ';
-      out.integer(i);
-      if (normals) out << "//", out.integer(i);
+    out.items_in_parallel(mesh.num_vertices(), 70, [&](OutputBuffer& o, size_t begin, size_t end) {
+      for (size_t v = begin; v < end; ++v) o << "vn ", o.point(mesh.attributes().normals[v]) << '\n';
     });
-    out << '\n';
-  }
+  out.items_in_parallel(mesh.num_faces(), normals ? 60 : 30, [&](OutputBuffer& o, size_t begin, size_t end) {
+    for (size_t f = begin; f < end; ++f) {
+      o << 'f';
+      mesh.for_each_face_halfedge(static_cast<Index>(f), [&](Index h) {
+        const uint64_t i = mesh.to_vertex(h) + 1;
+        o << ' ';
+        o.integer(i);
+        if (normals) o << "//", o.integer(i);
+      });
+      o << '\n';
+    }
+  });
   return out.take();
 }
 

@@ -8,8 +8,10 @@
 #include <charconv>
 #include <cstdint>
 #include <cstring>
+#include <exception>
 #include <string>
 #include <string_view>
+#include <thread>
 
 #include "approx/mesh/vec3.h"
 
@@ -54,6 +56,31 @@ class OutputBuffer {
     used_ += sizeof(T);
     return *this;
   }
+  // Formats items [0, count) with emit(buffer, begin, end), on two threads from kParallelItems
+  // items: the second half into a buffer of its own, appended when both are done.
+  template <class Emit>
+  OutputBuffer& items_in_parallel(size_t count, size_t bytes_per_item, Emit emit) {
+    if (count < kParallelItems) {
+      emit(*this, size_t{0}, count);
+      return *this;
+    }
+    const size_t middle = count / 2;
+    OutputBuffer second((count - middle) * bytes_per_item);
+    std::exception_ptr failure;
+    std::thread other([&] {
+      try {
+        emit(second, middle, count);
+      } catch (...) {
+        failure = std::current_exception();
+      }
+    });
+    emit(*this, size_t{0}, middle);
+    other.join();
+    if (failure) std::rethrow_exception(failure);
+    return *this << std::string_view(second.out_.data(), second.used_);
+  }
+  static constexpr size_t kParallelItems = 50000;
+
   std::string take() {
     out_.resize(used_);
     used_ = 0;

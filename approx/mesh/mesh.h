@@ -55,6 +55,10 @@ class Mesh {
   // passes with no repair and no point merge; otherwise returns nullopt and the caller uses
   // from_soup, which repairs. Faces keep their order and vertex order.
   static std::optional<Mesh> from_closed_manifold_soup(const PolygonSoup& soup);
+  // The same on faces given as offsets into a corner list; the points are moved into the mesh
+  // when it is built, and left as they are when not.
+  static std::optional<Mesh> build_closed_manifold(std::vector<Vec3>& points, const std::vector<uint32_t>& offsets,
+                                                   const std::vector<uint32_t>& corners);
   // The faces and points of the mesh, in mesh order.
   PolygonSoup to_soup() const;
 

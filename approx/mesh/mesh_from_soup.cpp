@@ -191,6 +191,17 @@ class MeshFromSoup {
     check_points_finite();
     weld_duplicate_points();
     clean_faces();
+    // Most files need no repair past welding: a closed manifold of triangles is built directly, the
+    // same mesh the steps below would make, in half their time. (Polygons take the steps: two
+    // polygons on the same vertices in different orders are duplicates the direct build misses.)
+    if (report.dropped_degenerate_faces == 0 && report.split_pinched_faces == 0 && file_normals.empty() &&
+        faces.verts.size() == 3 * faces.size()) {
+      std::optional<Mesh> direct = Mesh::build_closed_manifold(mesh.positions_, faces.offsets, faces.verts);
+      if (direct) {
+        if (report_out) *report_out = report;
+        return std::move(*direct);
+      }
+    }
     pair_edges_dropping_duplicate_faces();
     orient_faces();
     make_halfedges();
@@ -493,15 +504,20 @@ Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report, bool points_d
 }
 
 std::optional<Mesh> Mesh::from_closed_manifold_soup(const PolygonSoup& soup) {
-  const size_t nv = soup.points.size(), nf = soup.num_faces(), nc = soup.face_vertices.size();
-  if (nf == 0 || nc >= kInvalid / 2) return std::nullopt;
   for (const Vec3& p : soup.points)
     if (!is_finite(p)) return std::nullopt;
-  const std::vector<uint32_t>& corners = soup.face_vertices;
+  std::vector<Vec3> points = soup.points;
+  return build_closed_manifold(points, soup.face_offsets, soup.face_vertices);
+}
+
+std::optional<Mesh> Mesh::build_closed_manifold(std::vector<Vec3>& points, const std::vector<uint32_t>& offsets,
+                                                const std::vector<uint32_t>& corners) {
+  const size_t nv = points.size(), nf = offsets.size() - 1, nc = corners.size();
+  if (nf == 0 || nc >= kInvalid / 2) return std::nullopt;
   // The corner following each corner in its face (its edge runs from corners[c] to corners[next]).
   std::vector<Index> next_corner(nc);
   for (size_t f = 0; f < nf; ++f) {
-    const uint32_t b = soup.face_offsets[f], e = soup.face_offsets[f + 1];
+    const uint32_t b = offsets[f], e = offsets[f + 1];
     if (e - b < 3) return std::nullopt;
     for (uint32_t c = b; c < e; ++c) {
       if (corners[c] >= nv) return std::nullopt;
@@ -533,6 +549,11 @@ std::optional<Mesh> Mesh::from_closed_manifold_soup(const PolygonSoup& soup) {
       found = d;
     }
     if (found == kInvalid || mate[found] != kInvalid) return std::nullopt;  // open, or inconsistently oriented
+    // A triangle and its reversed copy close each other up: the repairing build drops the copy as
+    // a duplicate face, so such a soup is not one this build makes. (Both faces are in the cache.)
+    const Index c2 = next_corner[next_corner[c]], d1 = next_corner[found];
+    if (next_corner[c2] == c && next_corner[next_corner[d1]] == found && corners[next_corner[d1]] == corners[c2])
+      return std::nullopt;
     mate[c] = found;
     mate[found] = static_cast<Index>(c);
   }
@@ -547,7 +568,7 @@ std::optional<Mesh> Mesh::from_closed_manifold_soup(const PolygonSoup& soup) {
     }
   std::vector<Index> to_vertex(nc), next(nc), face(nc);
   for (size_t f = 0; f < nf; ++f)
-    for (uint32_t c = soup.face_offsets[f]; c < soup.face_offsets[f + 1]; ++c) {
+    for (uint32_t c = offsets[f]; c < offsets[f + 1]; ++c) {
       const Index h = halfedge_of[c];
       to_vertex[h] = corners[next_corner[c]];
       next[h] = halfedge_of[next_corner[c]];
@@ -566,8 +587,8 @@ std::optional<Mesh> Mesh::from_closed_manifold_soup(const PolygonSoup& soup) {
     if (steps != count) return std::nullopt;  // a pinched vertex: several fans
   }
   // Faces start at the halfedge ending in their first listed vertex, as from_soup does.
-  Mesh mesh = from_halfedges(soup.points, std::move(to_vertex), std::move(next), std::move(face), nf);
-  for (size_t f = 0; f < nf; ++f) mesh.face_halfedge_[f] = halfedge_of[soup.face_offsets[f + 1] - 1];
+  Mesh mesh = from_halfedges(std::move(points), std::move(to_vertex), std::move(next), std::move(face), nf);
+  for (size_t f = 0; f < nf; ++f) mesh.face_halfedge_[f] = halfedge_of[offsets[f + 1] - 1];
   return mesh;
 }
 

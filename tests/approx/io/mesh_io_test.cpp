@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 #include <stb/stb_image_write.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <string>
@@ -181,6 +183,72 @@ TEST(OffReader, ErrorsNameTheLine) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("test.off:6: vertex index 3 is out of range"), std::string::npos) << e.what();
+  }
+}
+
+// Files of 4 MB and more are read on two threads, each half of the bytes on its own: the same
+// soup as the order the file gives, comments, blank lines, colours and CRLF included, and the
+// same first error, with its line, when a record does not read.
+// A large OFF text with comments, blank lines, colours and CRLF, and the soup it holds.
+std::pair<std::string, PolygonSoup> large_off(size_t nv, size_t nf) {
+  std::string text = "OFF\n# a large file\n" + std::to_string(nv) + " " + std::to_string(nf) + " 0\n";
+  PolygonSoup soup;
+  for (size_t i = 0; i < nv; ++i) {
+    const Vec3 p{0.1 * double(i), -1.0 / double(i + 1), double(i % 97) * 1e-3};
+    soup.points.push_back(p);
+    char line[128];
+    std::snprintf(line, sizeof line, "%.17g %.17g %.17g%s\n", p.x, p.y, p.z, i % 1000 == 7 ? " 0.5 0.5 0.5 1\r" : "");
+    text += line;
+    if (i % 5000 == 3) text += "\n# between vertices\n   \n";
+  }
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t a = uint32_t(f % nv), b = uint32_t((f * 7 + 1) % nv), c = uint32_t((f * 13 + 2) % nv);
+    soup.face_vertices.insert(soup.face_vertices.end(), {a, b, c});
+    soup.close_face();
+    text +=
+        "3 " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + (f % 3 ? "\n" : " 255 0 0\n");
+    if (f % 7000 == 5) text += "# between faces\n\n";
+  }
+  text += "# trailing lines are not records\n1 2 3\n";
+  return {text, soup};
+}
+
+// Files of 4 MB and more are read on two threads, each half of the bytes on its own: the same
+// soup as the order the file gives, whether the halves split the vertices or the faces, and the
+// same first error, with its line, when a record does not read.
+TEST(OffReader, LargeFilesReadInParallelAsInOrder) {
+  for (const auto& [nv, nf] : {std::pair<size_t, size_t>{80000, 100000}, {20000, 300000}}) {
+    const auto [text, expected] = large_off(nv, nf);
+    ASSERT_GE(text.size(), size_t{4} << 20);
+    bool parallel = false;
+    const PolygonSoup soup = parse_off(text, "large.off", &parallel);
+    EXPECT_TRUE(parallel);
+    EXPECT_EQ(soup.points, expected.points);
+    EXPECT_EQ(soup.face_offsets, expected.face_offsets);
+    EXPECT_EQ(soup.face_vertices, expected.face_vertices);
+
+    // A bad index late in the file: the error names its line, counted in the whole file.
+    std::string broken = text;
+    const size_t at = broken.rfind("\n3 ", broken.size() - 200) + 1;
+    broken.replace(at, broken.find('\n', at) + 1 - at, "3 0 1 " + std::to_string(nv) + "\n");
+    const size_t line =
+        1 + static_cast<size_t>(std::count(broken.begin(), broken.begin() + static_cast<long>(at), '\n'));
+    try {
+      parse_off(broken, "large.off", &parallel);
+      FAIL();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("large.off:" + std::to_string(line) + ": vertex index " +
+                                           std::to_string(nv) + " is out of range"),
+                std::string::npos)
+          << e.what();
+    }
+    // Fewer records than the header declares.
+    try {
+      parse_off(text.substr(0, text.rfind('\n', text.size() * 3 / 4) + 1), "large.off");
+      FAIL();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("faces but the file ends after"), std::string::npos) << e.what();
+    }
   }
 }
 

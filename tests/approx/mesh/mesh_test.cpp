@@ -54,6 +54,31 @@ TEST(ClosedManifoldBuild, AgreesWithTheRepairingBuilderOnCleanSoups) {
   }
 }
 
+// from_soup builds a clean closed manifold directly (after welding); a soup that needs one repair
+// takes every step. Both must make the same halfedges, numbered alike: operations that visit
+// edges in index order give the same results either way.
+TEST(ClosedManifoldBuild, FromSoupsDirectBuildEqualsItsRepairingSteps) {
+  for (const Mesh& reference : {geodesic_sphere(12), torus(12, 8, 1.0, 0.3, true)}) {
+    PolygonSoup soup = reference.to_soup();
+    const Mesh direct = Mesh::from_soup(soup);
+    soup.face_vertices.insert(soup.face_vertices.end(), {0, 0, 1});  // dropped on reading: the steps run
+    soup.close_face();
+    BuildReport report;
+    const Mesh repaired = Mesh::from_soup(soup, &report);
+    ASSERT_EQ(report.dropped_degenerate_faces, 1u);
+    ASSERT_EQ(direct.num_halfedges(), repaired.num_halfedges());
+    ASSERT_EQ(direct.num_vertices(), repaired.num_vertices());
+    ASSERT_EQ(direct.num_faces(), repaired.num_faces());
+    for (Index h = 0; h < direct.num_halfedges(); ++h) {
+      ASSERT_EQ(direct.to_vertex(h), repaired.to_vertex(h)) << h;
+      ASSERT_EQ(direct.next(h), repaired.next(h)) << h;
+      ASSERT_EQ(direct.face(h), repaired.face(h)) << h;
+    }
+    for (Index v = 0; v < direct.num_vertices(); ++v) ASSERT_EQ(direct.vertex_halfedge(v), repaired.vertex_halfedge(v));
+    for (Index f = 0; f < direct.num_faces(); ++f) ASSERT_EQ(direct.face_halfedge(f), repaired.face_halfedge(f));
+  }
+}
+
 TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
   const auto refused = [](const PolygonSoup& soup) { return !Mesh::from_closed_manifold_soup(soup).has_value(); };
   EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}})));                        // open
@@ -62,6 +87,9 @@ TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
   EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 3, 2}, {1, 2, 3}})));          // a repeated corner
   EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 9}})));             // index out of range
   EXPECT_TRUE(refused(soup_of(kTetra, {})));
+  // A triangle and its reversed copy (what filling the hole of a lone triangle makes): closed, but
+  // the repairing build drops the copy as a duplicate face.
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 1, 2}, {0, 2, 1}})));
   // Two tetrahedra sharing one vertex: closed and oriented, but the vertex has two fans.
   std::vector<Vec3> two = kTetra;
   for (const Vec3& p : kTetra) two.push_back(p * -1.0);
