@@ -27,6 +27,7 @@ const char* degree_name(size_t n) {
 void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_repairs) {
   const MeshReport r = report_mesh(mesh);
   const size_t intersections = exact::count_self_intersections(mesh);
+  const size_t zero_area = exact::count_zero_area_faces(mesh);
   const auto old_precision = out.precision(10);
   if (input_repairs && input_repairs->any_repair())
     out << "as read: " << input_repairs->summary()
@@ -72,6 +73,7 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
   out << "genus: " << r.genus << "\n";
   out << "self-intersections: " << intersections << " face pairs (exact predicates"
       << (file && file->dropped_duplicate_faces ? "; duplicate faces of the file not counted" : "") << ")\n";
+  out << "zero-area faces: " << zero_area << " (exact predicates)\n";
   out << "area: " << r.area << "\n";
   if (r.closed)
     out << "volume: " << r.volume << "\n";
@@ -89,6 +91,7 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
 void print_info_json(const Mesh& mesh, std::ostream& out, const BuildReport* input_repairs) {
   const MeshReport r = report_mesh(mesh);
   const size_t intersections = exact::count_self_intersections(mesh);
+  const size_t zero_area = exact::count_zero_area_faces(mesh);
   const auto old_precision = out.precision(17);  // doubles read back exactly
   const bool manifold_in_file =
       !input_repairs || (input_repairs->split_nonmanifold_edges == 0 && input_repairs->split_nonmanifold_vertices == 0);
@@ -97,8 +100,9 @@ void print_info_json(const Mesh& mesh, std::ostream& out, const BuildReport* inp
       << ", \"boundary_edges\": " << r.boundary_edges << ", \"boundary_loops\": " << r.boundary_loops
       << ", \"components\": " << r.components << ", \"closed\": " << (r.closed ? "true" : "false")
       << ", \"manifold_in_file\": " << (manifold_in_file ? "true" : "false")
-      << ", \"self_intersections\": " << intersections << ", \"euler_characteristic\": " << r.euler_characteristic
-      << ", \"genus\": " << r.genus << ", \"area\": " << r.area << ", \"volume\": ";
+      << ", \"self_intersections\": " << intersections << ", \"zero_area_faces\": " << zero_area
+      << ", \"euler_characteristic\": " << r.euler_characteristic << ", \"genus\": " << r.genus
+      << ", \"area\": " << r.area << ", \"volume\": ";
   if (r.closed)
     out << r.volume;
   else

@@ -149,9 +149,10 @@ TEST(Pipeline, LengthsInRadiusUnitsOnAMeshWithNoExtentAreRefusedNamingTheMesh) {
 TEST(Pipeline, InfoReportsTheCubesExactCounts) {
   const Outcome r = run({mesh_path("cos426/cube.off"), "/dev/null", "-info"});
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* line : {"vertices: 8 (isolated: 0)\n", "edges: 12 (boundary: 0)\n", "faces: 6 (quads: 6)\n",
-                           "components: 1\n", "closed: yes\n", "manifold: yes\n", "euler characteristic: 2\n",
-                           "genus: 0\n", "self-intersections: 0 face pairs", "area: 6\n", "volume: 1\n"})
+  for (const char* line :
+       {"vertices: 8 (isolated: 0)\n", "edges: 12 (boundary: 0)\n", "faces: 6 (quads: 6)\n", "components: 1\n",
+        "closed: yes\n", "manifold: yes\n", "euler characteristic: 2\n", "genus: 0\n",
+        "self-intersections: 0 face pairs", "zero-area faces: 0 ", "area: 6\n", "volume: 1\n"})
     EXPECT_NE(r.out.find(line), std::string::npos) << line << " not in:\n" << r.out;
   EXPECT_EQ(r.out.find("as read"), std::string::npos);
 }
@@ -162,9 +163,10 @@ TEST(Pipeline, InfoJsonIsOneObjectOnStandardErrorWithTheCubesFacts) {
   EXPECT_EQ(r.out.rfind("OFF", 0), 0u);
   ASSERT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_EQ(r.err.front(), '{');
-  for (const char* field : {"\"vertices\": 8,", "\"edges\": 12,", "\"faces\": 6,", "\"boundary_edges\": 0,",
-                            "\"closed\": true,", "\"manifold_in_file\": true,", "\"self_intersections\": 0,",
-                            "\"genus\": 0,", "\"area\": 6,", "\"volume\": 1,", "\"max\": [0.5, 0.5, 0.5]"})
+  for (const char* field :
+       {"\"vertices\": 8,", "\"edges\": 12,", "\"faces\": 6,", "\"boundary_edges\": 0,", "\"closed\": true,",
+        "\"manifold_in_file\": true,", "\"self_intersections\": 0,", "\"zero_area_faces\": 0,", "\"genus\": 0,",
+        "\"area\": 6,", "\"volume\": 1,", "\"max\": [0.5, 0.5, 0.5]"})
     EXPECT_NE(r.err.find(field), std::string::npos) << field << " not in " << r.err;
   const Outcome open = run({mesh_path("real/nonmanifold/fan3.obj"), "/dev/null", "-infojson"});
   ASSERT_EQ(open.code, 0) << open.err;
@@ -618,6 +620,21 @@ TEST(Defects, FixIntersectionsLeavesAMeshWithoutCrossingsAsItIs) {
   const Mesh in = read_mesh(mesh_path("real/nonmanifold/moebius.obj")), out = read_mesh(temp("moebius.off"));
   EXPECT_EQ(out.num_faces(), in.num_faces());
   EXPECT_EQ(exact::count_self_intersections(out), 0u);
+}
+
+TEST(Pipeline, InfoCountsZeroAreaFacesExactly) {
+  // A triangle with collinear corners beside a proper one: the reader keeps it (its corners are
+  // distinct), and -info names it, as the benchmarks' check of other tools' outputs needs.
+  PolygonSoup soup;
+  soup.points = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0.5, 0.5, 0}};
+  soup.face_vertices = {0, 1, 2, 2, 1, 3};  // 3 is the midpoint of 1-2: no area
+  soup.face_offsets = {0, 3, 6};
+  write_soup_off(soup, temp("sliver.off"));
+  const Outcome r = run({temp("sliver.off"), "/dev/null", "-info"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("zero-area faces: 1 (exact predicates)"), std::string::npos) << r.out;
+  const Outcome json = run({temp("sliver.off"), "/dev/null", "-infojson"});
+  EXPECT_NE(json.err.find("\"zero_area_faces\": 1,"), std::string::npos) << json.err;
 }
 
 }  // namespace
