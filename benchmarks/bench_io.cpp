@@ -1,10 +1,13 @@
 // Reading, writing and building meshes: meshpro against CGAL and OpenMesh on the same files.
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <sys/stat.h>
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
+#include <algorithm>
 #include <iostream>
 
+#include "approx/io/file_access.h"
 #include "approx/io/mesh_io.h"
 #include "harness.h"
 #include "inputs.h"
@@ -16,6 +19,11 @@ using namespace meshpro::bench;
 namespace {
 
 const char* kFormats[] = {"off", "ply", "obj", "stl"};
+
+size_t file_bytes(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 ? static_cast<size_t>(st.st_size) : 0;
+}
 
 OpenMesh::IO::Options openmesh_write_options(const std::string& ext) {
   OpenMesh::IO::Options o;
@@ -34,19 +42,27 @@ void bench_formats(const Options& options, const Input& input) {
     measure(options, "read " + upper, input.name, faces, "meshpro", [&] {
       const double t0 = now();
       const Mesh m = read_mesh(path);
-      return Sample{seconds_since(t0), m.num_faces()};
+      return Sample{seconds_since(t0), m.num_faces(), -1, file_bytes(path)};
+    });
+    // The floor for any reader: the file mapped and every byte looked at once (lines counted).
+    measure(options, "read " + upper, input.name, faces, "file scan (the limit)", [&] {
+      const double t0 = now();
+      const FileContents file(path);
+      const std::string_view bytes = file.view();
+      const size_t lines = static_cast<size_t>(std::count(bytes.begin(), bytes.end(), '\n'));
+      return Sample{seconds_since(t0), lines, -1, bytes.size()};
     });
     measure(options, "read " + upper, input.name, faces, "CGAL", [&] {
       CgalMesh m;
       const double t0 = now();
       if (!CGAL::IO::read_polygon_mesh(path, m)) throw std::runtime_error("CGAL could not read " + path);
-      return Sample{seconds_since(t0), m.number_of_faces()};
+      return Sample{seconds_since(t0), m.number_of_faces(), -1, file_bytes(path)};
     });
     measure(options, "read " + upper, input.name, faces, "OpenMesh", [&] {
       OpenMeshPoly m;
       const double t0 = now();
       if (!OpenMesh::IO::read_mesh(m, path)) throw std::runtime_error("OpenMesh could not read " + path);
-      return Sample{seconds_since(t0), m.n_faces()};
+      return Sample{seconds_since(t0), m.n_faces(), -1, file_bytes(path)};
     });
 
     measure(options, "write " + upper, input.name, faces, "meshpro", [&] {

@@ -12,6 +12,8 @@
 #include <CGAL/Polygon_mesh_processing/shape_predicates.h>
 #include <CGAL/boost/graph/convert_nef_polyhedron_to_polygon_mesh.h>
 
+#include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <iterator>
 #include <stdexcept>
@@ -32,13 +34,13 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 using ExactKernel = CGAL::Exact_predicates_exact_constructions_kernel;
 using CgalExactMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
 
-// meshpro's -union as the pipeline runs it: operands checked (closed, no self-intersection,
-// oriented), the exact union, and the checked rounding back to doubles.
-Mesh meshpro_union(const Mesh& a, const Mesh& b) {
+// meshpro's boolean as the pipeline runs it: operands made exact and checked (closed in the
+// winding sense, oriented), the exact boolean, and the checked rounding back to doubles.
+Mesh meshpro_boolean(const Mesh& a, const Mesh& b, BooleanOp op) {
   exact::ExactMesh x(a), y(b);
   exact::SolidOperand first{&x, "a"}, second{&y, "b"};
-  exact::checked_boolean(first, second, BooleanOp::Union);
-  return exact::round_to_mesh(x, "union");
+  exact::checked_boolean(first, second, op);
+  return exact::round_to_mesh(x, "boolean");
 }
 
 // CGAL's union called from doubles to doubles: Epeck meshes made from the operands, the union,
@@ -82,26 +84,47 @@ size_t cgal_union_from_doubles(const Mesh& a, const Mesh& b, bool checked) {
 
 }  // namespace
 
-void bench_exact_union(const Options& options, const std::string& input, const Mesh& a, const Mesh& b, bool with_nef) {
+const char* operation_name(BooleanOp op) {
+  return op == BooleanOp::Union ? "union" : op == BooleanOp::Intersection ? "intersection" : "difference";
+}
+
+namespace {
+bool cgal_corefine(BooleanOp op, CgalExactMesh& x, CgalExactMesh& y, CgalExactMesh& out) {
+  switch (op) {
+    case BooleanOp::Union:
+      return PMP::corefine_and_compute_union(x, y, out);
+    case BooleanOp::Intersection:
+      return PMP::corefine_and_compute_intersection(x, y, out);
+    case BooleanOp::Difference:
+      return PMP::corefine_and_compute_difference(x, y, out);
+  }
+  return false;
+}
+}  // namespace
+
+void bench_exact_boolean(const Options& options, const std::string& input, const Mesh& a, const Mesh& b, BooleanOp op,
+                         bool with_nef) {
   const size_t faces = a.num_faces() + b.num_faces();
-  measure(options, "union", input, faces, "meshpro", [&] {
+  const std::string operation = operation_name(op);
+  measure(options, operation, input, faces, "meshpro", [&] {
     const double t0 = now();
-    const Mesh out = meshpro_union(a, b);
+    const Mesh out = meshpro_boolean(a, b, op);
     return Sample{seconds_since(t0), out.num_faces()};
   });
+  measure(options, operation, input, faces, "CGAL exact kernel", [&] {
+    CgalExactMesh x = to_cgal<CgalExactMesh>(a), y = to_cgal<CgalExactMesh>(b), out;
+    const double t0 = now();
+    if (!cgal_corefine(op, x, y, out)) throw std::runtime_error(operation + " failed");
+    return Sample{seconds_since(t0), out.number_of_faces()};
+  });
+  if (op != BooleanOp::Union) return;
   // The exact union alone, without the checks before and after: what the checks cost.
-  measure(options, "union", input, faces, "meshpro boolean only", [&] {
+  measure(options, operation, input, faces, "meshpro boolean only", [&] {
     exact::ExactMesh x(a, true), y(b, true);
     x.free_of_self_intersections = y.free_of_self_intersections = true;
     const double t0 = now();
     exact::boolean(x, y, BooleanOp::Union);
     return Sample{seconds_since(t0), x.num_faces()};
-  });
-  measure(options, "union", input, faces, "CGAL exact kernel", [&] {
-    CgalExactMesh x = to_cgal<CgalExactMesh>(a), y = to_cgal<CgalExactMesh>(b), out;
-    const double t0 = now();
-    if (!PMP::corefine_and_compute_union(x, y, out)) throw std::runtime_error("union failed");
-    return Sample{seconds_since(t0), out.number_of_faces()};
   });
   // CGAL from doubles to doubles, as meshpro's first row, without and with the same checks.
   measure(options, "union", input, faces, "CGAL exact kernel doubles in and out", [&] {
@@ -135,6 +158,29 @@ void bench_exact_union(const Options& options, const std::string& input, const M
 
 }  // namespace meshpro::bench
 
+namespace {
+using namespace meshpro;
+using namespace meshpro::bench;
+
+// The booleans of one pair, and the pair written as OFF files (every double as it is) for the peers
+// that run in their own programs (Manifold under node, Blender): a line of `peer-pairs.txt` in the
+// work folder names the case, the two files and the operations, for benchmarks/run.sh.
+void bench_pair(const Options& options, const std::string& name, const std::string& tag, const Mesh& a, const Mesh& b,
+                const std::vector<BooleanOp>& ops, bool with_nef) {
+  std::string names;
+  for (BooleanOp op : ops) {
+    bench_exact_boolean(options, name, a, b, op, with_nef);
+    names += std::string(names.empty() ? "" : ",") + operation_name(op);
+  }
+  const std::string first = options.work_dir + "/pair-" + tag + "-a.off",
+                    second = options.work_dir + "/pair-" + tag + "-b.off";
+  write_mesh(a, first);
+  write_mesh(b, second);
+  std::ofstream(options.work_dir + "/peer-pairs.txt", std::ios::app)
+      << name << '\t' << first << '\t' << second << '\t' << names << '\n';
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace meshpro;
   using namespace meshpro::bench;
@@ -145,21 +191,26 @@ int main(int argc, char** argv) {
     std::string name;
     int frequency;
   };
-  std::vector<SpherePair> pairs = {{"sphere pair 2x20k", 32}};
-  if (!options.quick) pairs.push_back({"sphere pair 2x200k", 100}), pairs.push_back({"sphere pair 2x1.3M", 256});
+  std::remove((options.work_dir + "/peer-pairs.txt").c_str());
+  const std::vector<BooleanOp> all = {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference};
+  std::vector<SpherePair> pairs = {{"20k", 32}};
+  if (!options.quick) pairs.push_back({"200k", 100}), pairs.push_back({"1.3M", 256});
   for (const SpherePair& pair : pairs) {
     // Two unit spheres, the second moved by 0.6 along a skew direction: a generic overlap.
     const Mesh a = geodesic_sphere(pair.frequency), b = geodesic_sphere(pair.frequency, 1.0, {0.6, 0.2, 0.1});
-    bench_exact_union(options, pair.name, a, b, pair.frequency <= 32);
-    bench_voxel_union(options, pair.name, a, b);
-    bench_repairs(options, pair.name, a);
+    const std::string name = "sphere pair 2x" + pair.name;
+    // At 1.3M faces a side, the union alone: each boolean takes seconds, on every tool.
+    bench_pair(options, name, pair.name, a, b, pair.frequency > 100 ? std::vector<BooleanOp>{BooleanOp::Union} : all,
+               pair.frequency <= 32);
+    bench_voxel_union(options, name, a, b);
+    bench_repairs(options, "sphere-" + pair.name, a);
   }
   // Real pairs shipped with the tests (Cork's balls; EMBER case 582, Thingi10K models, full mode).
   const std::string booleans = std::string(MESHPRO_TEST_DATA) + "/meshes/real/booleans/";
-  bench_exact_union(options, "ballA + ballB (real)", read_mesh(booleans + "ballA_ballB/ballA.off"),
-                    read_mesh(booleans + "ballA_ballB/ballB.off"), true);
+  bench_pair(options, "ballA + ballB (real)", "balls", read_mesh(booleans + "ballA_ballB/ballA.off"),
+             read_mesh(booleans + "ballA_ballB/ballB.off"), all, true);
   if (!options.quick)
-    bench_exact_union(options, "EMBER 582 (real)", read_mesh(booleans + "ember582/ember582_A_thingi79741.obj"),
-                      read_mesh(booleans + "ember582/ember582_B_thingi65004.obj"), false);
+    bench_pair(options, "EMBER 582 (real)", "ember582", read_mesh(booleans + "ember582/ember582_A_thingi79741.obj"),
+               read_mesh(booleans + "ember582/ember582_B_thingi65004.obj"), {BooleanOp::Union}, false);
   return 0;
 }

@@ -4,14 +4,18 @@
 // compile side by side.
 #include <string>
 
+#include "approx/common/boolean_op.h"
 #include "approx/mesh/mesh.h"
 #include "harness.h"
 
 namespace meshpro::bench {
 
-// The union of a and b: meshpro's exact path (with and without its checks) against CGAL's
-// corefinement with the exact and the inexact-constructions kernel, and Nef polyhedra if asked.
-void bench_exact_union(const Options& options, const std::string& input, const Mesh& a, const Mesh& b, bool with_nef);
+// A boolean of a and b: meshpro's exact path against CGAL's corefinement on the exact kernel; for
+// the union also meshpro without its checks, CGAL from doubles to doubles, checked as meshpro is,
+// with the inexact-constructions kernel, and Nef polyhedra if asked.
+void bench_exact_boolean(const Options& options, const std::string& input, const Mesh& a, const Mesh& b, BooleanOp op,
+                         bool with_nef);
+const char* operation_name(BooleanOp op);
 
 // The voxel union of two unit spheres against OpenVDB's mesh -> level set -> CSG -> mesh called
 // directly, at r/128 and (full mode) r/256.

@@ -2,6 +2,7 @@
 // triangulate_refine_and_fair_hole called directly on the same sphere (bench_peers.h).
 #include <CGAL/Polygon_mesh_processing/clip.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 
@@ -14,6 +15,7 @@
 #include "exact/crop.h"
 #include "exact/exact_mesh.h"
 #include "exact/hole_filling.h"
+#include "exact/self_intersections.h"
 #include "peers.h"
 
 namespace meshpro::bench {
@@ -39,10 +41,12 @@ Mesh with_cap_hole(const Mesh& sphere) {
 void bench_repairs(const Options& options, const std::string& input, const Mesh& sphere) {
   const size_t faces = sphere.num_faces();
   // The same half: CGAL keeps the negative side of its plane, meshpro the positive side of its.
+  // From doubles to doubles, as the pipeline runs it: the exact mesh made, cropped and capped, and
+  // rounded with its check.
   measure(options, "crop and cap", input, faces, "meshpro", [&] {
+    const double t0 = now();
     exact::ExactMesh m(sphere);
     m.free_of_self_intersections = true;
-    const double t0 = now();
     exact::crop(m, 0, -0.3, -1, 0.1, true);
     const Mesh out = exact::round_to_mesh(m, "cropcap");
     return Sample{seconds_since(t0), out.num_faces()};
@@ -52,6 +56,19 @@ void bench_repairs(const Options& options, const std::string& input, const Mesh&
     const double t0 = now();
     PMP::clip(m, CgalKernel::Plane_3(0, 0.3, 1, -0.1), CGAL::parameters::clip_volume(true));
     return Sample{seconds_since(t0), m.number_of_faces()};
+  });
+  // -info's exact count of crossing face pairs against CGAL's test, both on two threads (the
+  // sphere has none, so both search every pair of overlapping boxes).
+  measure(options, "count crossing face pairs", input, faces, "meshpro", [&] {
+    const double t0 = now();
+    const size_t crossings = exact::count_self_intersections(sphere);
+    return Sample{seconds_since(t0), crossings};
+  });
+  measure(options, "count crossing face pairs", input, faces, "CGAL does_self_intersect", [&] {
+    const CgalMesh m = to_cgal(sphere);
+    const double t0 = now();
+    const bool crossing = PMP::does_self_intersect<CGAL::Parallel_if_available_tag>(m);
+    return Sample{seconds_since(t0), crossing ? 1u : 0u};
   });
   // The sphere cut along z = 0 into two halves with their own copies of the seam vertices.
   // The same seam: the lower half's own copies of the seam vertices, then -fixcracks.

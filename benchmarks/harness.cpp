@@ -72,9 +72,9 @@ void measure(const Options& options, const std::string& operation, const std::st
     }
     std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.seconds < b.seconds; });
     const Sample median = samples[samples.size() / 2];
-    char line[128];
-    const int n =
-        std::snprintf(line, sizeof line, "%.9g %zu %.9g\n", median.seconds, median.output_faces, median.quality);
+    char line[160];
+    const int n = std::snprintf(line, sizeof line, "%.9g %zu %.9g %zu\n", median.seconds, median.output_faces,
+                                median.quality, median.input_bytes);
     if (::write(fds[1], line, static_cast<size_t>(n)) != n) ::_exit(4);
     ::_exit(0);
   }
@@ -88,10 +88,10 @@ void measure(const Options& options, const std::string& operation, const std::st
   struct rusage usage;
   ::wait4(pid, &status, 0, &usage);
   double seconds = 0, quality = -1;
-  size_t faces = 0;
+  size_t faces = 0, bytes = 0;
   std::string verdict = "ok";
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
-      std::sscanf(reply.c_str(), "%lf %zu %lf", &seconds, &faces, &quality) != 3)
+      std::sscanf(reply.c_str(), "%lf %zu %lf %zu", &seconds, &faces, &quality, &bytes) != 4)
     verdict = WIFSIGNALED(status) ? "crashed" : "failed";
   const double peak_mb = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
   std::printf("  %-28s %-22s %-9s %10.4f s %8.1f MB  %s\n", operation.c_str(), input.c_str(), tool.c_str(), seconds,
@@ -102,7 +102,7 @@ void measure(const Options& options, const std::string& operation, const std::st
     csv << operation << ',' << input << ',' << input_faces << ',' << tool << ',' << seconds << ',' << peak_mb << ','
         << faces << ',' << options.repetitions << ',' << verdict << ',';
     if (quality >= 0) csv << quality;
-    csv << '\n';
+    csv << ",," << bytes << ',' << usage.ru_minflt / std::max(1, options.repetitions) << '\n';
   }
 }
 

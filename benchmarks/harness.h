@@ -23,11 +23,13 @@ Options parse_options(int argc, char** argv);
 struct Sample {
   double seconds = 0;
   size_t output_faces = 0;
-  double quality = -1;  // an operation's own quality figure (e.g. Hausdorff / radius); -1 when none
+  double quality = -1;     // an operation's own quality figure (e.g. Hausdorff / radius); -1 when none
+  size_t input_bytes = 0;  // the size of the file a reader read, for its bytes per second; 0 when none
 };
 
 // Times `run` `repetitions` times in a child process and appends a CSV row
-// operation,input,input_faces,tool,median_seconds,peak_rss_mb,output_faces,repetitions,status,quality.
+// operation,input,input_faces,tool,median_seconds,peak_rss_mb,output_faces,repetitions,status,quality,
+// notes,input_bytes,page_faults (the child's minor page faults per repetition, set-up included).
 // A case that fails (throws, crashes or returns false) is recorded with its status, not dropped.
 void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
              const std::string& tool, const std::function<Sample()>& run);
