@@ -55,10 +55,11 @@ class Mesh {
   // passes with no repair and no point merge; otherwise returns nullopt and the caller uses
   // from_soup, which repairs. Faces keep their order and vertex order.
   static std::optional<Mesh> from_closed_manifold_soup(const PolygonSoup& soup);
-  // The same on faces given as offsets into a corner list; the points are moved into the mesh
-  // when it is built, and left as they are when not.
-  static std::optional<Mesh> build_closed_manifold(std::vector<Vec3>& points, const std::vector<uint32_t>& offsets,
-                                                   const std::vector<uint32_t>& corners);
+  // The same on faces given as offsets into a corner list, with borders allowed unless `closed`:
+  // consistently oriented faces, each edge in at most two, one fan of faces per vertex, no face
+  // repeated. The points are moved into the mesh when it is built, and left as they are when not.
+  static std::optional<Mesh> build_oriented_manifold(std::vector<Vec3>& points, const std::vector<uint32_t>& offsets,
+                                                     const std::vector<uint32_t>& corners, bool closed);
   // The faces and points of the mesh, in mesh order.
   PolygonSoup to_soup() const;
 

@@ -191,12 +191,13 @@ class MeshFromSoup {
     check_points_finite();
     weld_duplicate_points();
     clean_faces();
-    // Most files need no repair past welding: a closed manifold of triangles is built directly, the
-    // same mesh the steps below would make, in half their time. (Polygons take the steps: two
+    // Most files need no repair past welding: an oriented manifold of triangles, closed or not, is
+    // built directly, the same mesh the steps below would make, in half their time. (Polygons take the steps: two
     // polygons on the same vertices in different orders are duplicates the direct build misses.)
     if (report.dropped_degenerate_faces == 0 && report.split_pinched_faces == 0 && file_normals.empty() &&
         faces.verts.size() == 3 * faces.size()) {
-      std::optional<Mesh> direct = Mesh::build_closed_manifold(mesh.positions_, faces.offsets, faces.verts);
+      std::optional<Mesh> direct =
+          Mesh::build_oriented_manifold(mesh.positions_, faces.offsets, faces.verts, /*closed=*/false);
       if (direct) {
         if (report_out) *report_out = report;
         return std::move(*direct);
@@ -507,11 +508,11 @@ std::optional<Mesh> Mesh::from_closed_manifold_soup(const PolygonSoup& soup) {
   for (const Vec3& p : soup.points)
     if (!is_finite(p)) return std::nullopt;
   std::vector<Vec3> points = soup.points;
-  return build_closed_manifold(points, soup.face_offsets, soup.face_vertices);
+  return build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, /*closed=*/true);
 }
 
-std::optional<Mesh> Mesh::build_closed_manifold(std::vector<Vec3>& points, const std::vector<uint32_t>& offsets,
-                                                const std::vector<uint32_t>& corners) {
+std::optional<Mesh> Mesh::build_oriented_manifold(std::vector<Vec3>& points, const std::vector<uint32_t>& offsets,
+                                                  const std::vector<uint32_t>& corners, bool closed) {
   const size_t nv = points.size(), nf = offsets.size() - 1, nc = corners.size();
   if (nf == 0 || nc >= kInvalid / 2) return std::nullopt;
   // The corner following each corner in its face (its edge runs from corners[c] to corners[next]).
@@ -535,9 +536,10 @@ std::optional<Mesh> Mesh::build_closed_manifold(std::vector<Vec3>& points, const
     std::vector<Index> fill(first_out.begin(), first_out.end() - 1);
     for (size_t c = 0; c < nc; ++c) outgoing[fill[corners[c]]++] = static_cast<Index>(c);
   }
-  // Each corner u -> v meets exactly one corner v -> u; two corners u -> v make the second
-  // find a mate that is taken.
+  // Each corner u -> v meets at most one corner v -> u (exactly one when closed); a second corner
+  // u -> v finds its mate taken, or, on a border, shares the edge's direction.
   std::vector<Index> mate(nc, kInvalid);
+  size_t border = 0;
   for (size_t c = 0; c < nc; ++c) {
     if (mate[c] != kInvalid) continue;
     const Index u = corners[c], v = corners[next_corner[c]];
@@ -548,7 +550,14 @@ std::optional<Mesh> Mesh::build_closed_manifold(std::vector<Vec3>& points, const
       if (found != kInvalid) return std::nullopt;  // an edge of more than two faces
       found = d;
     }
-    if (found == kInvalid || mate[found] != kInvalid) return std::nullopt;  // open, or inconsistently oriented
+    if (found == kInvalid) {
+      if (closed) return std::nullopt;
+      for (Index k = first_out[u]; k < first_out[u + 1]; ++k)
+        if (outgoing[k] != c && corners[next_corner[outgoing[k]]] == v) return std::nullopt;  // one way twice
+      ++border;
+      continue;
+    }
+    if (mate[found] != kInvalid) return std::nullopt;  // inconsistently oriented
     // A triangle and its reversed copy close each other up: the repairing build drops the copy as
     // a duplicate face, so such a soup is not one this build makes. (Both faces are in the cache.)
     const Index c2 = next_corner[next_corner[c]], d1 = next_corner[found];
@@ -557,34 +566,49 @@ std::optional<Mesh> Mesh::build_closed_manifold(std::vector<Vec3>& points, const
     mate[c] = found;
     mate[found] = static_cast<Index>(c);
   }
-  // Halfedges in opposite pairs h, h^1, numbered in corner order.
+  // Halfedges in opposite pairs h, h^1, numbered in corner order; a corner on the border gets the
+  // even one, and its twin is the border's.
   std::vector<Index> halfedge_of(nc, kInvalid);
   Index pairs = 0;
   for (size_t c = 0; c < nc; ++c)
     if (halfedge_of[c] == kInvalid) {
       halfedge_of[c] = 2 * pairs;
-      halfedge_of[mate[c]] = 2 * pairs + 1;
+      if (mate[c] != kInvalid) halfedge_of[mate[c]] = 2 * pairs + 1;
       ++pairs;
     }
-  std::vector<Index> to_vertex(nc), next(nc), face(nc);
+  const size_t nh = 2 * size_t{pairs};
+  std::vector<Index> to_vertex(nh), next(nh), face(nh, kInvalid);
+  std::vector<Index> border_out;  // per vertex: the border halfedge leaving it
+  if (border > 0) border_out.assign(nv, kInvalid);
   for (size_t f = 0; f < nf; ++f)
     for (uint32_t c = offsets[f]; c < offsets[f + 1]; ++c) {
       const Index h = halfedge_of[c];
       to_vertex[h] = corners[next_corner[c]];
       next[h] = halfedge_of[next_corner[c]];
       face[h] = static_cast<Index>(f);
+      if (mate[c] != kInvalid) continue;
+      to_vertex[h ^ 1u] = corners[c];
+      Index& out = border_out[corners[next_corner[c]]];
+      if (out != kInvalid) return std::nullopt;  // two borders through one vertex: several fans
+      out = h ^ 1u;
     }
-  // One fan per vertex: turning around v from one outgoing halfedge must meet all of them.
+  if (border > 0)
+    for (size_t h = 1; h < nh; h += 2)
+      if (face[h] == kInvalid) next[h] = border_out[to_vertex[h]];
+  // One fan per vertex: turning around v from one outgoing halfedge (the border's, if any) must meet
+  // all of them.
   for (size_t v = 0; v < nv; ++v) {
     const Index count = first_out[v + 1] - first_out[v];
     if (count == 0) continue;
-    const Index start = halfedge_of[outgoing[first_out[v]]];
+    const bool on_border = border > 0 && border_out[v] != kInvalid;
+    const Index start = on_border ? border_out[v] : halfedge_of[outgoing[first_out[v]]];
+    const Index total = count + (on_border ? 1 : 0);
     Index h = start, steps = 0;
     do {
       h = next[h ^ 1u];  // the next outgoing halfedge of v around its fan
-      if (++steps > count) return std::nullopt;
+      if (++steps > total) return std::nullopt;
     } while (h != start);
-    if (steps != count) return std::nullopt;  // a pinched vertex: several fans
+    if (steps != total) return std::nullopt;  // a pinched vertex: several fans
   }
   // Faces start at the halfedge ending in their first listed vertex, as from_soup does.
   Mesh mesh = from_halfedges(std::move(points), std::move(to_vertex), std::move(next), std::move(face), nf);

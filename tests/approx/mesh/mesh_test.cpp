@@ -54,13 +54,32 @@ TEST(ClosedManifoldBuild, AgreesWithTheRepairingBuilderOnCleanSoups) {
   }
 }
 
-// from_soup builds a clean closed manifold directly (after welding); a soup that needs one repair
-// takes every step. Both must make the same halfedges, numbered alike: operations that visit
-// edges in index order give the same results either way.
+// from_soup builds an oriented manifold of triangles, closed or open, directly (after welding); a
+// soup that needs one repair takes every step. Both must make the same halfedges, numbered alike:
+// operations that visit edges in index order give the same results either way.
 TEST(ClosedManifoldBuild, FromSoupsDirectBuildEqualsItsRepairingSteps) {
-  for (const Mesh& reference : {geodesic_sphere(12), torus(12, 8, 1.0, 0.3, true)}) {
-    PolygonSoup soup = reference.to_soup();
-    const Mesh direct = Mesh::from_soup(soup);
+  // Closed, and open: the sphere without a few faces (two holes), the torus cut along a band.
+  auto without_faces = [](const Mesh& mesh, auto drop) {
+    PolygonSoup soup = mesh.to_soup(), kept;
+    kept.points = soup.points;
+    for (size_t f = 0; f < soup.num_faces(); ++f) {
+      if (drop(f)) continue;
+      kept.face_vertices.insert(kept.face_vertices.end(), soup.face_vertices.begin() + soup.face_offsets[f],
+                                soup.face_vertices.begin() + soup.face_offsets[f + 1]);
+      kept.close_face();
+    }
+    return kept;
+  };
+  const Mesh sphere = geodesic_sphere(12), ring = torus(12, 8, 1.0, 0.3, true);
+  for (const PolygonSoup& clean : {sphere.to_soup(), ring.to_soup(),
+                                   without_faces(sphere, [](size_t f) { return f < 3 || (f >= 200 && f < 204); }),
+                                   without_faces(ring, [](size_t f) { return f % 24 < 2; })}) {
+    PolygonSoup soup = clean;
+    std::vector<Vec3> points = soup.points;
+    const std::optional<Mesh> built =
+        Mesh::build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, false);
+    ASSERT_TRUE(built.has_value());
+    const Mesh& direct = *built;
     soup.face_vertices.insert(soup.face_vertices.end(), {0, 0, 1});  // dropped on reading: the steps run
     soup.close_face();
     BuildReport report;
@@ -90,6 +109,17 @@ TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
   // A triangle and its reversed copy (what filling the hole of a lone triangle makes): closed, but
   // the repairing build drops the copy as a duplicate face.
   EXPECT_TRUE(refused(soup_of(kTetra, {{0, 1, 2}, {0, 2, 1}})));
+  // With borders allowed, from_soup's direct build still leaves to the repairing steps what they
+  // repair: two fans at one vertex, an edge used twice one way.
+  const auto refused_open = [](const PolygonSoup& soup) {
+    std::vector<Vec3> points = soup.points;
+    return !Mesh::build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, false).has_value();
+  };
+  std::vector<Vec3> five = kTetra;
+  five.push_back({2, 2, 2});
+  EXPECT_FALSE(refused_open(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}})));
+  EXPECT_TRUE(refused_open(soup_of(five, {{0, 2, 1}, {0, 3, 4}})));    // a bow tie at vertex 0
+  EXPECT_TRUE(refused_open(soup_of(kTetra, {{0, 2, 1}, {0, 2, 3}})));  // 0 -> 2 twice
   // Two tetrahedra sharing one vertex: closed and oriented, but the vertex has two fans.
   std::vector<Vec3> two = kTetra;
   for (const Vec3& p : kTetra) two.push_back(p * -1.0);
