@@ -103,7 +103,7 @@ bool cgal_corefine(BooleanOp op, CgalExactMesh& x, CgalExactMesh& y, CgalExactMe
 }  // namespace
 
 void bench_exact_boolean(const Options& options, const std::string& input, const Mesh& a, const Mesh& b, BooleanOp op,
-                         bool with_nef) {
+                         bool with_nef, bool union_variants) {
   const size_t faces = a.num_faces() + b.num_faces();
   const std::string operation = operation_name(op);
   measure(options, operation, input, faces, "meshpro", [&] {
@@ -117,7 +117,7 @@ void bench_exact_boolean(const Options& options, const std::string& input, const
     if (!cgal_corefine(op, x, y, out)) throw std::runtime_error(operation + " failed");
     return Sample{seconds_since(t0), out.number_of_faces()};
   });
-  if (op != BooleanOp::Union) return;
+  if (op != BooleanOp::Union || !union_variants) return;
   // The exact union alone, without the checks before and after: what the checks cost.
   measure(options, operation, input, faces, "meshpro boolean only", [&] {
     exact::ExactMesh x(a, true), y(b, true);
@@ -166,10 +166,10 @@ using namespace meshpro::bench;
 // that run in their own programs (Manifold under node, Blender): a line of `peer-pairs.txt` in the
 // work folder names the case, the two files and the operations, for benchmarks/run.sh.
 void bench_pair(const Options& options, const std::string& name, const std::string& tag, const Mesh& a, const Mesh& b,
-                const std::vector<BooleanOp>& ops, bool with_nef) {
+                const std::vector<BooleanOp>& ops, bool with_nef, bool union_variants = true) {
   std::string names;
   for (BooleanOp op : ops) {
-    bench_exact_boolean(options, name, a, b, op, with_nef);
+    bench_exact_boolean(options, name, a, b, op, with_nef, union_variants);
     names += std::string(names.empty() ? "" : ",") + operation_name(op);
   }
   const std::string first = options.work_dir + "/pair-" + tag + "-a.off",
@@ -211,6 +211,7 @@ int main(int argc, char** argv) {
              read_mesh(booleans + "ballA_ballB/ballB.off"), all, true);
   if (!options.quick)
     bench_pair(options, "EMBER 582 (real)", "ember582", read_mesh(booleans + "ember582/ember582_A_thingi79741.obj"),
-               read_mesh(booleans + "ember582/ember582_B_thingi65004.obj"), {BooleanOp::Union}, false);
+               read_mesh(booleans + "ember582/ember582_B_thingi65004.obj"), {BooleanOp::Union}, false,
+               /*union_variants=*/false);  // half a minute a run for every tool: the bare peer only
   return 0;
 }

@@ -11,10 +11,10 @@
 namespace meshpro::bench {
 
 // A boolean of a and b: meshpro's exact path against CGAL's corefinement on the exact kernel; for
-// the union also meshpro without its checks, CGAL from doubles to doubles, checked as meshpro is,
-// with the inexact-constructions kernel, and Nef polyhedra if asked.
+// the union, with `union_variants`, also meshpro without its checks, CGAL from doubles to doubles,
+// checked as meshpro is, with the inexact-constructions kernel, and Nef polyhedra if asked.
 void bench_exact_boolean(const Options& options, const std::string& input, const Mesh& a, const Mesh& b, BooleanOp op,
-                         bool with_nef);
+                         bool with_nef, bool union_variants);
 const char* operation_name(BooleanOp op);
 
 // The voxel union of two unit spheres against OpenVDB's mesh -> level set -> CSG -> mesh called

@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_mesh_processing/stitch_borders.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 
+#include <algorithm>
 #include <iterator>
 #include <vector>
 
@@ -34,6 +35,69 @@ Mesh with_cap_hole(const Mesh& sphere) {
     soup.close_face();
   }
   return Mesh::from_soup(soup);
+}
+
+// The sphere without the rings of faces around its top vertex that leave a hole of at least 53
+// rim edges: the small hole of a scan, the rest of the mesh untouched.
+Mesh with_small_hole(const Mesh& sphere) {
+  Index top = 0;
+  for (Index v = 1; v < sphere.num_vertices(); ++v)
+    if (sphere.position(v).z > sphere.position(top).z) top = v;
+  std::vector<char> removed(sphere.num_faces(), 0), inside(sphere.num_vertices(), 0);
+  std::vector<Index> ring = {top};
+  for (size_t rim_edges = 0; rim_edges < 53 && !ring.empty();) {
+    for (Index v : ring) {
+      inside[v] = 1;
+      sphere.for_each_outgoing(v, [&](Index h) {
+        if (sphere.face(h) != kInvalid) removed[sphere.face(h)] = 1;
+      });
+    }
+    // The next ring: the vertices of removed faces not yet inside; the rim: the edges between them.
+    std::vector<Index> next;
+    rim_edges = 0;
+    for (Index f = 0; f < sphere.num_faces(); ++f) {
+      if (!removed[f]) continue;
+      sphere.for_each_face_halfedge(f, [&](Index h) {
+        const Index v = sphere.to_vertex(h);
+        if (!inside[v] && std::find(next.begin(), next.end(), v) == next.end()) next.push_back(v);
+        const Index across = sphere.face(Mesh::opposite(h));
+        rim_edges += across == kInvalid || !removed[across];
+      });
+    }
+    ring = rim_edges < 53 ? next : std::vector<Index>{};
+  }
+  PolygonSoup soup;
+  soup.points = sphere.positions();
+  for (Index f = 0; f < sphere.num_faces(); ++f) {
+    if (removed[f]) continue;
+    sphere.for_each_face_halfedge(f, [&](Index h) { soup.face_vertices.push_back(sphere.to_vertex(h)); });
+    soup.close_face();
+  }
+  return Mesh::from_soup(soup);
+}
+
+// meshpro's -fixholes against CGAL's hole filler on the first border loop, one row per hole.
+void bench_fill(const Options& options, const std::string& operation, const std::string& input, const Mesh& holed) {
+  measure(options, operation, input, holed.num_faces(), "meshpro", [&] {
+    Mesh m = holed;
+    const double t0 = now();
+    exact::fill_holes(m);
+    return Sample{seconds_since(t0), m.num_faces()};
+  });
+  measure(options, operation, input, holed.num_faces(), "CGAL triangulate_refine_and_fair_hole", [&] {
+    CgalMesh m = to_cgal(holed);
+    CgalMesh::Halfedge_index border;
+    for (auto h : m.halfedges())
+      if (m.is_border(h)) {
+        border = h;
+        break;
+      }
+    const double t0 = now();
+    std::vector<CgalMesh::Face_index> patch;
+    std::vector<CgalMesh::Vertex_index> added;
+    PMP::triangulate_refine_and_fair_hole(m, border, std::back_inserter(patch), std::back_inserter(added));
+    return Sample{seconds_since(t0), m.number_of_faces()};
+  });
 }
 
 }  // namespace
@@ -115,26 +179,8 @@ void bench_repairs(const Options& options, const std::string& input, const Mesh&
     PMP::stitch_borders(m);
     return Sample{seconds_since(t0), m.number_of_faces()};
   });
-  measure(options, "fill a hole", input, faces, "meshpro", [&] {
-    Mesh m = with_cap_hole(sphere);
-    const double t0 = now();
-    exact::fill_holes(m);
-    return Sample{seconds_since(t0), m.num_faces()};
-  });
-  measure(options, "fill a hole", input, faces, "CGAL triangulate_refine_and_fair_hole", [&] {
-    CgalMesh m = to_cgal(with_cap_hole(sphere));
-    CgalMesh::Halfedge_index border;
-    for (auto h : m.halfedges())
-      if (m.is_border(h)) {
-        border = h;
-        break;
-      }
-    const double t0 = now();
-    std::vector<CgalMesh::Face_index> patch;
-    std::vector<CgalMesh::Vertex_index> added;
-    PMP::triangulate_refine_and_fair_hole(m, border, std::back_inserter(patch), std::back_inserter(added));
-    return Sample{seconds_since(t0), m.number_of_faces()};
-  });
+  bench_fill(options, "fill a hole", input, with_cap_hole(sphere));
+  bench_fill(options, "fill a 53-edge hole", input, with_small_hole(sphere));
 }
 
 }  // namespace meshpro::bench
