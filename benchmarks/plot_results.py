@@ -22,7 +22,7 @@ def family_of(operation):
         return "file-formats"
     if "(voxel" in operation:
         return "voxel"
-    if operation.startswith(("union", "intersection", "difference", "crop", "stitch", "fill a hole",
+    if operation.startswith(("union", "intersection", "difference", "crop", "stitch", "fill a ",
                              "count crossing")):
         return "exact"
     return "double"
