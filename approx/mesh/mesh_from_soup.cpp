@@ -192,8 +192,9 @@ class MeshFromSoup {
     weld_duplicate_points();
     clean_faces();
     // Most files need no repair past welding: an oriented manifold of triangles, closed or not, is
-    // built directly, the same mesh the steps below would make, in half their time. (Polygons take the steps: two
-    // polygons on the same vertices in different orders are duplicates the direct build misses.)
+    // built directly, the same mesh the steps below would make, in half their time. (Polygons take
+    // the steps: two polygons on the same vertices in different orders are duplicates the direct
+    // build misses.)
     if (report.dropped_degenerate_faces == 0 && report.split_pinched_faces == 0 && file_normals.empty() &&
         faces.verts.size() == 3 * faces.size()) {
       std::optional<Mesh> direct =
