@@ -249,10 +249,13 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
     load_file_arguments(inv);
     run_steps(context, inv.steps);
     t0 = std::chrono::steady_clock::now();
-    if (inv.output == "-")
-      out << format_off(context.mesh) << std::flush;
-    else
+    if (inv.output == "-") {
+      const OutputBuffer text = format_off(context.mesh);
+      for (const std::string_view piece : text.pieces()) out << piece;
+      out << std::flush;
+    } else {
       write_mesh(context.mesh, inv.output);
+    }
     log_line(context, "",
              "wrote " + (inv.output == "-" ? std::string("standard output") : inv.output) + ": " + elapsed_text(t0));
     return 0;

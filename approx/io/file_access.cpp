@@ -21,17 +21,19 @@ volatile sig_atomic_t g_has_pending_temporary = 0;
 
 std::string describe_errno() { return std::strerror(errno); }
 
-bool write_all(int fd, const std::string& content) {
-  const char* p = content.data();
-  size_t left = content.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      return false;
+bool write_all(int fd, const std::vector<std::string_view>& pieces) {
+  for (const std::string_view piece : pieces) {
+    const char* p = piece.data();
+    size_t left = piece.size();
+    while (left > 0) {
+      const ssize_t n = ::write(fd, p, left);
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        return false;
+      }
+      p += n;
+      left -= static_cast<size_t>(n);
     }
-    p += n;
-    left -= static_cast<size_t>(n);
   }
   return true;
 }
@@ -76,7 +78,11 @@ FileContents::~FileContents() {
 
 std::string read_file(const std::string& path) { return std::string(FileContents(path).view()); }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
+void write_file_atomically(const std::string& path, std::string_view content) {
+  write_file_atomically(path, std::vector<std::string_view>{content});
+}
+
+void write_file_atomically(const std::string& path, const std::vector<std::string_view>& content) {
   struct stat st;
   const bool exists = ::stat(path.c_str(), &st) == 0;
   if (exists && S_ISDIR(st.st_mode)) throw OutputError(path + ": is a directory");

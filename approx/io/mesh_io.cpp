@@ -95,7 +95,7 @@ Mesh build_file_mesh(const PolygonSoup& soup, const std::string& path, BuildRepo
   }
 }
 
-std::string format_mesh(const Mesh& mesh, MeshFormat format) {
+OutputBuffer format_mesh(const Mesh& mesh, MeshFormat format) {
   switch (format) {
     case MeshFormat::Off:
       return format_off(mesh);
@@ -115,18 +115,18 @@ std::string format_mesh(const Mesh& mesh, MeshFormat format) {
 
 void write_mesh(const Mesh& mesh, const std::string& path) {
   const MeshFormat format = format_for_writing(path);
-  const std::string content = format_mesh(mesh, format);
+  const OutputBuffer content = format_mesh(mesh, format);
   if (path == "-") {
-    size_t done = 0;
-    while (done < content.size()) {
-      const ssize_t n = ::write(STDOUT_FILENO, content.data() + done, content.size() - done);
-      if (n < 0 && errno == EINTR) continue;
-      if (n <= 0) throw OutputError(std::string("standard output: write failed: ") + std::strerror(errno));
-      done += static_cast<size_t>(n);
-    }
+    for (const std::string_view piece : content.pieces())
+      for (size_t done = 0; done < piece.size();) {
+        const ssize_t n = ::write(STDOUT_FILENO, piece.data() + done, piece.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw OutputError(std::string("standard output: write failed: ") + std::strerror(errno));
+        done += static_cast<size_t>(n);
+      }
     return;
   }
-  write_file_atomically(path, content);
+  write_file_atomically(path, content.pieces());
 }
 
 }  // namespace meshpro

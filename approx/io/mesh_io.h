@@ -8,6 +8,7 @@
 #include <string>
 #include <string_view>
 
+#include "approx/io/output_buffer.h"
 #include "approx/mesh/mesh.h"
 #include "approx/mesh/polygon_soup.h"
 
@@ -36,12 +37,12 @@ PolygonSoup parse_stl(std::string_view data, const std::string& name);
 PolygonSoup parse_height_field(std::string_view data, const std::string& name);
 
 // Serializers into memory, in the format's canonical form (PLY: binary little-endian doubles).
-std::string format_off(const Mesh& mesh);
-std::string format_ray(const Mesh& mesh);
-std::string format_obj(const Mesh& mesh);
-std::string format_ply(const Mesh& mesh);
-std::string format_stl(const Mesh& mesh);
-std::string format_mesh(const Mesh& mesh, MeshFormat format);
+OutputBuffer format_off(const Mesh& mesh);
+OutputBuffer format_ray(const Mesh& mesh);
+OutputBuffer format_obj(const Mesh& mesh);
+OutputBuffer format_ply(const Mesh& mesh);
+OutputBuffer format_stl(const Mesh& mesh);
+OutputBuffer format_mesh(const Mesh& mesh, MeshFormat format);
 
 // Writes the mesh to path ("-" = OFF on stdout). Throws OutputError.
 void write_mesh(const Mesh& mesh, const std::string& path);

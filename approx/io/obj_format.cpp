@@ -87,7 +87,7 @@ PolygonSoup parse_obj(std::string_view data, const std::string& name) {
   return soup;
 }
 
-std::string format_obj(const Mesh& mesh) {
+OutputBuffer format_obj(const Mesh& mesh) {
   OutputBuffer out(mesh.num_vertices() * 70 + mesh.num_faces() * 40);
   const bool normals = mesh.has_normals();
   out.items_in_parallel(mesh.num_vertices(), 70, [&](OutputBuffer& o, size_t begin, size_t end) {
@@ -109,7 +109,7 @@ std::string format_obj(const Mesh& mesh) {
       o << '\n';
     }
   });
-  return out.take();
+  return out;
 }
 
 }  // namespace meshpro

@@ -194,7 +194,7 @@ PolygonSoup parse_off(std::string_view data, const std::string& name, bool* read
   return soup;
 }
 
-std::string format_off(const Mesh& mesh) {
+OutputBuffer format_off(const Mesh& mesh) {
   OutputBuffer out(mesh.num_vertices() * 40 + mesh.num_faces() * 24 + 64);
   const bool normals = mesh.has_normals();
   out << (normals ? "NOFF\n" : "OFF\n");
@@ -218,7 +218,7 @@ std::string format_off(const Mesh& mesh) {
       o << '\n';
     }
   });
-  return out.take();
+  return out;
 }
 
 }  // namespace meshpro

@@ -3,15 +3,21 @@
 // the same double (std::to_chars), which is what makes every text format round-trip
 // bit-identically; binary values are stored little-endian. Writes go through a raw pointer into
 // spare capacity: per-character appends to a std::string cost more than the number formatting on
-// million-face meshes.
+// million-face meshes. The storage is never zero-filled (std::string's resize would touch every
+// page twice), and what two threads formatted stays in two blocks, written out one after the
+// other instead of copied into one.
 #include <algorithm>
 #include <charconv>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
+#include <memory>
+#include <new>
 #include <string>
 #include <string_view>
 #include <thread>
+#include <vector>
 
 #include "approx/mesh/vec3.h"
 
@@ -19,26 +25,26 @@ namespace meshpro {
 
 class OutputBuffer {
  public:
-  explicit OutputBuffer(size_t reserve = 0) { out_.resize(std::max<size_t>(reserve, 256)); }
+  explicit OutputBuffer(size_t reserve = 0) { blocks_.emplace_back(std::max<size_t>(reserve, 256)); }
   OutputBuffer& operator<<(std::string_view s) {
     std::memcpy(room(s.size()), s.data(), s.size());
-    used_ += s.size();
+    last().used += s.size();
     return *this;
   }
   OutputBuffer& operator<<(char c) {
     *room(1) = c;
-    ++used_;
+    ++last().used;
     return *this;
   }
   OutputBuffer& real(double v) {
     if (v == 0) v = 0;  // write -0 as 0
     char* p = room(32);
-    used_ += static_cast<size_t>(std::to_chars(p, p + 32, v).ptr - p);
+    last().used += static_cast<size_t>(std::to_chars(p, p + 32, v).ptr - p);
     return *this;
   }
   OutputBuffer& integer(uint64_t v) {
     char* p = room(24);
-    used_ += static_cast<size_t>(std::to_chars(p, p + 24, v).ptr - p);
+    last().used += static_cast<size_t>(std::to_chars(p, p + 24, v).ptr - p);
     return *this;
   }
   // "x y z" with single spaces.
@@ -53,11 +59,11 @@ class OutputBuffer {
     char* p = room(sizeof(T));
     std::memcpy(p, &value, sizeof(T));
     if (!host_is_little_endian()) std::reverse(p, p + sizeof(T));
-    used_ += sizeof(T);
+    last().used += sizeof(T);
     return *this;
   }
   // Formats items [0, count) with emit(buffer, begin, end), on two threads from kParallelItems
-  // items: the second half into a buffer of its own, appended when both are done.
+  // items: the second half into a block of its own, which later writes continue.
   template <class Emit>
   OutputBuffer& items_in_parallel(size_t count, size_t bytes_per_item, Emit emit) {
     if (count < kParallelItems) {
@@ -77,14 +83,28 @@ class OutputBuffer {
     emit(*this, size_t{0}, middle);
     other.join();
     if (failure) std::rethrow_exception(failure);
-    return *this << std::string_view(second.out_.data(), second.used_);
+    for (Block& block : second.blocks_) blocks_.push_back(std::move(block));
+    return *this;
   }
   static constexpr size_t kParallelItems = 50000;
 
-  std::string take() {
-    out_.resize(used_);
-    used_ = 0;
-    return std::move(out_);
+  // The bytes, in order, as a few pieces.
+  std::vector<std::string_view> pieces() const {
+    std::vector<std::string_view> views;
+    for (const Block& block : blocks_) views.emplace_back(block.data.get(), block.used);
+    return views;
+  }
+  size_t size() const {
+    size_t total = 0;
+    for (const Block& block : blocks_) total += block.used;
+    return total;
+  }
+  // The bytes as one string (a copy).
+  std::string str() const {
+    std::string all;
+    all.reserve(size());
+    for (const Block& block : blocks_) all.append(block.data.get(), block.used);
+    return all;
   }
 
  private:
@@ -94,13 +114,35 @@ class OutputBuffer {
     std::memcpy(&first, &one, 1);
     return first == 1;
   }
-  // Room for n more bytes at the end.
-  char* room(size_t n) {
-    if (used_ + n > out_.size()) out_.resize(std::max(out_.size() * 2, used_ + n));
-    return &out_[used_];
+  struct FreeBytes {
+    void operator()(char* p) const { std::free(p); }
+  };
+  struct Block {
+    explicit Block(size_t bytes) : data(allocate(bytes)), capacity(bytes) {}
+    std::unique_ptr<char, FreeBytes> data;
+    size_t used = 0;
+    size_t capacity;
+  };
+  static char* allocate(size_t bytes) {
+    char* p = static_cast<char*>(std::malloc(bytes));
+    if (!p) throw std::bad_alloc();
+    return p;
   }
-  std::string out_;
-  size_t used_ = 0;
+  Block& last() { return blocks_.back(); }
+  // Room for n more bytes at the end. realloc moves large blocks by remapping pages, not copying.
+  char* room(size_t n) {
+    Block& b = last();
+    if (b.used + n > b.capacity) {
+      const size_t grown = std::max(b.capacity * 2, b.used + n);
+      char* p = static_cast<char*>(std::realloc(b.data.get(), grown));
+      if (!p) throw std::bad_alloc();
+      (void)b.data.release();
+      b.data.reset(p);
+      b.capacity = grown;
+    }
+    return b.data.get() + b.used;
+  }
+  std::vector<Block> blocks_;
 };
 
 }  // namespace meshpro

@@ -326,7 +326,7 @@ PolygonSoup parse_ply(std::string_view data, const std::string& name) {
   return soup;
 }
 
-std::string format_ply(const Mesh& mesh) {
+OutputBuffer format_ply(const Mesh& mesh) {
   const bool normals = mesh.has_normals();
   const bool curvature = mesh.has_curvature();
   size_t max_degree = 0;
@@ -361,7 +361,7 @@ std::string format_ply(const Mesh& mesh) {
       out.binary(static_cast<uint32_t>(n));
     mesh.for_each_face_halfedge(f, [&](Index h) { out.binary(static_cast<int32_t>(mesh.to_vertex(h))); });
   }
-  return out.take();
+  return out;
 }
 
 }  // namespace meshpro

@@ -44,7 +44,7 @@ PolygonSoup parse_ray(std::string_view data, const std::string& name) {
   return soup;
 }
 
-std::string format_ray(const Mesh& mesh) {
+OutputBuffer format_ray(const Mesh& mesh) {
   OutputBuffer out(mesh.num_vertices() * 80 + mesh.num_faces() * 40);
   const bool normals = mesh.has_normals();
   out << "#vertex_num ";
@@ -67,7 +67,7 @@ std::string format_ray(const Mesh& mesh) {
     });
     out << '\n';
   }
-  return out.take();
+  return out;
 }
 
 }  // namespace meshpro

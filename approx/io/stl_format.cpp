@@ -105,7 +105,7 @@ PolygonSoup parse_stl(std::string_view data, const std::string& name) {
   return parse_ascii_stl(data, name);
 }
 
-std::string format_stl(const Mesh& mesh) {
+OutputBuffer format_stl(const Mesh& mesh) {
   size_t triangles = 0;
   for (Index f = 0; f < mesh.num_faces(); ++f) triangles += mesh.face_degree(f) - 2;
   OutputBuffer out(kBinaryHeader + triangles * kBinaryTriangle);
@@ -124,7 +124,7 @@ std::string format_stl(const Mesh& mesh) {
       out.binary(uint16_t{0});
     });
   }
-  return out.take();
+  return out;
 }
 
 }  // namespace meshpro

@@ -131,7 +131,7 @@ TEST(RoundTrip, NormalsAndCurvatureAreWrittenWhereTheFormatCarriesThem) {
     ASSERT_TRUE(back.has_normals()) << ext;
     for (Index v = 0; v < m.num_vertices(); ++v) ASSERT_EQ(back.attributes().normals[v], m.attributes().normals[v]);
   }
-  const std::string ply = format_ply(m);
+  const std::string ply = format_ply(m).str();
   EXPECT_NE(ply.find("property double curvature"), std::string::npos);
 }
 
@@ -348,7 +348,7 @@ TEST(StlReader, AsciiIsWelded) {
 
 TEST(StlReader, BinaryThatStartsWithSolidIsStillBinary) {
   Mesh m = read_mesh(mesh_path("cos426/tetra.off"));
-  std::string data = format_stl(m);
+  std::string data = format_stl(m).str();
   std::memcpy(&data[0], "solid ", 6);
   const Mesh back = Mesh::from_soup(parse_stl(data, "t.stl"));
   EXPECT_EQ(back.num_faces(), 4u);
@@ -483,7 +483,7 @@ TEST(Writing, FailedWriteLeavesTheOldFileUntouched) {
 }
 
 TEST(Writing, OffIsCompactAndReadable) {
-  const std::string text = format_off(read_mesh(mesh_path("cos426/tetra.off")));
+  const std::string text = format_off(read_mesh(mesh_path("cos426/tetra.off"))).str();
   EXPECT_EQ(text.substr(0, 4), "OFF\n");
   EXPECT_EQ(Mesh::from_soup(parse_off(text, "x")).num_faces(), 4u);
 }
