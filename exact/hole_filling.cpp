@@ -6,6 +6,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <unordered_set>
@@ -93,18 +94,23 @@ void remesh_patches(SurfaceMesh& sm, const std::vector<std::vector<SurfaceMesh::
 // The faces within kRings rings of a hole's rim: all that filling, refining, fairing (whose
 // bi-Laplacian reaches two rings past the patch) and remeshing the patch read or change.
 constexpr int kRings = 3;
-std::vector<char> surroundings_of_holes(const Mesh& mesh) {
+// In face order, as a list: the surroundings are a few hundred faces of a million.
+std::vector<Index> surroundings_of_holes(const Mesh& mesh) {
   std::vector<char> near_vertex(mesh.num_vertices(), 0), near_face(mesh.num_faces(), 0);
+  std::vector<Index> faces;
   std::vector<Index> frontier;
-  for (Index v = 0; v < mesh.num_vertices(); ++v)
-    if (mesh.is_boundary_vertex(v)) near_vertex[v] = 1, frontier.push_back(v);
+  // The rim vertices, from one pass over the halfedges.
+  for (Index h = 0; h < mesh.num_halfedges(); ++h)
+    if (const Index v = mesh.to_vertex(h); mesh.is_boundary_halfedge(h) && !near_vertex[v])
+      near_vertex[v] = 1, frontier.push_back(v);
   for (int ring = 0; ring < kRings; ++ring) {
     std::vector<Index> next;
     for (Index v : frontier) {
       const Index start = mesh.vertex_halfedge(v);
       Index h = start;
       do {
-        if (mesh.face(h) != kInvalid) near_face[mesh.face(h)] = 1;
+        const Index f = mesh.face(h);
+        if (f != kInvalid && !near_face[f]) near_face[f] = 1, faces.push_back(f);
         const Index w = mesh.to_vertex(h);
         if (!near_vertex[w]) near_vertex[w] = 1, next.push_back(w);
         h = mesh.next(Mesh::opposite(h));
@@ -112,33 +118,39 @@ std::vector<char> surroundings_of_holes(const Mesh& mesh) {
     }
     frontier.swap(next);
   }
-  return near_face;
+  std::sort(faces.begin(), faces.end());
+  return faces;
 }
 
-HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
+// What one filling adds: points (numbered after the mesh's vertices) and triangles.
+struct Patches {
+  std::vector<Vec3> points;
+  std::vector<std::array<Index, 3>> triangles;
   HoleFillingReport report;
+};
+
+Patches make_patches(const Mesh& mesh, bool allow_fairing) {
+  Patches result;
+  HoleFillingReport& report = result.report;
   // Only the holes' surroundings become a CGAL mesh; the rest is passed through.
-  const std::vector<char> near_face = surroundings_of_holes(mesh);
+  const std::vector<Index> near_faces = surroundings_of_holes(mesh);
   SurfaceMesh sm;
   std::vector<SurfaceMesh::Vertex_index> vertex(mesh.num_vertices());
   std::vector<Index> original_of;  // sm vertex -> mesh vertex, for the surroundings' vertices
-  for (Index f = 0; f < mesh.num_faces(); ++f)
-    if (near_face[f])
-      mesh.for_each_face_halfedge(f, [&](Index h) {
-        const Index v = mesh.to_vertex(h);
-        if (vertex[v] != SurfaceMesh::null_vertex()) return;
-        const Vec3& p = mesh.position(v);
-        vertex[v] = sm.add_vertex(Kernel::Point_3(p.x, p.y, p.z));
-        original_of.push_back(v);
-      });
+  for (const Index f : near_faces)
+    mesh.for_each_face_halfedge(f, [&](Index h) {
+      const Index v = mesh.to_vertex(h);
+      if (vertex[v] != SurfaceMesh::null_vertex()) return;
+      const Vec3& p = mesh.position(v);
+      vertex[v] = sm.add_vertex(Kernel::Point_3(p.x, p.y, p.z));
+      original_of.push_back(v);
+    });
   std::unordered_set<uint64_t> edges;
   const auto key = [](Index u, Index w) { return u < w ? (uint64_t{u} << 32) | w : (uint64_t{w} << 32) | u; };
-  for (Index f = 0; f < mesh.num_faces(); ++f)
-    if (near_face[f])
-      mesh.for_each_face_halfedge(f, [&](Index h) { edges.insert(key(mesh.from_vertex(h), mesh.to_vertex(h))); });
+  for (const Index f : near_faces)
+    mesh.for_each_face_halfedge(f, [&](Index h) { edges.insert(key(mesh.from_vertex(h), mesh.to_vertex(h))); });
   std::vector<Index> corners;
-  for (Index f = 0; f < mesh.num_faces(); ++f) {
-    if (!near_face[f]) continue;
+  for (const Index f : near_faces) {
     corners.clear();
     mesh.for_each_face_halfedge(f, [&](Index h) { corners.push_back(mesh.to_vertex(h)); });
     // Fanned from a corner whose diagonals are no edges already (on a face that is not convex a
@@ -191,31 +203,47 @@ HoleFillingReport fill(Mesh& mesh, bool allow_fairing) {
   }
   remesh_patches(sm, patches);
   sm.collect_garbage();  // the surroundings' vertices stay first, in order
-  // The mesh as it was, plus the patches' faces and vertices.
-  PolygonSoup soup = mesh.to_soup();
-  std::vector<uint32_t> index(sm.number_of_vertices());
+  // The patches' points after the mesh's vertices, in the order CGAL holds them.
+  std::vector<Index> index(sm.number_of_vertices());
   for (auto v : sm.vertices()) {
     if (size_t(v) < original_of.size()) {
       index[v] = original_of[v];
       continue;
     }
     const auto& p = sm.point(v);
-    index[v] = static_cast<uint32_t>(soup.points.size());
-    soup.points.push_back({p.x(), p.y(), p.z()});
+    index[v] = static_cast<Index>(mesh.num_vertices() + result.points.size());
+    result.points.push_back({p.x(), p.y(), p.z()});
   }
-  size_t added_faces = 0;
   for (auto f : sm.faces()) {
     if (size_t(f) < original_faces) continue;  // the surroundings' own (fanned) faces
-    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) soup.face_vertices.push_back(index[v]);
-    soup.close_face();
-    ++added_faces;
+    std::array<Index, 3> triangle;
+    size_t n = 0;
+    for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) triangle[n++ % 3] = index[v];
+    if (n != 3) throw PreconditionError("-fixholes: CGAL's hole filler made a face of " + std::to_string(n) + " sides");
+    result.triangles.push_back(triangle);
   }
-  report.faces_added = added_faces;
-  report.vertices_added = sm.number_of_vertices() - original_of.size();
-  // The repairing build: a patch that only doubles a face (the hole of a lone triangle) is
-  // dropped as a duplicate, and the hole stays open, to be refused.
-  mesh = Mesh::from_soup(soup, nullptr, /*points_distinct=*/true);
-  return report;
+  report.faces_added = result.triangles.size();
+  report.vertices_added = result.points.size();
+  return result;
+}
+
+// The mesh as it was plus the patches, through the repairing build: a patch that only doubles a
+// face (the hole of a lone triangle) is dropped as a duplicate, and the hole stays open, to be
+// refused. For patches that do not fit the borders as they are (see Mesh::close_borders).
+Mesh rebuilt_with(const Mesh& mesh, const Patches& patches) {
+  PolygonSoup soup = mesh.to_soup();
+  soup.points.insert(soup.points.end(), patches.points.begin(), patches.points.end());
+  for (const auto& t : patches.triangles) {
+    soup.face_vertices.insert(soup.face_vertices.end(), t.begin(), t.end());
+    soup.close_face();
+  }
+  return Mesh::from_soup(soup, nullptr, /*points_distinct=*/true);
+}
+
+HoleFillingReport fill_by_rebuilding(Mesh& mesh, bool allow_fairing) {
+  const Patches patches = make_patches(mesh, allow_fairing);
+  mesh = rebuilt_with(mesh, patches);
+  return patches.report;
 }
 
 // The faces with a corner on a rim vertex of the input or on a vertex the filling added (beyond
@@ -230,26 +258,60 @@ std::vector<char> faces_at_rims(const Mesh& mesh, const std::vector<char>& rim) 
     });
   return near;
 }
+
+// Whether any face from `first_new` on crosses another face. The faces before it are the input's,
+// unchanged, so crossings among them are the input's own.
+bool new_faces_cross(const Mesh& mesh, size_t first_new) {
+  std::vector<char> added(mesh.num_faces(), 0);
+  std::fill(added.begin() + static_cast<std::ptrdiff_t>(first_new), added.end(), 1);
+  return !self_intersecting_face_pairs(mesh, added).empty();
+}
+
+// The usual case, in place: the patches fit the borders, so only their faces are new and only
+// crossings with them need a search. False, with the mesh unchanged, when the patches do not fit
+// or leave it open.
+bool fill_in_place(Mesh& mesh, HoleFillingReport& report) {
+  Patches patches = make_patches(mesh, true);
+  auto closing = mesh.close_borders(patches.points, patches.triangles);
+  if (!closing) return false;
+  // Faired patches of neighbouring holes can bulge into one another (a band cut out of a sphere);
+  // then every patch is made without fairing.
+  if (patches.report.holes > patches.report.planar && new_faces_cross(mesh, closing->faces)) {
+    mesh.reopen_borders(*closing);
+    patches = make_patches(mesh, false);
+    closing = mesh.close_borders(patches.points, patches.triangles);
+    if (!closing) return false;
+  }
+  if (!mesh.is_closed()) {
+    mesh.reopen_borders(*closing);
+    return false;
+  }
+  report = patches.report;
+  return true;
+}
 }  // namespace
 
 HoleFillingReport fill_holes(Mesh& mesh) {
   if (mesh.is_closed()) return {};
+  HoleFillingReport report;
+  if (fill_in_place(mesh, report)) return report;
+  // Patches that meet the mesh where it has no border to take (a rim through a vertex where two
+  // fans meet) go through the repairing build, on a copy kept until the result is known closed.
   Mesh filled = mesh;
-  HoleFillingReport report = fill(filled, true);
-  // Faired patches of neighbouring holes can bulge into one another (a band cut out of a sphere);
-  // then every patch is made without fairing. Only crossings at the rims can have changed.
+  report = fill_by_rebuilding(filled, true);
+  // Only crossings at the rims can have changed.
   std::vector<char> rim(mesh.num_vertices(), 0);
   for (Index v = 0; v < mesh.num_vertices(); ++v) rim[v] = mesh.is_boundary_vertex(v);
   if (self_intersecting_face_pairs(filled, faces_at_rims(filled, rim)).size() >
       self_intersecting_face_pairs(mesh, faces_at_rims(mesh, rim)).size()) {
     filled = mesh;
-    report = fill(filled, false);
+    report = fill_by_rebuilding(filled, false);
   }
   // A patch can meet the rest of the mesh in an edge or a vertex that already had its faces (a rim
   // through a vertex where two fans meet); rebuilding then splits it apart, which opens new, smaller
   // loops. Those are filled in turn, unfaired.
   for (int round = 0; round < 3 && !filled.is_closed(); ++round) {
-    const HoleFillingReport more = fill(filled, false);
+    const HoleFillingReport more = fill_by_rebuilding(filled, false);
     report.holes += more.holes;
     report.faces_added += more.faces_added;
     report.vertices_added += more.vertices_added;

@@ -20,7 +20,10 @@ struct HoleFillingReport {
 };
 
 // Fills every hole; the result is closed, checked: when loops remain after four rounds, throws
-// PreconditionError and leaves the mesh as it was. A planar rim gets a planar patch (triangulated and
+// PreconditionError and leaves the mesh as it was. Only the holes' surroundings are converted, and
+// the patches are added in place (every input face and vertex keeps its index), so the cost
+// follows the holes, not the mesh; patches that meet the mesh where it has no border to take go
+// through the repairing build instead. A planar rim gets a planar patch (triangulated and
 // refined, not faired). Holes with islands fill each loop on its own.
 HoleFillingReport fill_holes(Mesh& mesh);
 

@@ -39,17 +39,23 @@ bool triangles_intersect(const std::vector<Point>& points, const SoupTriangle& a
 // kept when a cell its box covers holds one. Rounding moves few vertices, so the search then welds,
 // tests and boxes the faces near them instead of every face of the mesh.
 std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect) {
-  std::vector<CGAL::Bbox_3> box(mesh.num_faces());
+  // Boxes are made as they are needed, not stored: on a million faces with a few suspects an array
+  // of them costs more than the whole search.
+  const auto box_of = [&](Index f) {
+    CGAL::Bbox_3 box;
+    mesh.for_each_face_halfedge(f, [&](Index h) {
+      const Vec3& p = mesh.position(mesh.to_vertex(h));
+      box += CGAL::Bbox_3(p.x, p.y, p.z, p.x, p.y, p.z);
+    });
+    return box;
+  };
   CGAL::Bbox_3 suspects;  // empty
   double cell = 0;
   for (Index f = 0; f < mesh.num_faces(); ++f) {
-    mesh.for_each_face_halfedge(f, [&](Index h) {
-      const Vec3& p = mesh.position(mesh.to_vertex(h));
-      box[f] += CGAL::Bbox_3(p.x, p.y, p.z, p.x, p.y, p.z);
-    });
     if (!suspect[f]) continue;
-    suspects += box[f];
-    for (int axis = 0; axis < 3; ++axis) cell = std::max(cell, box[f].max(axis) - box[f].min(axis));
+    const CGAL::Bbox_3 box = box_of(f);
+    suspects += box;
+    for (int axis = 0; axis < 3; ++axis) cell = std::max(cell, box.max(axis) - box.min(axis));
   }
   std::vector<char> all(mesh.num_faces(), 1);
   // Point-sized suspects, or a grid too fine to index: no narrowing.
@@ -77,17 +83,28 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
   std::unordered_set<GridCell, GridCellHash> occupied;
   // A suspect box is at most a cell wide: 2 cells per axis, 3 where the division rounds up.
   for (Index f = 0; f < mesh.num_faces(); ++f)
-    if (suspect[f] && !for_each_cell(box[f], 27, [&](const GridCell& c) { occupied.insert(c); })) return all;
+    if (suspect[f] && !for_each_cell(box_of(f), 27, [&](const GridCell& c) { occupied.insert(c); })) return all;
+  // The sides of the suspects' box each vertex lies beyond, a bit per side: a face whose corners
+  // are all beyond one side misses the box, decided from a byte per corner instead of its box.
+  std::vector<uint8_t> beyond(mesh.num_vertices());
+  for (Index v = 0; v < mesh.num_vertices(); ++v) {
+    const Vec3& p = mesh.position(v);
+    beyond[v] = uint8_t((p.x < suspects.xmin()) | (p.x > suspects.xmax()) << 1 | (p.y < suspects.ymin()) << 2 |
+                        (p.y > suspects.ymax()) << 3 | (p.z < suspects.zmin()) << 4 | (p.z > suspects.zmax()) << 5);
+  }
   std::vector<char> near(mesh.num_faces(), 0);
   for (Index f = 0; f < mesh.num_faces(); ++f) {
     if (suspect[f]) {
       near[f] = 1;
       continue;
     }
-    if (!CGAL::do_overlap(box[f], suspects)) continue;
+    uint8_t all_beyond = 0x3f;
+    mesh.for_each_face_halfedge(f, [&](Index h) { all_beyond &= beyond[mesh.to_vertex(h)]; });
+    if (all_beyond) continue;
+    const CGAL::Bbox_3 box = box_of(f);
     bool found = false;
     // A face much larger than a cell is kept rather than visited cell by cell.
-    if (!for_each_cell(box[f], 512, [&](const GridCell& c) { found = found || occupied.count(c) > 0; })) found = true;
+    if (!for_each_cell(box, 512, [&](const GridCell& c) { found = found || occupied.count(c) > 0; })) found = true;
     near[f] = found;
   }
   return near;

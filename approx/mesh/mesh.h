@@ -9,6 +9,7 @@
 // Invariants after construction: every edge has at most two faces, every vertex has a single
 // fan of faces, orientation is consistent across every interior edge, and the outgoing halfedge
 // of a boundary vertex is a boundary halfedge. Isolated vertices are kept (they have no halfedge).
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -172,6 +173,21 @@ class Mesh {
   bool has_garbage() const { return has_garbage_; }
   // Drops deleted elements and renumbers the rest in their order.
   void garbage_collection();
+
+  // Closing holes in place: `points` become vertices num_vertices(), num_vertices() + 1, ...; each
+  // of `triangles` (corners among old and new vertices) becomes a face, appended in order. The
+  // triangles must fit the borders exactly: each edge of theirs is a border halfedge of the mesh in
+  // the triangle's direction, or a new edge that two of them use in opposite directions; they take
+  // whole border loops, double no existing triangle, and leave every vertex a single fan. Then the
+  // mesh is changed and the returned record can undo it; otherwise nullopt, the mesh unchanged.
+  struct BorderClosing {
+    size_t vertices = 0, halfedges = 0, faces = 0;  // the counts before
+    std::vector<std::array<Index, 3>> claimed;      // border halfedges taken: {h, next, prev} before
+  };
+  std::optional<BorderClosing> close_borders(const std::vector<Vec3>& points,
+                                             const std::vector<std::array<Index, 3>>& triangles);
+  // Removes what close_borders added, restoring the borders (no other edit in between).
+  void reopen_borders(const BorderClosing& closing);
 
   // Attributes computed by analysis (or read from the file), valid while version() is unchanged.
   struct VertexAttributes {

@@ -1,5 +1,7 @@
-// The Euler operations of Mesh (split_edge, insert_edge, collapse_edge) and garbage collection.
+// The Euler operations of Mesh (split_edge, insert_edge, collapse_edge), garbage collection, and
+// closing border loops with given faces in place (close_borders).
 #include <algorithm>
+#include <unordered_map>
 
 #include "approx/mesh/mesh.h"
 
@@ -269,6 +271,136 @@ void Mesh::garbage_collection() {
   face_deleted_.clear();
   edge_deleted_.clear();
   has_garbage_ = false;
+  ++version_;
+}
+
+namespace {
+uint64_t directed_key(Index from, Index to) { return (uint64_t{from} << 32) | to; }
+}  // namespace
+
+std::optional<Mesh::BorderClosing> Mesh::close_borders(const std::vector<Vec3>& points,
+                                                       const std::vector<std::array<Index, 3>>& triangles) {
+  if (has_garbage_) return std::nullopt;
+  const size_t old_vertices = num_vertices(), old_halfedges = num_halfedges();
+  const size_t all_vertices = old_vertices + points.size();
+  // The plan, checked in full before anything changes: the halfedge of each triangle side, and the
+  // halfedge that will follow each taken or new one.
+  std::vector<Index> side(3 * triangles.size());
+  std::unordered_map<Index, Index> claimed_next;  // border halfedge taken -> its next in the new face
+  std::unordered_map<uint64_t, Index> new_halfedge;
+  std::vector<Index> new_to, new_next;  // per new halfedge (index - old_halfedges)
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const auto& c = triangles[t];
+    for (int k = 0; k < 3; ++k)
+      if (c[k] >= all_vertices || c[k] == c[(k + 1) % 3]) return std::nullopt;
+    for (int k = 0; k < 3; ++k) {
+      const Index from = c[k], to = c[(k + 1) % 3];
+      Index h = from < old_vertices && to < old_vertices ? find_halfedge(from, to) : kInvalid;
+      if (h != kInvalid) {
+        if (face_[h] != kInvalid || !claimed_next.emplace(h, kInvalid).second) return std::nullopt;
+      } else if (const auto it = new_halfedge.find(directed_key(from, to)); it != new_halfedge.end()) {
+        h = it->second;
+        if (new_next[h - old_halfedges] != kInvalid) return std::nullopt;  // used twice one way
+      } else {
+        h = static_cast<Index>(old_halfedges + new_to.size());
+        new_to.push_back(to), new_to.push_back(from);
+        new_next.resize(new_to.size(), kInvalid);
+        new_halfedge.emplace(directed_key(from, to), h);
+        new_halfedge.emplace(directed_key(to, from), h ^ 1u);
+      }
+      side[3 * t + k] = h;
+      // Marks the side used; the real next is filled in below.
+      if (h >= old_halfedges) new_next[h - old_halfedges] = h;
+    }
+  }
+  for (size_t t = 0; t < triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const Index h = side[3 * t + k], following = side[3 * t + (k + 1) % 3];
+      (h >= old_halfedges ? new_next[h - old_halfedges] : claimed_next[h]) = following;
+    }
+  const auto next_after = [&](Index h) {
+    if (h >= old_halfedges) return new_next[h - old_halfedges];
+    const auto it = claimed_next.find(h);
+    return it == claimed_next.end() ? next_[h] : it->second;
+  };
+  const auto to_after = [&](Index h) { return h >= old_halfedges ? new_to[h - old_halfedges] : to_vertex_[h]; };
+  for (const Index next : new_next)
+    if (next == kInvalid) return std::nullopt;  // a new edge with one side open
+  std::unordered_map<Index, size_t> new_outgoing;
+  std::unordered_map<Index, Index> first_outgoing;
+  for (size_t i = 0; i < new_to.size(); ++i) {
+    const Index h = static_cast<Index>(old_halfedges + i), from = to_after(h ^ 1u);
+    ++new_outgoing[from];
+    first_outgoing.emplace(from, h);
+  }
+  for (const auto& [h, following] : claimed_next) {
+    if (!claimed_next.count(next_[h])) return std::nullopt;  // a loop taken only in part
+    // A triangle on three taken sides whose other sides are one triangle would double it.
+    const Index last = following < old_halfedges ? next_after(following) : kInvalid;
+    if (last < old_halfedges && face_[h ^ 1u] != kInvalid && face_[following ^ 1u] == face_[h ^ 1u] &&
+        face_[last ^ 1u] == face_[h ^ 1u] && face_degree(face_[h ^ 1u]) == 3)
+      return std::nullopt;
+    new_outgoing.emplace(to_vertex_[h ^ 1u], 0);
+  }
+  // Every vertex touched stays one fan: walking around it after the change meets all its
+  // outgoing halfedges, old and new.
+  for (const auto& [v, added] : new_outgoing) {
+    size_t expected = added;
+    const Index start = v < old_vertices ? vertex_halfedge_[v] : first_outgoing.at(v);
+    if (start == kInvalid) return std::nullopt;  // an isolated vertex: which fan is unknown
+    if (v < old_vertices) {
+      Index h = start;
+      do ++expected, h = next_[h ^ 1u];
+      while (h != start);
+    }
+    size_t met = 0;
+    Index h = start;
+    do ++met, h = next_after(h ^ 1u);
+    while (h != start && met <= expected);
+    if (met != expected) return std::nullopt;
+  }
+  for (Index v = static_cast<Index>(old_vertices); v < all_vertices; ++v)
+    if (!first_outgoing.count(v)) return std::nullopt;  // a point no triangle uses
+
+  BorderClosing closing{old_vertices, old_halfedges, num_faces(), {}};
+  for (const auto& entry : claimed_next)
+    closing.claimed.push_back({entry.first, next_[entry.first], prev_[entry.first]});
+  positions_.insert(positions_.end(), points.begin(), points.end());
+  for (Index v = static_cast<Index>(old_vertices); v < all_vertices; ++v) vertex_halfedge_.push_back(first_outgoing[v]);
+  to_vertex_.insert(to_vertex_.end(), new_to.begin(), new_to.end());
+  next_.resize(to_vertex_.size());
+  prev_.resize(to_vertex_.size());
+  face_.resize(to_vertex_.size());
+  for (size_t t = 0; t < triangles.size(); ++t) {
+    const Index f = static_cast<Index>(face_halfedge_.size());
+    face_halfedge_.push_back(side[3 * t]);
+    for (int k = 0; k < 3; ++k) {
+      const Index h = side[3 * t + k], following = side[3 * t + (k + 1) % 3];
+      face_[h] = f;
+      next_[h] = following;
+      prev_[following] = h;
+    }
+  }
+  if (!vertex_deleted_.empty()) vertex_deleted_.resize(num_vertices(), 0);
+  if (!face_deleted_.empty()) face_deleted_.resize(num_faces(), 0);
+  if (!edge_deleted_.empty()) edge_deleted_.resize(num_edges(), 0);
+  ++version_;
+  return closing;
+}
+
+void Mesh::reopen_borders(const BorderClosing& closing) {
+  positions_.resize(closing.vertices);
+  vertex_halfedge_.resize(closing.vertices);
+  to_vertex_.resize(closing.halfedges);
+  next_.resize(closing.halfedges);
+  prev_.resize(closing.halfedges);
+  face_.resize(closing.halfedges);
+  face_halfedge_.resize(closing.faces);
+  for (const auto& [h, old_next, old_prev] : closing.claimed)
+    face_[h] = kInvalid, next_[h] = old_next, prev_[h] = old_prev;
+  if (!vertex_deleted_.empty()) vertex_deleted_.resize(num_vertices());
+  if (!face_deleted_.empty()) face_deleted_.resize(num_faces());
+  if (!edge_deleted_.empty()) edge_deleted_.resize(num_edges());
   ++version_;
 }
 

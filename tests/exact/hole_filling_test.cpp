@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "approx/analysis/normals_curvature.h"
@@ -118,6 +119,24 @@ TEST(FillHoles, NonPlanarRimsAndIslands) {
   expect_filled(without(sphere, [](const Vec3& c) { return c.z > 0.4 + 0.4 * c.x * c.y; }), 1, 5);
   // A band removed: the cap above it is an island inside the hole; each loop fills.
   expect_filled(without(sphere, [](const Vec3& c) { return c.z > 0.2 && c.z < 0.5; }), 2, 5);
+}
+
+// The patches are added in place: every face and vertex of the input is kept as it was, with its
+// index, and only faces and vertices after them are new.
+TEST(FillHoles, KeepsEveryInputFaceAndVertexWithItsIndex) {
+  const Mesh holed = without(geodesic_sphere(16), [](const Vec3& c) { return c.z > 0.5 || c.z < -0.7; });
+  Mesh m = holed;
+  const HoleFillingReport r = fill_holes(m);
+  EXPECT_EQ(r.holes, 2u);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_TRUE(m.is_closed());
+  EXPECT_EQ(m.num_faces(), holed.num_faces() + r.faces_added);
+  EXPECT_EQ(m.num_vertices(), holed.num_vertices() + r.vertices_added);
+  for (Index v = 0; v < holed.num_vertices(); ++v) ASSERT_EQ(m.position(v), holed.position(v));
+  const PolygonSoup before = holed.to_soup(), after = m.to_soup();
+  ASSERT_GE(after.face_vertices.size(), before.face_vertices.size());
+  EXPECT_TRUE(std::equal(before.face_vertices.begin(), before.face_vertices.end(), after.face_vertices.begin()));
+  EXPECT_EQ(count_self_intersections(m), 0u);
 }
 
 TEST(FillHoles, QuadMeshWithThreeHoles) { expect_filled(read_mesh(mesh_path("real/holes/hole_capsule.off")), 3, 5); }

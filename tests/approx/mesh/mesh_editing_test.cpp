@@ -1,5 +1,6 @@
 // The mesh's Euler operations: split_edge, insert_edge, collapse_edge with its link condition,
-// and garbage collection, checked by exact counts, positions and the full structural check.
+// garbage collection, and close_borders / reopen_borders, checked by exact counts, positions and
+// the full structural check.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -142,6 +143,71 @@ TEST(MeshEditing, ManyCollapsesOnASphereKeepItAClosedManifoldSphere) {
   EXPECT_EQ(m.num_faces(), 1280u - 400u);
   EXPECT_TRUE(m.is_closed());
   EXPECT_EQ(report_mesh(m).euler_characteristic, 2);
+}
+
+// The octahedron without its two faces at vertex 5's side 0-2 and 2-1: an open mesh with one
+// border loop 2 -> 0 -> 5 -> 1 -> 2 (face order kept).
+Mesh octahedron_without_two_faces() {
+  return Mesh::from_soup(soup_of({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
+                                 {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {3, 1, 5}, {0, 3, 5}}));
+}
+
+TEST(MeshEditing, CloseBordersWithTheMissingFacesGivesTheClosedOctahedron) {
+  Mesh m = octahedron_without_two_faces();
+  ASSERT_FALSE(m.is_closed());
+  const auto closing = m.close_borders({}, {{2, 0, 5}, {1, 2, 5}});
+  ASSERT_TRUE(closing.has_value());
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_TRUE(m.is_closed());
+  EXPECT_EQ(m.num_faces(), 8u);
+  EXPECT_EQ(m.num_edges(), 12u);
+  EXPECT_EQ(corners(m, 6), (std::vector<Index>{0, 5, 2}));
+  EXPECT_EQ(report_mesh(m).euler_characteristic, 2);
+}
+
+TEST(MeshEditing, CloseBordersWithANewCentreVertexAndReopenRestoresTheMesh) {
+  Mesh m = octahedron_without_two_faces();
+  const Mesh before = m;
+  // A new vertex 6 in the hole, fanned to the four rim vertices.
+  const auto closing = m.close_borders({{0.2, 0.2, -0.6}}, {{2, 0, 6}, {0, 5, 6}, {5, 1, 6}, {1, 2, 6}});
+  ASSERT_TRUE(closing.has_value());
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_TRUE(m.is_closed());
+  EXPECT_EQ(m.num_vertices(), 7u);
+  EXPECT_EQ(m.num_faces(), 10u);
+  EXPECT_EQ(m.position(6), (Vec3{0.2, 0.2, -0.6}));
+  EXPECT_EQ(report_mesh(m).euler_characteristic, 2);
+  m.reopen_borders(*closing);
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(m.to_soup().face_vertices, before.to_soup().face_vertices);
+  EXPECT_EQ(m.num_halfedges(), before.num_halfedges());
+  for (Index h = 0; h < m.num_halfedges(); ++h) {
+    EXPECT_EQ(m.next(h), before.next(h));
+    EXPECT_EQ(m.face(h), before.face(h));
+  }
+}
+
+TEST(MeshEditing, CloseBordersRefusesFacesThatDoNotFitTheBorder) {
+  Mesh m = octahedron_without_two_faces();
+  const Mesh before = m;
+  // Against the border's direction (the loop reversed).
+  EXPECT_FALSE(m.close_borders({}, {{0, 2, 5}, {2, 1, 5}}).has_value());
+  // Only part of the loop: the border would be cut in two.
+  EXPECT_FALSE(m.close_borders({}, {{2, 0, 5}}).has_value());
+  // On a side that already has a face.
+  EXPECT_FALSE(m.close_borders({}, {{2, 0, 4}}).has_value());
+  // A new point no triangle uses, and a corner out of range.
+  EXPECT_FALSE(m.close_borders({{0, 0, 0}}, {{2, 0, 5}, {1, 2, 5}}).has_value());
+  EXPECT_FALSE(m.close_borders({}, {{2, 0, 9}}).has_value());
+  EXPECT_TRUE(is_valid(m));
+  EXPECT_EQ(m.num_faces(), before.num_faces());
+  EXPECT_FALSE(m.is_closed());
+}
+
+TEST(MeshEditing, CloseBordersRefusesToDoubleALoneTriangle) {
+  Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, {{0, 1, 2}}));
+  EXPECT_FALSE(m.close_borders({}, {{0, 2, 1}}).has_value());
+  EXPECT_EQ(m.num_faces(), 1u);
 }
 
 }  // namespace
