@@ -83,17 +83,18 @@ else
 
   # The booleans' peers that run as programs of their own, on the pairs bench_peers wrote. Blender's
   # output is checked by meshpro's exact checks (-infojson), as meshpro checks its own.
+  # (Python's code starts at column 0: python3 -c refuses an indented first line.)
   validity() {
     "$bin/meshpro" "$1" /dev/null -infojson 2>&1 >/dev/null | /usr/bin/python3 -c '
-  import json, sys
-  r = json.loads(sys.stdin.readline())
-  read = r.get("repairs_on_reading", {})
-  parts = ["closed" if r["closed"] and r["boundary_edges"] == 0 else "open (%d boundary edges)" % r["boundary_edges"]]
-  for key, what in (("split_nonmanifold_edges", "non-manifold edges"), ("self_intersections", "crossing face pairs"),
-                    ("zero_area_faces", "zero-area faces"), ("dropped_degenerate_faces", "faces with a repeated corner")):
-      value = read.get(key, r.get(key, 0))
-      if value: parts.append("%d %s" % (value, what))
-  print("; ".join(parts))'
+import json, sys
+r = json.loads(sys.stdin.readline())
+read = r.get("repairs_on_reading", {})
+parts = ["closed" if r["closed"] and r["boundary_edges"] == 0 else "open (%d boundary edges)" % r["boundary_edges"]]
+for key, what in (("split_nonmanifold_edges", "non-manifold edges"), ("self_intersections", "crossing face pairs"),
+                  ("zero_area_faces", "zero-area faces"), ("dropped_degenerate_faces", "faces with a repeated corner")):
+    value = read.get(key, r.get(key, 0))
+    if value: parts.append("%d %s" % (value, what))
+print("; ".join(parts))'
   }
   have_node=""
   [ -f "$manifold/manifold.js" ] && command -v node > /dev/null && have_node=1
