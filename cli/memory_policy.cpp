@@ -12,6 +12,9 @@ namespace meshpro {
 void apply_memory_policy(char** argv, bool huge_pages) {
   mallopt(M_MMAP_THRESHOLD, 1 << 30);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  // One arena for every thread: the second thread of a parallel pass would otherwise allocate
+  // in an arena of its own, which gives its memory back and faults it in again on every call.
+  mallopt(M_ARENA_MAX, 1);
   if (!huge_pages) return;
   const char* existing = std::getenv("GLIBC_TUNABLES");
   const std::string tunables = existing ? existing : "";

@@ -1,8 +1,10 @@
 // Mesh::from_soup, the repairing build (MeshFromSoup, one named step per repair), and
 // Mesh::from_closed_manifold_soup, the fast build of soups that need none.
 #include <algorithm>
+#include <exception>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "approx/common/errors.h"
 #include "approx/mesh/mesh.h"
@@ -10,6 +12,8 @@
 namespace meshpro {
 
 namespace {
+// Soups of at least this many points weld on one thread while the other builds the mesh.
+constexpr size_t kOverlappedWeldPoints = size_t{1} << 16;
 
 // Open-addressing hash of exact point coordinates, for merging exact duplicates in O(n).
 class PointWelder {
@@ -17,26 +21,32 @@ class PointWelder {
   explicit PointWelder(size_t n) {
     size_t cap = 16;
     while (cap < 2 * n) cap <<= 1;
-    slots_.assign(cap, kInvalid);
+    slots_.assign(cap, kEmpty);
     mask_ = cap - 1;
   }
   // Returns the index of the first point equal to p, inserting `index` if there is none.
   Index find_or_insert(const std::vector<Vec3>& points, const Vec3& p, Index index) {
-    size_t i = hash(p) & mask_;
+    const size_t h = hash(p);
+    // Each slot holds a point's index and the high bits of its hash: only a point whose bits
+    // agree is read for the comparison, so probing past other points costs no lookup of theirs.
+    const uint64_t tag = uint64_t(h >> 32) << 32;
+    size_t i = h & mask_;
     while (true) {
-      const Index s = slots_[i];
-      if (s == kInvalid) {
-        slots_[i] = index;
+      const uint64_t slot = slots_[i];
+      if (slot == kEmpty) {
+        slots_[i] = tag | index;
         return index;
       }
-      if (points[s] == p) return s;
+      const Index s = static_cast<Index>(slot);
+      if ((slot & ~uint64_t{0xFFFFFFFFu}) == tag && points[s] == p) return s;
       i = (i + 1) & mask_;
     }
   }
 
  private:
   static size_t hash(const Vec3& p) { return Vec3Hash{}(p); }
-  std::vector<Index> slots_;
+  static constexpr uint64_t kEmpty = ~uint64_t{0};
+  std::vector<uint64_t> slots_;
   size_t mask_ = 0;
 };
 
@@ -189,7 +199,45 @@ class MeshFromSoup {
 
   Mesh build(BuildReport* report_out) {
     check_points_finite();
-    weld_duplicate_points();
+    // When no point merges, the soup's own faces are the cleaned faces, unless a face repeats a
+    // corner or names a vertex that does not exist, which the direct build refuses too: so on a
+    // triangle soup it runs on the soup's faces. On a large soup it runs on a second thread while
+    // the points are welded (two memory-bound passes that take about as long), and is kept if no
+    // point merged.
+    const bool has_normals = soup.normals.size() == soup.points.size() && !soup.points.empty();
+    if (!has_normals && soup.face_vertices.size() == 3 * soup.num_faces()) {
+      std::optional<Mesh> direct;
+      if (soup.points.size() >= kOverlappedWeldPoints) {
+        std::vector<Vec3> points = soup.points;
+        std::exception_ptr failure;
+        std::thread other([&] {
+          try {
+            direct = Mesh::build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, /*closed=*/false);
+          } catch (...) {
+            failure = std::current_exception();
+          }
+        });
+        try {
+          weld_duplicate_points();
+        } catch (...) {
+          other.join();
+          throw;
+        }
+        other.join();
+        if (failure) std::rethrow_exception(failure);
+      } else {
+        weld_duplicate_points();
+        if (report.merged_duplicate_vertices == 0)
+          direct = Mesh::build_oriented_manifold(mesh.positions_, soup.face_offsets, soup.face_vertices,
+                                                 /*closed=*/false);
+      }
+      if (direct && report.merged_duplicate_vertices == 0) {
+        if (report_out) *report_out = report;
+        return std::move(*direct);
+      }
+    } else {
+      weld_duplicate_points();
+    }
     clean_faces();
     // Most files need no repair past welding: an oriented manifold of triangles, closed or not, is
     // built directly, the same mesh the steps below would make, in half their time. (Polygons take

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <fstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "approx/analysis/mesh_report.h"
@@ -189,8 +190,9 @@ TEST(OffReader, ErrorsNameTheLine) {
 // Files of 4 MB and more are read on two threads, each half of the bytes on its own: the same
 // soup as the order the file gives, comments, blank lines, colours and CRLF included, and the
 // same first error, with its line, when a record does not read.
-// A large OFF text with comments, blank lines, colours and CRLF, and the soup it holds.
-std::pair<std::string, PolygonSoup> large_off(size_t nv, size_t nf) {
+// A large OFF text with colours and CRLF, and, when `blank_lines`, comments and blank lines between
+// records; and the soup it holds.
+std::pair<std::string, PolygonSoup> large_off(size_t nv, size_t nf, bool blank_lines = true) {
   std::string text = "OFF\n# a large file\n" + std::to_string(nv) + " " + std::to_string(nf) + " 0\n";
   PolygonSoup soup;
   for (size_t i = 0; i < nv; ++i) {
@@ -199,7 +201,7 @@ std::pair<std::string, PolygonSoup> large_off(size_t nv, size_t nf) {
     char line[128];
     std::snprintf(line, sizeof line, "%.17g %.17g %.17g%s\n", p.x, p.y, p.z, i % 1000 == 7 ? " 0.5 0.5 0.5 1\r" : "");
     text += line;
-    if (i % 5000 == 3) text += "\n# between vertices\n   \n";
+    if (blank_lines && i % 5000 == 3) text += "\n# between vertices\n   \n";
   }
   for (size_t f = 0; f < nf; ++f) {
     const uint32_t a = uint32_t(f % nv), b = uint32_t((f * 7 + 1) % nv), c = uint32_t((f * 13 + 2) % nv);
@@ -207,7 +209,7 @@ std::pair<std::string, PolygonSoup> large_off(size_t nv, size_t nf) {
     soup.close_face();
     text +=
         "3 " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + (f % 3 ? "\n" : " 255 0 0\n");
-    if (f % 7000 == 5) text += "# between faces\n\n";
+    if (blank_lines && f % 7000 == 5) text += "# between faces\n\n";
   }
   text += "# trailing lines are not records\n1 2 3\n";
   return {text, soup};
@@ -217,8 +219,10 @@ std::pair<std::string, PolygonSoup> large_off(size_t nv, size_t nf) {
 // soup as the order the file gives, whether the halves split the vertices or the faces, and the
 // same first error, with its line, when a record does not read.
 TEST(OffReader, LargeFilesReadInParallelAsInOrder) {
-  for (const auto& [nv, nf] : {std::pair<size_t, size_t>{80000, 100000}, {20000, 300000}}) {
-    const auto [text, expected] = large_off(nv, nf);
+  for (const auto& [nv, nf, blank_lines] :
+       {std::tuple<size_t, size_t, bool>{80000, 100000, true}, {20000, 300000, true}, {80000, 100000, false}}) {
+    SCOPED_TRACE(std::to_string(nv) + (blank_lines ? " vertices, blank lines" : " vertices, no blank line"));
+    const auto [text, expected] = large_off(nv, nf, blank_lines);
     ASSERT_GE(text.size(), size_t{4} << 20);
     bool parallel = false;
     const PolygonSoup soup = parse_off(text, "large.off", &parallel);

@@ -132,6 +132,47 @@ TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
   EXPECT_TRUE(refused(infinite));
 }
 
+// Large soups weld their points on one thread while the other builds the mesh from the faces as
+// given; that mesh is kept only when no point merged.
+TEST(MeshBuild, LargeSoupsKeepTheDirectBuildOnlyWhenNoPointMerges) {
+  const Mesh sphere = geodesic_sphere(81);  // 65612 vertices: above the size that overlaps the two
+  ASSERT_GE(sphere.num_vertices(), size_t{1} << 16);
+  const PolygonSoup clean = sphere.to_soup();
+  BuildReport report;
+  const Mesh built = Mesh::from_soup(clean, &report);
+  EXPECT_EQ(report.merged_duplicate_vertices, 0u);
+  EXPECT_TRUE(is_valid(built));
+  EXPECT_TRUE(built.is_closed());
+  std::vector<Vec3> points = clean.points;
+  const std::optional<Mesh> direct =
+      Mesh::build_oriented_manifold(points, clean.face_offsets, clean.face_vertices, false);
+  ASSERT_TRUE(direct.has_value());
+  ASSERT_EQ(built.num_halfedges(), direct->num_halfedges());
+  for (Index h = 0; h < built.num_halfedges(); ++h) ASSERT_EQ(built.next(h), direct->next(h)) << h;
+
+  // Every face with points of its own, as STL stores them: the faces alone build an open mesh of
+  // separate triangles, which welding must replace by the closed sphere.
+  PolygonSoup unwelded;
+  for (size_t f = 0; f < clean.num_faces(); ++f) {
+    for (uint32_t c = clean.face_offsets[f]; c < clean.face_offsets[f + 1]; ++c) {
+      unwelded.face_vertices.push_back(static_cast<uint32_t>(unwelded.points.size()));
+      unwelded.points.push_back(clean.points[clean.face_vertices[c]]);
+    }
+    unwelded.close_face();
+  }
+  BuildReport welded_report;
+  const Mesh welded = Mesh::from_soup(unwelded, &welded_report);
+  EXPECT_EQ(welded_report.merged_duplicate_vertices, unwelded.points.size() - sphere.num_vertices());
+  EXPECT_EQ(welded.num_vertices(), sphere.num_vertices());
+  EXPECT_TRUE(welded.is_closed());
+  EXPECT_TRUE(is_valid(welded));
+  // The same corners in the same places (welding numbers the points in the order they first occur).
+  const PolygonSoup back = welded.to_soup();
+  ASSERT_EQ(back.face_vertices.size(), clean.face_vertices.size());
+  for (size_t c = 0; c < back.face_vertices.size(); ++c)
+    ASSERT_EQ(back.points[back.face_vertices[c]], clean.points[clean.face_vertices[c]]) << c;
+}
+
 TEST(MeshBuild, KeepsFaceVertexOrder) {
   const Mesh m = Mesh::from_soup(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}}));
   const PolygonSoup back = m.to_soup();
