@@ -118,10 +118,13 @@ bool parse_records_in_parallel(std::string_view records, const std::string& name
   }
   if (!ok[0] || !ok[1]) return false;
   soup.face_offsets.reserve(nf + 1);
-  soup.face_vertices.reserve(faces[0].corners.size() + faces[1].corners.size());
-  for (const Faces& half : faces) {
-    soup.face_vertices.insert(soup.face_vertices.end(), half.corners.begin(), half.corners.end());
+  for (const Faces& half : faces)
     for (uint32_t size : half.sizes) soup.face_offsets.push_back(soup.face_offsets.back() + size);
+  if (faces[0].corners.empty()) {
+    soup.face_vertices = std::move(faces[1].corners);  // the usual split, inside the vertices: no copy
+  } else {
+    soup.face_vertices = std::move(faces[0].corners);
+    soup.face_vertices.insert(soup.face_vertices.end(), faces[1].corners.begin(), faces[1].corners.end());
   }
   return true;
 }
