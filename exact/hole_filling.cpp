@@ -95,14 +95,12 @@ void remesh_patches(SurfaceMesh& sm, const std::vector<std::vector<SurfaceMesh::
 // bi-Laplacian reaches two rings past the patch) and remeshing the patch read or change.
 constexpr int kRings = 3;
 // In face order, as a list: the surroundings are a few hundred faces of a million.
-std::vector<Index> surroundings_of_holes(const Mesh& mesh) {
+std::vector<Index> surroundings_of_holes(const Mesh& mesh, const std::vector<Index>& border) {
   std::vector<char> near_vertex(mesh.num_vertices(), 0), near_face(mesh.num_faces(), 0);
   std::vector<Index> faces;
   std::vector<Index> frontier;
-  // The rim vertices, from one pass over the halfedges.
-  for (Index h = 0; h < mesh.num_halfedges(); ++h)
-    if (const Index v = mesh.to_vertex(h); mesh.is_boundary_halfedge(h) && !near_vertex[v])
-      near_vertex[v] = 1, frontier.push_back(v);
+  for (const Index h : border)
+    if (const Index v = mesh.to_vertex(h); !near_vertex[v]) near_vertex[v] = 1, frontier.push_back(v);
   for (int ring = 0; ring < kRings; ++ring) {
     std::vector<Index> next;
     for (Index v : frontier) {
@@ -129,11 +127,19 @@ struct Patches {
   HoleFillingReport report;
 };
 
-Patches make_patches(const Mesh& mesh, bool allow_fairing) {
+// The boundary halfedges, from one pass over them all.
+std::vector<Index> border_halfedges(const Mesh& mesh) {
+  std::vector<Index> border;
+  for (Index h = 0; h < mesh.num_halfedges(); ++h)
+    if (mesh.is_boundary_halfedge(h)) border.push_back(h);
+  return border;
+}
+
+Patches make_patches(const Mesh& mesh, const std::vector<Index>& border, bool allow_fairing) {
   Patches result;
   HoleFillingReport& report = result.report;
   // Only the holes' surroundings become a CGAL mesh; the rest is passed through.
-  const std::vector<Index> near_faces = surroundings_of_holes(mesh);
+  const std::vector<Index> near_faces = surroundings_of_holes(mesh, border);
   SurfaceMesh sm;
   std::vector<SurfaceMesh::Vertex_index> vertex(mesh.num_vertices());
   std::vector<Index> original_of;  // sm vertex -> mesh vertex, for the surroundings' vertices
@@ -241,7 +247,7 @@ Mesh rebuilt_with(const Mesh& mesh, const Patches& patches) {
 }
 
 HoleFillingReport fill_by_rebuilding(Mesh& mesh, bool allow_fairing) {
-  const Patches patches = make_patches(mesh, allow_fairing);
+  const Patches patches = make_patches(mesh, border_halfedges(mesh), allow_fairing);
   mesh = rebuilt_with(mesh, patches);
   return patches.report;
 }
@@ -270,19 +276,20 @@ bool new_faces_cross(const Mesh& mesh, size_t first_new) {
 // The usual case, in place: the patches fit the borders, so only their faces are new and only
 // crossings with them need a search. False, with the mesh unchanged, when the patches do not fit
 // or leave it open.
-bool fill_in_place(Mesh& mesh, HoleFillingReport& report) {
-  Patches patches = make_patches(mesh, true);
+bool fill_in_place(Mesh& mesh, const std::vector<Index>& border, HoleFillingReport& report) {
+  Patches patches = make_patches(mesh, border, true);
   auto closing = mesh.close_borders(patches.points, patches.triangles);
   if (!closing) return false;
   // Faired patches of neighbouring holes can bulge into one another (a band cut out of a sphere);
   // then every patch is made without fairing.
   if (patches.report.holes > patches.report.planar && new_faces_cross(mesh, closing->faces)) {
     mesh.reopen_borders(*closing);
-    patches = make_patches(mesh, false);
+    patches = make_patches(mesh, border, false);
     closing = mesh.close_borders(patches.points, patches.triangles);
     if (!closing) return false;
   }
-  if (!mesh.is_closed()) {
+  // Closed when every border halfedge was taken (close_borders takes each at most once).
+  if (closing->claimed.size() != border.size()) {
     mesh.reopen_borders(*closing);
     return false;
   }
@@ -292,9 +299,10 @@ bool fill_in_place(Mesh& mesh, HoleFillingReport& report) {
 }  // namespace
 
 HoleFillingReport fill_holes(Mesh& mesh) {
-  if (mesh.is_closed()) return {};
+  const std::vector<Index> border = border_halfedges(mesh);
+  if (border.empty()) return {};
   HoleFillingReport report;
-  if (fill_in_place(mesh, report)) return report;
+  if (fill_in_place(mesh, border, report)) return report;
   // Patches that meet the mesh where it has no border to take (a rim through a vertex where two
   // fans meet) go through the repairing build, on a copy kept until the result is known closed.
   Mesh filled = mesh;
