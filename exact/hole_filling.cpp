@@ -273,11 +273,11 @@ bool new_faces_cross(const Mesh& mesh, size_t first_new) {
   return !self_intersecting_face_pairs(mesh, added).empty();
 }
 
-// The usual case, in place: the patches fit the borders, so only their faces are new and only
-// crossings with them need a search. False, with the mesh unchanged, when the patches do not fit
-// or leave it open.
-bool fill_in_place(Mesh& mesh, const std::vector<Index>& border, HoleFillingReport& report) {
-  Patches patches = make_patches(mesh, border, true);
+// The usual case, in place: the (faired) patches fit the borders, so only their faces are new and
+// only crossings with them need a search. False, with the mesh unchanged, when the patches do not
+// fit or leave it open.
+bool fill_in_place(Mesh& mesh, const std::vector<Index>& border, const Patches& faired, HoleFillingReport& report) {
+  Patches patches = faired;
   auto closing = mesh.close_borders(patches.points, patches.triangles);
   if (!closing) return false;
   // Faired patches of neighbouring holes can bulge into one another (a band cut out of a sphere);
@@ -301,12 +301,14 @@ bool fill_in_place(Mesh& mesh, const std::vector<Index>& border, HoleFillingRepo
 HoleFillingReport fill_holes(Mesh& mesh) {
   const std::vector<Index> border = border_halfedges(mesh);
   if (border.empty()) return {};
+  const Patches faired = make_patches(mesh, border, true);
   HoleFillingReport report;
-  if (fill_in_place(mesh, border, report)) return report;
+  if (fill_in_place(mesh, border, faired, report)) return report;
   // Patches that meet the mesh where it has no border to take (a rim through a vertex where two
   // fans meet) go through the repairing build, on a copy kept until the result is known closed.
-  Mesh filled = mesh;
-  report = fill_by_rebuilding(filled, true);
+  // The mesh is as it was, so the faired patches made for it serve.
+  Mesh filled = rebuilt_with(mesh, faired);
+  report = faired.report;
   // Only crossings at the rims can have changed.
   std::vector<char> rim(mesh.num_vertices(), 0);
   for (Index v = 0; v < mesh.num_vertices(); ++v) rim[v] = mesh.is_boundary_vertex(v);

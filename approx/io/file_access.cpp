@@ -21,23 +21,22 @@ volatile sig_atomic_t g_has_pending_temporary = 0;
 
 std::string describe_errno() { return std::strerror(errno); }
 
+}  // namespace
+
 bool write_all(int fd, const std::vector<std::string_view>& pieces) {
   for (const std::string_view piece : pieces) {
     const char* p = piece.data();
     size_t left = piece.size();
     while (left > 0) {
       const ssize_t n = ::write(fd, p, left);
-      if (n < 0) {
-        if (errno == EINTR) continue;
-        return false;
-      }
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return false;
       p += n;
       left -= static_cast<size_t>(n);
     }
   }
   return true;
 }
-}  // namespace
 
 FileContents::FileContents(const std::string& path) {
   struct stat st;

@@ -33,6 +33,10 @@ std::string read_file(const std::string& path);
 void write_file_atomically(const std::string& path, const std::vector<std::string_view>& pieces);
 void write_file_atomically(const std::string& path, std::string_view content);
 
+// Writes the pieces to fd in order, retrying short and interrupted writes; false on failure, errno
+// telling why.
+bool write_all(int fd, const std::vector<std::string_view>& pieces);
+
 // Removes the temporary of a write in progress; safe to call from a signal handler.
 void remove_pending_temporary();
 

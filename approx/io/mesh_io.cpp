@@ -117,13 +117,8 @@ void write_mesh(const Mesh& mesh, const std::string& path) {
   const MeshFormat format = format_for_writing(path);
   const OutputBuffer content = format_mesh(mesh, format);
   if (path == "-") {
-    for (const std::string_view piece : content.pieces())
-      for (size_t done = 0; done < piece.size();) {
-        const ssize_t n = ::write(STDOUT_FILENO, piece.data() + done, piece.size() - done);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) throw OutputError(std::string("standard output: write failed: ") + std::strerror(errno));
-        done += static_cast<size_t>(n);
-      }
+    if (!write_all(STDOUT_FILENO, content.pieces()))
+      throw OutputError(std::string("standard output: write failed: ") + std::strerror(errno));
     return;
   }
   write_file_atomically(path, content.pieces());
