@@ -253,6 +253,7 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
       const OutputBuffer text = format_off(context.mesh);
       for (const std::string_view piece : text.pieces()) out << piece;
       out << std::flush;
+      if (!out) throw OutputError("standard output: write failed");
     } else {
       write_mesh(context.mesh, inv.output);
     }

@@ -71,6 +71,16 @@ TEST(Pipeline, DashWritesOffToStandardOutput) {
   EXPECT_EQ(r.out.substr(0, 4), "OFF\n");
 }
 
+TEST(Pipeline, AFailedWriteToStandardOutputIsAnErrorNotSuccess) {
+  std::ostringstream out, err;
+  out.setstate(std::ios::badbit);  // as a full disk or a closed pipe leaves the stream
+  const int code = run_meshpro({mesh_path("cos426/tetra.off"), "-"}, out, err);
+  const std::string message = err.str();
+  EXPECT_NE(code, 0);
+  EXPECT_NE(message.find("standard output: write failed"), std::string::npos) << message;
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 1) << message;
+}
+
 TEST(Pipeline, NonFiniteResultsAreCaughtAndNamed) {
   const std::string out = temp("inf.off");
   std::remove(out.c_str());
