@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <utility>
 #include <vector>
 
 #include "approx/analysis/normals_curvature.h"
@@ -105,22 +106,24 @@ void bench_fill(const Options& options, const std::string& operation, const std:
 void bench_repairs(const Options& options, const std::string& input, const Mesh& sphere) {
   const size_t faces = sphere.num_faces();
   // The same half: CGAL keeps the negative side of its plane, meshpro the positive side of its.
-  // From doubles to doubles, as the pipeline runs it: the exact mesh made, cropped and capped, and
-  // rounded with its check.
-  measure(options, "crop and cap", input, faces, "meshpro", [&] {
-    const double t0 = now();
-    exact::ExactMesh m(sphere);
-    m.free_of_self_intersections = true;
-    exact::crop(m, 0, -0.3, -1, 0.1, true);
-    const Mesh out = exact::round_to_mesh(m, "cropcap");
-    return Sample{seconds_since(t0), out.num_faces()};
-  });
-  measure(options, "crop and cap", input, faces, "CGAL clip_volume", [&] {
-    CgalMesh m = to_cgal(sphere);
-    const double t0 = now();
-    PMP::clip(m, CgalKernel::Plane_3(0, 0.3, 1, -0.1), CGAL::parameters::clip_volume(true));
-    return Sample{seconds_since(t0), m.number_of_faces()};
-  });
+  // From doubles to doubles, as the pipeline runs it: the exact mesh made, cropped (and capped),
+  // and rounded with its check. CGAL's clip of a closed mesh closes it with clip_volume.
+  for (const bool cap : {false, true}) {
+    const std::string operation = cap ? "crop and cap" : "crop";
+    measure(options, operation, input, faces, "meshpro", [&] {
+      const double t0 = now();
+      exact::ExactMesh m(sphere);
+      exact::crop(m, 0, -0.3, -1, 0.1, cap);
+      const Mesh out = exact::round_to_mesh(std::move(m), cap ? "cropcap" : "crop");
+      return Sample{seconds_since(t0), out.num_faces()};
+    });
+    measure(options, operation, input, faces, cap ? "CGAL clip_volume" : "CGAL clip", [&] {
+      CgalMesh m = to_cgal(sphere);
+      const double t0 = now();
+      PMP::clip(m, CgalKernel::Plane_3(0, 0.3, 1, -0.1), CGAL::parameters::clip_volume(cap));
+      return Sample{seconds_since(t0), m.number_of_faces()};
+    });
+  }
   // -info's exact count of crossing face pairs against CGAL's test, both on two threads (the
   // sphere has none, so both search every pair of overlapping boxes).
   measure(options, "count crossing face pairs", input, faces, "meshpro", [&] {

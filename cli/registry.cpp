@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <ostream>
 #include <sstream>
+#include <utility>
 
 #include "cli/operations/families.h"
 #include "exact/boolean.h"
@@ -44,7 +45,9 @@ void settle_exact_mesh(Context& c) {
   if (!c.exact_mesh) return;
   exact::RoundingReport report;
   const auto start = std::chrono::steady_clock::now();
-  c.mesh = exact::round_to_mesh(*c.exact_mesh, c.exact_producer, &report);
+  // Moved out when no one else holds it: a result that rounding left as it was is then not copied.
+  c.mesh = c.exact_mesh.use_count() == 1 ? exact::round_to_mesh(std::move(*c.exact_mesh), c.exact_producer, &report)
+                                         : exact::round_to_mesh(*c.exact_mesh, c.exact_producer, &report);
   c.exact_mesh.reset();
   // Checking what rounding broke can take long on results with many constructed points: say so.
   const std::string summary = report.summary();

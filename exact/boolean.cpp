@@ -37,7 +37,7 @@ std::string point_text(const Point& p) {
 
 void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::string& operand, bool* reoriented) {
   const std::string what = op + ": " + operand;
-  SurfaceMesh& mesh = exact_mesh.impl().mesh;
+  SurfaceMesh& mesh = exact_mesh.impl().surface();
   fan_triangulate(mesh);
   if (reoriented) *reoriented = false;
   if (mesh.is_empty()) return;
@@ -58,7 +58,7 @@ void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::stri
 
 bool closed_in_winding_sense(const ExactMesh& mesh) {
   OpenEdge open;
-  return !find_open_edge({&mesh.impl().mesh}, open);
+  return !find_open_edge({&mesh.impl().surface()}, open);
 }
 
 void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, BooleanReport* report) {
@@ -74,8 +74,8 @@ void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, Bo
 
 void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report) {
   BooleanReport r;
-  SurfaceMesh& first = a.impl().mesh;
-  const SurfaceMesh& second = b.impl().mesh;
+  SurfaceMesh& first = a.impl().surface();
+  const SurfaceMesh& second = b.impl().surface();
   const CellSelection keep = op == BooleanOp::Union          ? CellSelection::Union
                              : op == BooleanOp::Intersection ? CellSelection::Intersection
                                                              : CellSelection::Difference;

@@ -1,18 +1,21 @@
 #include "exact/crop.h"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Mpzf.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <queue>
 #include <stdexcept>
 #include <unordered_map>
 
 #include "approx/common/errors.h"
 #include "exact/exact_mesh_impl.h"
+#include "exact/self_intersections.h"
 
 namespace meshpro::exact {
 
@@ -55,6 +58,17 @@ struct PairHash {
   }
 };
 
+// The side of a point given by doubles: the sign of a double sum whenever it exceeds the sum's
+// rounding error by far; CGAL::ZERO when that does not decide it, for the exact test.
+CGAL::Sign side_from_doubles(double a, double b, double c, double d, double x, double y, double z) {
+  const double terms[4] = {a * x, b * y, c * z, d};
+  const double sum = terms[0] + terms[1] + terms[2] + terms[3];
+  const double magnitude = std::fabs(terms[0]) + std::fabs(terms[1]) + std::fabs(terms[2]) + std::fabs(terms[3]);
+  if (magnitude > 1e-280 && magnitude < 1e280 && std::fabs(sum) > 1e-14 * magnitude)
+    return sum > 0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
+  return CGAL::ZERO;
+}
+
 class Cropper {
  public:
   Cropper(const SurfaceMesh& mesh, double a, double b, double c, double d) : mesh_(mesh), a_(a), b_(b), c_(c), d_(d) {
@@ -62,17 +76,11 @@ class Cropper {
     sign_.resize(n);
     out_index_.assign(n, kNone);
     for (auto v : mesh.vertices()) {
-      // On doubles, the side is the sign of a double sum whenever it exceeds the sum's rounding
-      // error by far; only points near the plane (or constructed ones) are decided exactly.
+      // Only points near the plane (or constructed ones) are decided exactly.
       std::array<double, 3> x;
       if (known_doubles(mesh.point(v), x)) {
-        const double terms[4] = {a * x[0], b * x[1], c * x[2], d};
-        const double sum = terms[0] + terms[1] + terms[2] + terms[3];
-        const double magnitude = std::fabs(terms[0]) + std::fabs(terms[1]) + std::fabs(terms[2]) + std::fabs(terms[3]);
-        if (magnitude > 1e-280 && magnitude < 1e280 && std::fabs(sum) > 1e-14 * magnitude) {
-          sign_[v] = sum > 0 ? CGAL::POSITIVE : CGAL::NEGATIVE;
-          continue;
-        }
+        sign_[v] = side_from_doubles(a, b, c, d, x[0], x[1], x[2]);
+        if (sign_[v] != CGAL::ZERO) continue;
       }
       sign_[v] = CGAL::sign(value_of(v));
     }
@@ -185,10 +193,11 @@ using CapTriangulation = CGAL::Constrained_Delaunay_triangulation_2<Kernel, CapT
 
 // Depth of every face: how many constraints separate it from the infinite face. Odd depth is inside
 // the cut (the solid's cross-section), even depth outside it or in a hole of it.
-void mark_depths(CapTriangulation& cdt) {
-  std::queue<CapTriangulation::Edge> crossings;  // constrained edges leading to unmarked faces
-  auto flood = [&](CapTriangulation::Face_handle start, int depth) {
-    std::queue<CapTriangulation::Face_handle> queue;
+template <class Triangulation>
+void mark_depths(Triangulation& cdt) {
+  std::queue<typename Triangulation::Edge> crossings;  // constrained edges leading to unmarked faces
+  auto flood = [&](typename Triangulation::Face_handle start, int depth) {
+    std::queue<typename Triangulation::Face_handle> queue;
     start->info().depth = depth;
     queue.push(start);
     while (!queue.empty()) {
@@ -216,15 +225,24 @@ void mark_depths(CapTriangulation& cdt) {
 }
 
 // Adds the cap triangles to `faces`, facing the negative side of the plane.
-void add_cap(const SurfaceMesh& mesh, const std::vector<Point>& points, std::vector<std::vector<size_t>>& faces,
-             const std::vector<size_t>& out_index_of_vertex, double a, double b, double c, CropReport& report) {
-  const double n[3] = {std::fabs(a), std::fabs(b), std::fabs(c)};
-  const int dropped = static_cast<int>(std::max_element(n, n + 3) - n);  // project along the dominant axis
-  auto project = [dropped](const Point& p) {
+// The cut's points in the plane's 2D view: along its dominant axis, which keeps orientation
+// questions exact and the loops simple.
+struct CapProjection {
+  int dropped;
+  CapProjection(double a, double b, double c) {
+    const double n[3] = {std::fabs(a), std::fabs(b), std::fabs(c)};
+    dropped = static_cast<int>(std::max_element(n, n + 3) - n);
+  }
+  Kernel::Point_2 operator()(const Point& p) const {
     if (dropped == 0) return Kernel::Point_2(p.y(), p.z());
     if (dropped == 1) return Kernel::Point_2(p.z(), p.x());
     return Kernel::Point_2(p.x(), p.y());
-  };
+  }
+};
+
+void add_cap(const SurfaceMesh& mesh, const std::vector<Point>& points, std::vector<std::vector<size_t>>& faces,
+             const std::vector<size_t>& out_index_of_vertex, double a, double b, double c, CropReport& report) {
+  const CapProjection project(a, b, c);
   CapTriangulation cdt;
   std::map<size_t, CapTriangulation::Vertex_handle> inserted;
   auto insert = [&](size_t index) {
@@ -283,6 +301,227 @@ size_t count_border_loops(const SurfaceMesh& mesh) {
   }
   return loops;
 }
+// --- the double form: exact points only where the plane crosses an edge ---
+
+// Crops the double form: sides decided on the doubles (exactly), constructed points only on the
+// crossed edges, the kept faces passed through as indices. Returns nullopt where this path does not
+// apply, for the surface path, which handles every case: a result that is not one fan per vertex,
+// and, with a cap, a point on the plane or loops that touch or cross.
+class DoubleFormCropper {
+ public:
+  DoubleFormCropper(const DoubleForm& form, double a, double b, double c, double d)
+      : mesh_(form.mesh),
+        a_plane_(a),
+        b_plane_(b),
+        c_plane_(c),
+        d_plane_(d),
+        a_(a),
+        b_(b),
+        c_(c),
+        d_(d),
+        constructed_(mesh_.num_vertices(), nullptr),
+        sign_(mesh_.num_vertices()),
+        out_index_(mesh_.num_vertices(), kInvalid) {
+    for (const auto& [v, p] : form.exact_points) constructed_[v] = &p;
+    for (Index v = 0; v < mesh_.num_vertices(); ++v) {
+      const Vec3& p = mesh_.position(v);
+      sign_[v] = constructed_[v] ? CGAL::ZERO : side_from_doubles(a, b, c, d, p.x, p.y, p.z);
+      if (sign_[v] == CGAL::ZERO) sign_[v] = CGAL::sign(value_of(v));
+    }
+  }
+
+  std::optional<DoubleForm> run(bool cap, CropReport& report) {
+    if (cap && std::find(sign_.begin(), sign_.end(), CGAL::ZERO) != sign_.end()) return std::nullopt;
+    offsets_.push_back(0);
+    std::vector<Index> polygon;
+    std::vector<Point> points;
+    for (Index f = 0; f < mesh_.num_faces(); ++f) {
+      polygon.clear();
+      bool any_positive = false, any_negative = false;
+      mesh_.for_each_face_halfedge(f, [&](Index h) {
+        const Index v = mesh_.to_vertex(h);
+        polygon.push_back(v);
+        any_positive |= sign_[v] == CGAL::POSITIVE;
+        any_negative |= sign_[v] == CGAL::NEGATIVE;
+      });
+      if (!any_negative && any_positive) {
+        keep(polygon);
+        continue;
+      }
+      if (any_negative && !any_positive) continue;
+      points.clear();
+      for (Index v : polygon) points.push_back(point(v));
+      std::vector<const Point*> corners;
+      for (const Point& p : points) corners.push_back(&p);
+      if (!any_negative) {
+        // In the plane: it bounds the kept part only when it faces the negative side.
+        if (CGAL::sign(polygon_normal(corners) * Vector(a_, b_, c_)) == CGAL::NEGATIVE)
+          keep(polygon), ++report.in_plane_kept;
+        else
+          ++report.in_plane_dropped;
+        continue;
+      }
+      ++report.clipped_faces;
+      if (is_planar_convex(corners)) {
+        clip(polygon);
+      } else {
+        for (size_t i = 1; i + 1 < polygon.size(); ++i) clip({polygon[0], polygon[i], polygon[i + 1]});
+      }
+    }
+    DoubleForm result;
+    result.exact_points = std::move(exact_);
+    if (corners_.empty()) return result;
+    std::optional<Mesh> built = Mesh::build_oriented_manifold(points_, offsets_, corners_, /*closed=*/false);
+    if (!built) return std::nullopt;
+    result.mesh = std::move(*built);
+    if (cap && !close_with_cap(result, report)) return std::nullopt;
+    return result;
+  }
+
+ private:
+  Point point(Index v) const {
+    const Vec3& p = mesh_.position(v);
+    return constructed_[v] ? *constructed_[v] : Point(p.x, p.y, p.z);
+  }
+  FT value_of(Index v) const {
+    const Point p = point(v);
+    return a_ * p.x() + b_ * p.y() + c_ * p.z() + d_;
+  }
+
+  Index vertex(Index v) {
+    if (out_index_[v] == kInvalid) {
+      out_index_[v] = static_cast<Index>(points_.size());
+      points_.push_back(mesh_.position(v));
+      if (constructed_[v]) exact_.emplace_back(out_index_[v], *constructed_[v]);
+    }
+    return out_index_[v];
+  }
+
+  // Where the segment from u (positive) to w (negative) meets the plane, once per edge.
+  Index crossing(Index u, Index w) {
+    const std::pair<uint32_t, uint32_t> key(std::min(u, w), std::max(u, w));
+    const auto [it, inserted] = crossing_index_.emplace(key, static_cast<Index>(points_.size()));
+    if (inserted) {
+      Point x;
+      if (!constructed_[u] && !constructed_[w]) {
+        x = crossing_of_doubles(mesh_.position(u), mesh_.position(w));
+      } else {
+        const Point p = point(u), q = point(w);
+        const FT value_u = value_of(u), value_w = value_of(w);
+        x = p + (value_u / (value_u - value_w)) * (q - p);
+        CGAL::exact(x);  // evaluate now: prunes the expression DAG the next operation would inherit
+      }
+      points_.push_back({round_coordinate(x.x()), round_coordinate(x.y()), round_coordinate(x.z())});
+      exact_.emplace_back(it->second, std::move(x));
+    }
+    return it->second;
+  }
+
+  // The same point from doubles p and q, without the exact kernel's expression DAG:
+  // (v(p) q - v(q) p) / (v(p) - v(q)), v the plane's value, summed exactly in Mpzf (binary
+  // floats of any length, no gcds) with one rational division per coordinate.
+  Point crossing_of_doubles(const Vec3& p, const Vec3& q) const {
+    using CGAL::Mpzf;
+    const Mpzf a(a_plane_), b(b_plane_), c(c_plane_), d(d_plane_);
+    auto value = [&](const Vec3& x) { return a * Mpzf(x.x) + b * Mpzf(x.y) + c * Mpzf(x.z) + d; };
+    const Mpzf value_p = value(p), value_q = value(q);
+    Rational denominator;
+    (value_p - value_q).export_to_mpq_t(denominator.get_mpq_t());
+    const double pc[3] = {p.x, p.y, p.z}, qc[3] = {q.x, q.y, q.z};
+    FT coordinate[3];
+    for (int i = 0; i < 3; ++i) {
+      Rational numerator;
+      (value_p * Mpzf(qc[i]) - value_q * Mpzf(pc[i])).export_to_mpq_t(numerator.get_mpq_t());
+      coordinate[i] = FT(Rational(numerator / denominator));
+    }
+    return Point(coordinate[0], coordinate[1], coordinate[2]);
+  }
+
+  void close_face() { offsets_.push_back(static_cast<uint32_t>(corners_.size())); }
+  void keep(const std::vector<Index>& polygon) {
+    for (Index v : polygon) corners_.push_back(vertex(v));
+    close_face();
+  }
+  // Sutherland-Hodgman against one half-space: exact for a convex polygon.
+  void clip(const std::vector<Index>& polygon) {
+    const size_t begin = corners_.size();
+    for (size_t i = 0; i < polygon.size(); ++i) {
+      const Index u = polygon[i], w = polygon[(i + 1) % polygon.size()];
+      if (sign_[u] != CGAL::NEGATIVE) corners_.push_back(vertex(u));
+      if (sign_[u] * sign_[w] == CGAL::NEGATIVE)
+        corners_.push_back(sign_[u] == CGAL::POSITIVE ? crossing(u, w) : crossing(w, u));
+    }
+    if (corners_.size() - begin >= 3)
+      close_face();
+    else
+      corners_.resize(begin);
+  }
+
+  // Closes the cut, whose border loops are made of constructed points only (no input point is on
+  // the plane), with a constrained Delaunay triangulation of them that refuses any contact between
+  // loops; the triangles go onto the border halfedges in place.
+  bool close_with_cap(DoubleForm& form, CropReport& report) const {
+    using Triangulation =
+        CGAL::Constrained_Delaunay_triangulation_2<Kernel, CapTds, CGAL::No_constraint_intersection_tag>;
+    Mesh& mesh = form.mesh;
+    std::vector<const Point*> exact(mesh.num_vertices(), nullptr);
+    for (const auto& [v, p] : form.exact_points) exact[v] = &p;
+    std::vector<Index> border;
+    for (Index h = 0; h < mesh.num_halfedges(); ++h) {
+      if (!mesh.is_boundary_halfedge(h)) continue;
+      if (!exact[mesh.to_vertex(h)]) return false;
+      border.push_back(h);
+    }
+    if (border.empty()) return true;
+    std::vector<char> seen(mesh.num_halfedges(), 0);
+    for (Index h : border) {
+      if (seen[h]) continue;
+      ++report.cap_loops;
+      for (Index g = h; !seen[g]; g = mesh.next(g)) seen[g] = 1;
+    }
+    const CapProjection project(a_plane_, b_plane_, c_plane_);
+    Triangulation cdt;
+    std::unordered_map<Index, Triangulation::Vertex_handle> handle;
+    try {
+      for (Index h : border) {
+        const Index v = mesh.to_vertex(h);
+        const size_t before = cdt.number_of_vertices();
+        const auto inserted = cdt.insert(project(*exact[v]));
+        if (cdt.number_of_vertices() == before) return false;  // two loop points project onto one
+        inserted->info() = v;
+        handle.emplace(v, inserted);
+      }
+      for (Index h : border) cdt.insert_constraint(handle.at(mesh.from_vertex(h)), handle.at(mesh.to_vertex(h)));
+    } catch (const Triangulation::Intersection_of_constraints_exception&) {
+      return false;
+    }
+    mark_depths(cdt);
+    const Vector normal(a_, b_, c_);
+    std::vector<std::array<Index, 3>> triangles;
+    for (auto f : cdt.finite_face_handles()) {
+      if (f->info().depth % 2 != 1) continue;
+      std::array<Index, 3> t = {Index(f->vertex(0)->info()), Index(f->vertex(1)->info()), Index(f->vertex(2)->info())};
+      const Vector face_normal = CGAL::cross_product(*exact[t[1]] - *exact[t[0]], *exact[t[2]] - *exact[t[0]]);
+      if (CGAL::sign(face_normal * normal) == CGAL::POSITIVE) std::swap(t[1], t[2]);
+      triangles.push_back(t);
+    }
+    if (!mesh.close_borders({}, triangles) || !mesh.is_closed()) return false;
+    report.cap_faces = triangles.size();
+    return true;
+  }
+
+  const Mesh& mesh_;
+  const double a_plane_, b_plane_, c_plane_, d_plane_;
+  const FT a_, b_, c_, d_;
+  std::vector<const Point*> constructed_;
+  std::vector<CGAL::Sign> sign_;
+  std::vector<Index> out_index_;
+  std::unordered_map<std::pair<uint32_t, uint32_t>, Index, PairHash> crossing_index_;
+  std::vector<Vec3> points_;
+  std::vector<std::pair<Index, Point>> exact_;
+  std::vector<uint32_t> offsets_, corners_;
+};
+
 }  // namespace
 
 void crop(ExactMesh& exact_mesh, double a, double b, double c, double d, bool cap, CropReport* report) {
@@ -296,7 +535,29 @@ void crop(ExactMesh& exact_mesh, double a, double b, double c, double d, bool ca
                             ": the mesh must be closed for its cut to be capped (it has boundary edges; "
                             "-fixcracks or -fixholes can close it, or use -crop)");
   CropReport r;
-  Cropper cropper(exact_mesh.impl().mesh, a, b, c, d);
+  ExactMesh::Impl& impl = exact_mesh.impl();
+  if (impl.doubles) {
+    if (std::optional<DoubleForm> cropped = DoubleFormCropper(*impl.doubles, a, b, c, d).run(cap, r)) {
+      impl.set_doubles(std::move(*cropped));
+      if (report) *report = r;
+      return;
+    }
+    r = CropReport();
+  }
+  // The surface path rounds its result checked for crossings only on a mesh known to have none
+  // (the double form's input tested here, as the fast path needs no such knowledge), and caps only
+  // such a mesh, whose cut's loops cannot cross.
+  size_t crossings = 0;
+  if (!exact_mesh.free_of_self_intersections && (impl.doubles || cap))
+    exact_mesh.free_of_self_intersections = impl.doubles && impl.doubles->exact_points.empty()
+                                                ? (crossings = count_self_intersections(impl.doubles->mesh)) == 0
+                                                : !self_intersects(impl.surface());
+  if (cap && !exact_mesh.free_of_self_intersections)
+    throw PreconditionError(std::string(op) + ": the mesh intersects itself" +
+                            (crossings ? " (" + std::to_string(crossings) + " crossing face pairs)" : std::string()) +
+                            ", so the cut's loops can cross and no cap closes them; remove the crossings with "
+                            "-fixintersections first, or use -crop");
+  Cropper cropper(impl.surface(), a, b, c, d);
   cropper.run(r);
   SurfaceMesh result;
   if (!build_manifold_mesh(cropper.points, cropper.faces, result))
@@ -331,7 +592,7 @@ void crop(ExactMesh& exact_mesh, double a, double b, double c, double d, bool ca
                               " boundary edges (the cut's loops touch one another in the plane); try "
                               "-fixintersections first, or use -crop");
   }
-  exact_mesh.impl().mesh = std::move(result);
+  impl.set_surface(std::move(result));
   if (report) *report = r;
 }
 

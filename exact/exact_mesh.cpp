@@ -1,8 +1,6 @@
 #include "exact/exact_mesh.h"
 
 #include <CGAL/Mpzf.h>
-#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/box_intersection_d.h>
 
@@ -10,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 
@@ -18,6 +17,7 @@
 #include "approx/remeshing/edge_split_collapse.h"
 #include "exact/exact_mesh_impl.h"
 #include "exact/self_intersections.h"
+#include "exact/triangle_contact.h"
 
 namespace meshpro::exact {
 
@@ -40,14 +40,20 @@ ExactMesh::~ExactMesh() = default;
 namespace {
 // Both meshes are halfedge meshes with halfedges in opposite pairs (h, h ^ 1) and explicit
 // border halfedges, so the connectivity is copied as it is, without rebuilding it face by face.
-void copy_connectivity(const Mesh& mesh, SurfaceMesh& out) {
+// The vertices listed in `exact_points` get those points instead of their doubles.
+void copy_connectivity(const Mesh& mesh, const std::vector<std::pair<Index, Point>>& exact_points, SurfaceMesh& out) {
   using HalfedgeIndex = SurfaceMesh::Halfedge_index;
   out.reserve(mesh.num_vertices(), mesh.num_edges(), mesh.num_faces());
   std::vector<SurfaceMesh::Vertex_index> vertex(mesh.num_vertices());
+  auto exact = exact_points.begin();
   for (Index v = 0; v < mesh.num_vertices(); ++v) {
-    if (mesh.is_isolated(v)) continue;  // nothing exact operations could use
+    const bool constructed = exact != exact_points.end() && exact->first == v;
+    if (mesh.is_isolated(v)) {
+      exact += constructed;
+      continue;  // nothing exact operations could use
+    }
     const Vec3& p = mesh.position(v);
-    vertex[v] = out.add_vertex(Point(p.x, p.y, p.z));
+    vertex[v] = out.add_vertex(constructed ? (exact++)->second : Point(p.x, p.y, p.z));
   }
   for (size_t e = 0; e < mesh.num_edges(); ++e) out.add_edge();
   for (size_t f = 0; f < mesh.num_faces(); ++f) out.add_face();
@@ -67,36 +73,44 @@ void copy_connectivity(const Mesh& mesh, SurfaceMesh& out) {
 }
 }  // namespace
 
+void ExactMesh::Impl::make_surface() const {
+  if (surface_made_) return;
+  copy_connectivity(doubles->mesh, doubles->exact_points, surface_);
+  surface_made_ = true;
+}
+
 ExactMesh::ExactMesh(const Mesh& mesh, bool triangulate) : impl_(std::make_unique<Impl>()) {
-  SurfaceMesh& out = impl_->mesh;
   size_t face_halfedges = 0;
   for (Index h = 0; h < mesh.num_halfedges(); ++h) face_halfedges += !mesh.is_boundary_halfedge(h);
   if (!triangulate || face_halfedges == 3 * mesh.num_faces()) {
-    copy_connectivity(mesh, out);
+    // Isolated vertices are dropped, as the surface drops them; the double form cannot.
+    bool isolated = false;
+    for (Index v = 0; v < mesh.num_vertices() && !isolated; ++v) isolated = mesh.is_isolated(v);
+    if (!isolated && !mesh.has_garbage()) {
+      impl_->set_doubles(DoubleForm{mesh, {}});
+      return;
+    }
+    SurfaceMesh out;
+    copy_connectivity(mesh, {}, out);
+    impl_->set_surface(std::move(out));
     return;
   }
+  SurfaceMesh out;
   std::vector<SurfaceMesh::Vertex_index> vertex(mesh.num_vertices());
-  out.reserve(mesh.num_vertices(), mesh.num_edges() + (triangulate ? mesh.num_faces() : 0), mesh.num_faces());
+  out.reserve(mesh.num_vertices(), mesh.num_edges() + mesh.num_faces(), mesh.num_faces());
   for (Index v = 0; v < mesh.num_vertices(); ++v) {
     if (mesh.is_isolated(v)) continue;  // nothing exact operations could use
     const Vec3& p = mesh.position(v);
     vertex[v] = out.add_vertex(Point(p.x, p.y, p.z));
   }
-  std::vector<SurfaceMesh::Vertex_index> polygon;
-  for (Index f = 0; f < mesh.num_faces(); ++f) {
-    if (triangulate) {
-      mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) { out.add_face(vertex[a], vertex[b], vertex[c]); });
-      continue;
-    }
-    polygon.clear();
-    mesh.for_each_face_halfedge(f, [&](Index h) { polygon.push_back(vertex[mesh.to_vertex(h)]); });
-    out.add_face(polygon);
-  }
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) { out.add_face(vertex[a], vertex[b], vertex[c]); });
+  impl_->set_surface(std::move(out));
 }
 
 ExactMesh exact_faces_as_given(const PolygonSoup& soup) {
   ExactMesh result;
-  SurfaceMesh& out = result.impl().mesh;
+  SurfaceMesh& out = result.impl().surface();
   for (size_t f = 0; f < soup.num_faces(); ++f) {
     const uint32_t begin = soup.face_offsets[f], end = soup.face_offsets[f + 1];
     if (end - begin < 3) continue;
@@ -110,19 +124,33 @@ ExactMesh exact_faces_as_given(const PolygonSoup& soup) {
   return result;
 }
 
-size_t ExactMesh::num_vertices() const { return impl_->mesh.number_of_vertices(); }
-size_t ExactMesh::num_edges() const { return impl_->mesh.number_of_edges(); }
-size_t ExactMesh::num_faces() const { return impl_->mesh.number_of_faces(); }
+size_t ExactMesh::num_vertices() const {
+  return impl_->doubles ? impl_->doubles->mesh.num_vertices() : impl_->surface().number_of_vertices();
+}
+size_t ExactMesh::num_edges() const {
+  return impl_->doubles ? impl_->doubles->mesh.num_edges() : impl_->surface().number_of_edges();
+}
+size_t ExactMesh::num_faces() const {
+  return impl_->doubles ? impl_->doubles->mesh.num_faces() : impl_->surface().number_of_faces();
+}
 
 bool ExactMesh::is_closed() const {
-  for (auto h : impl_->mesh.halfedges())
-    if (impl_->mesh.is_border(h)) return false;
+  if (impl_->doubles) return impl_->doubles->mesh.is_closed();
+  const SurfaceMesh& mesh = impl_->surface();
+  for (auto h : mesh.halfedges())
+    if (mesh.is_border(h)) return false;
   return true;
 }
 
 bool ExactMesh::is_triangle_mesh() const {
-  for (auto f : impl_->mesh.faces())
-    if (impl_->mesh.degree(f) != 3) return false;
+  if (const auto& form = impl_->doubles) {
+    for (Index f = 0; f < form->mesh.num_faces(); ++f)
+      if (form->mesh.face_degree(f) != 3) return false;
+    return true;
+  }
+  const SurfaceMesh& mesh = impl_->surface();
+  for (auto f : mesh.faces())
+    if (mesh.degree(f) != 3) return false;
   return true;
 }
 
@@ -139,7 +167,7 @@ double ExactScalar::to_double() const { return CGAL::to_double(impl_->value); }
 int ExactScalar::sign() const { return static_cast<int>(CGAL::sign(impl_->value)); }
 
 ExactScalar exact_volume(const ExactMesh& exact_mesh) {
-  const SurfaceMesh& mesh = exact_mesh.impl().mesh;
+  const SurfaceMesh& mesh = exact_mesh.impl().surface();
   // Triangles whose corners are doubles (most of a boolean's result) are summed in CGAL's Mpzf,
   // an exact multiprecision float without a rational's gcds; the rest in rationals.
   CGAL::Mpzf six_volume_of_doubles = 0;
@@ -168,107 +196,6 @@ ExactScalar exact_volume(const ExactMesh& exact_mesh) {
   six_volume_of_doubles.export_to_mpq_t(of_doubles.get_mpq_t());
   six_volume += of_doubles;
   return ExactScalar(std::make_shared<const ExactScalar::Impl>(ExactScalar::Impl{Rational(six_volume / Rational(6))}));
-}
-
-bool build_manifold_mesh(const std::vector<Point>& points, const std::vector<std::vector<size_t>>& faces,
-                         SurfaceMesh& out) {
-  constexpr uint32_t kNone = 0xFFFFFFFFu;
-  const size_t n = points.size();
-  // Halfedge h is corner h of the faces laid end to end; it runs from its corner to the next.
-  std::vector<uint32_t> from, next, face_of;
-  for (size_t f = 0; f < faces.size(); ++f) {
-    const uint32_t first = static_cast<uint32_t>(from.size()), degree = static_cast<uint32_t>(faces[f].size());
-    if (degree < 3) return false;
-    for (uint32_t k = 0; k < degree; ++k) {
-      from.push_back(static_cast<uint32_t>(faces[f][k]));
-      next.push_back(first + (k + 1) % degree);
-      face_of.push_back(static_cast<uint32_t>(f));
-    }
-  }
-  const uint32_t halfedges = static_cast<uint32_t>(from.size());
-  std::vector<uint32_t> previous(halfedges);
-  for (uint32_t h = 0; h < halfedges; ++h) previous[next[h]] = h;
-  auto to = [&](uint32_t h) { return from[next[h]]; };
-  std::vector<uint32_t> offset(n + 1, 0);
-  for (uint32_t h = 0; h < halfedges; ++h) ++offset[from[h] + 1];
-  for (size_t v = 0; v < n; ++v) offset[v + 1] += offset[v];
-  std::vector<uint32_t> leaving(halfedges), fill(offset.begin(), offset.end() - 1);
-  for (uint32_t h = 0; h < halfedges; ++h) leaving[fill[from[h]]++] = h;
-  // Each directed edge once; its reverse once (an inner edge) or never (a border edge).
-  std::vector<uint32_t> opposite(halfedges, kNone);
-  for (uint32_t h = 0; h < halfedges; ++h) {
-    const uint32_t u = from[h], v = to(h);
-    if (u == v) return false;
-    int same = 0, reverse = 0;
-    for (uint32_t k = offset[u]; k < offset[u + 1]; ++k) same += to(leaving[k]) == v;
-    for (uint32_t k = offset[v]; k < offset[v + 1]; ++k)
-      if (to(leaving[k]) == u) ++reverse, opposite[h] = leaving[k];
-    if (same != 1 || reverse > 1) return false;
-  }
-  // One fan per point: turning about it (from an edge leaving it to the next, through a face and
-  // across an inner edge) visits every face at it, starting after the border on a border point.
-  std::vector<uint32_t> border_leaving(n, kNone), border_arriving(n, kNone);
-  for (uint32_t h = 0; h < halfedges; ++h)
-    if (opposite[h] == kNone) {
-      if (border_leaving[from[h]] != kNone) return false;  // two border gaps at one point
-      border_leaving[from[h]] = h;
-      border_arriving[to(h)] = h;
-    }
-  for (size_t v = 0; v < n; ++v) {
-    const uint32_t degree = offset[v + 1] - offset[v];
-    if (degree == 0) continue;
-    const uint32_t start = border_leaving[v] != kNone ? border_leaving[v] : leaving[offset[v]];
-    uint32_t h = start, steps = 0;
-    while (steps <= degree) {
-      ++steps;
-      const uint32_t across = opposite[previous[h]];
-      if (across == kNone || across == start) break;
-      h = across;
-    }
-    if (steps != degree) return false;
-  }
-  using HalfedgeIndex = SurfaceMesh::Halfedge_index;
-  SurfaceMesh built;
-  built.reserve(n, halfedges, faces.size());
-  for (const Point& p : points) built.add_vertex(p);
-  std::vector<HalfedgeIndex> mine(halfedges);
-  for (uint32_t h = 0; h < halfedges; ++h)
-    if (opposite[h] == kNone || h < opposite[h]) {
-      mine[h] = built.add_edge();
-      if (opposite[h] != kNone) mine[opposite[h]] = built.opposite(mine[h]);
-    }
-  auto vertex = [](uint32_t v) { return SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(v)); };
-  for (size_t f = 0; f < faces.size(); ++f) built.add_face();
-  for (uint32_t h = 0; h < halfedges; ++h) {
-    const auto f = SurfaceMesh::Face_index(static_cast<SurfaceMesh::size_type>(face_of[h]));
-    built.set_target(mine[h], vertex(to(h)));
-    built.set_next(mine[h], mine[next[h]]);
-    built.set_face(mine[h], f);
-    built.set_halfedge(f, mine[h]);
-    built.set_halfedge(vertex(to(h)), mine[h]);
-  }
-  // The border halfedges: each runs against a face's border edge, on to the next border gap; a
-  // border point's halfedge is the border halfedge arriving at it.
-  for (uint32_t h = 0; h < halfedges; ++h) {
-    if (opposite[h] != kNone) continue;
-    const HalfedgeIndex border = built.opposite(mine[h]);
-    built.set_target(border, vertex(from[h]));
-    built.set_face(border, SurfaceMesh::null_face());
-    built.set_next(border, built.opposite(mine[border_arriving[from[h]]]));
-    built.set_halfedge(vertex(from[h]), border);
-  }
-  out = std::move(built);
-  return true;
-}
-
-bool build_from_soup(const std::vector<Point>& points, std::vector<std::vector<size_t>>& faces, SurfaceMesh& out) {
-  std::vector<Point> oriented_points = points;
-  // Duplicates points where edges are shared by more than two faces or vertices by several fans;
-  // faces already consistent keep their orientation.
-  const bool manifold = PMP::orient_polygon_soup(oriented_points, faces);
-  out.clear();
-  PMP::polygon_soup_to_polygon_mesh(oriented_points, faces, out);
-  return !manifold;
 }
 
 void fan_triangulate(SurfaceMesh& mesh) {
@@ -325,7 +252,7 @@ int volume_sign(const SurfaceMesh& mesh) {
   if (sum > bound) return 1;
   if (sum < -bound) return -1;
   ExactMesh copy;
-  copy.impl().mesh = mesh;
+  copy.impl().set_surface(mesh);
   return exact_volume(copy).sign();
 }
 
@@ -583,12 +510,82 @@ std::string RoundingReport::summary() const {
   return s.str();
 }
 
+namespace {
+// Whether the double form's rounding broke nothing: its positions are already the nearest
+// doubles, and only faces around constructed points can differ from their exact selves; none may
+// have become zero-area or meet a face it did not meet exactly. Otherwise the general rounding
+// repairs it (`made_crossings` then says whether crossings were why).
+bool rounding_kept(const DoubleForm& form, bool& made_crossings) {
+  made_crossings = false;
+  const Mesh& mesh = form.mesh;
+  if (form.exact_points.empty()) return true;
+  std::vector<const Point*> constructed(mesh.num_vertices(), nullptr);
+  std::vector<char> suspect(mesh.num_faces(), 0);
+  for (const auto& [v, p] : form.exact_points) {
+    constructed[v] = &p;
+    mesh.for_each_outgoing(v, [&](Index h) {
+      if (!mesh.is_boundary_halfedge(h)) suspect[mesh.face(h)] = 1;
+    });
+  }
+  auto exact_point = [&](Index v) {
+    const Vec3& p = mesh.position(v);
+    return constructed[v] ? *constructed[v] : Point(p.x, p.y, p.z);
+  };
+  auto rounded_point = [&](Index v) {
+    const Vec3& p = mesh.position(v);
+    return Point(p.x, p.y, p.z);
+  };
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    if (!suspect[f]) continue;
+    bool flattened = false;
+    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      flattened = flattened || (CGAL::collinear(rounded_point(a), rounded_point(b), rounded_point(c)) &&
+                                !CGAL::collinear(exact_point(a), exact_point(b), exact_point(c)));
+    });
+    if (flattened) return false;
+  }
+  // Pairs that meet after rounding are fine only if their exact faces meet too (the input's own
+  // crossings, which rounding did not make).
+  auto meet_exactly = [&](Index f, Index g) {
+    bool meet = false;
+    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      const std::array<Point, 3> pf = {exact_point(a), exact_point(b), exact_point(c)};
+      if (meet || CGAL::collinear(pf[0], pf[1], pf[2])) return;
+      mesh.for_each_fan_triangle(g, [&](Index d, Index e, Index k) {
+        const std::array<Point, 3> pg = {exact_point(d), exact_point(e), exact_point(k)};
+        if (meet || CGAL::collinear(pg[0], pg[1], pg[2])) return;
+        meet = triangles_meet<Kernel, Index>({a, b, c}, {d, e, k}, {&pf[0], &pf[1], &pf[2]}, {&pg[0], &pg[1], &pg[2]});
+      });
+    });
+    return meet;
+  };
+  for (const auto& [f, g] : self_intersecting_face_pairs(mesh, suspect)) {
+    if (!meet_exactly(f, g)) {
+      made_crossings = true;
+      return false;
+    }
+  }
+  return true;
+}
+}  // namespace
+
 Mesh round_to_mesh(const ExactMesh& exact_mesh, const std::string& op, RoundingReport* report) {
   RoundingReport r;
-  const bool must_not_cross = exact_mesh.free_of_self_intersections;
-  const size_t exact_degenerate = count_exact_degenerate_triangles(exact_mesh.impl().mesh);
+  bool must_not_cross = exact_mesh.free_of_self_intersections;
+  if (const auto& form = exact_mesh.impl().doubles) {
+    bool made_crossings = false;
+    if (rounding_kept(*form, made_crossings)) {
+      r.passes = 1;
+      if (report) *report = r;
+      return form->mesh;
+    }
+    // The general rounding below repairs what broke; for crossings it needs to know that the exact
+    // mesh has none of its own.
+    if (made_crossings && !must_not_cross) must_not_cross = !self_intersects(exact_mesh.impl().surface());
+  }
+  const size_t exact_degenerate = count_exact_degenerate_triangles(exact_mesh.impl().surface());
   SurfaceMesh compact;
-  const SurfaceMesh* source = &exact_mesh.impl().mesh;
+  const SurfaceMesh* source = &exact_mesh.impl().surface();
   if (source->has_garbage()) compact = *source, compact.collect_garbage(), source = &compact;
 
   // What rounding broke: faces that became zero-area, and (when the exact mesh had none) crossings.
@@ -641,7 +638,7 @@ Mesh round_to_mesh(const ExactMesh& exact_mesh, const std::string& op, RoundingR
   // Zero-area faces: removed exactly by collapses and flips, which reuse existing points.
   attempt([&](Mesh& m, RoundingReport& counted) {
     if (defects.degenerate == 0) return;
-    SurfaceMesh exact_copy = ExactMesh(m, true).impl().mesh;
+    SurfaceMesh exact_copy = ExactMesh(m, true).impl().surface();
     const size_t before = exact_copy.number_of_faces();
     PMP::remove_degenerate_faces(exact_copy);
     exact_copy.collect_garbage();
@@ -658,7 +655,7 @@ Mesh round_to_mesh(const ExactMesh& exact_mesh, const std::string& op, RoundingR
   }
   // Crossings between larger faces: cut them exactly where they cross, then round that.
   attempt([&](Mesh& m, RoundingReport& counted) {
-    SurfaceMesh exact_copy = ExactMesh(m, true).impl().mesh;
+    SurfaceMesh exact_copy = ExactMesh(m, true).impl().surface();
     remove_self_intersections(exact_copy);
     counted.repaired_crossings += defects.crossings;
     Defects ignored;  // attempt() measures the candidate itself
@@ -681,6 +678,21 @@ Mesh round_to_mesh(const ExactMesh& exact_mesh, const std::string& op, RoundingR
   if (crossings) message << crossings << " crossing face pairs";
   message << " that could not be repaired";
   throw PreconditionError(message.str());
+}
+
+Mesh round_to_mesh(ExactMesh&& exact_mesh, const std::string& op, RoundingReport* report) {
+  auto& form = exact_mesh.impl().doubles;
+  bool made_crossings = false;
+  if (form && rounding_kept(*form, made_crossings)) {
+    if (report) {
+      *report = RoundingReport();
+      report->passes = 1;
+    }
+    Mesh rounded = std::move(form->mesh);
+    exact_mesh = ExactMesh();
+    return rounded;
+  }
+  return round_to_mesh(static_cast<const ExactMesh&>(exact_mesh), op, report);
 }
 
 }  // namespace meshpro::exact

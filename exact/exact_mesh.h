@@ -87,5 +87,8 @@ struct RoundingReport {
 // rounded again; failing that, by collapsing edges far below the model's size. What cannot be
 // repaired throws PreconditionError naming `op`.
 Mesh round_to_mesh(const ExactMesh& mesh, const std::string& op, RoundingReport* report = nullptr);
+// The same, taking the mesh: a result whose rounding broke nothing is moved out, not copied,
+// which leaves the mesh empty.
+Mesh round_to_mesh(ExactMesh&& mesh, const std::string& op, RoundingReport* report = nullptr);
 
 }  // namespace meshpro::exact

@@ -6,7 +6,9 @@
 
 #include <array>
 #include <map>
+#include <optional>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "exact/exact_mesh.h"
@@ -26,8 +28,45 @@ struct PointLess {
 template <class Value>
 using PointMap = std::map<Point, Value, PointLess>;
 
+// The double form of an exact mesh: meshpro's double mesh, and the exact points of the vertices an
+// exact operation constructed (their positions in `mesh` are the nearest doubles). Every other
+// vertex is exactly its doubles. Operations that cut few faces (crops) read and write this form,
+// so the faces they leave alone never become exact points and rounding checks only the faces
+// around constructed points.
+struct DoubleForm {
+  Mesh mesh;
+  std::vector<std::pair<Index, Point>> exact_points;  // by vertex, ascending
+};
+
 struct ExactMesh::Impl {
-  SurfaceMesh mesh;
+  // The surface with exact points, which every operation but those that read the double form
+  // takes: made from the double form when first asked for. The non-const access drops the double
+  // form, since the caller may change the surface.
+  SurfaceMesh& surface() {
+    make_surface();
+    doubles.reset();
+    return surface_;
+  }
+  const SurfaceMesh& surface() const {
+    make_surface();
+    return surface_;
+  }
+  void set_surface(SurfaceMesh mesh) {
+    surface_ = std::move(mesh);
+    surface_made_ = true;
+    doubles.reset();
+  }
+  void set_doubles(DoubleForm form) {
+    doubles = std::move(form);
+    surface_.clear();
+    surface_made_ = false;
+  }
+  std::optional<DoubleForm> doubles;  // while set, the state; the surface is made from it
+
+ private:
+  void make_surface() const;
+  mutable SurfaceMesh surface_;
+  mutable bool surface_made_ = true;  // an empty mesh is both
 };
 
 struct ExactScalar::Impl {
@@ -72,6 +111,9 @@ int volume_sign(const SurfaceMesh& mesh);
 // Removes zero-area triangles exactly (collapses and flips that reuse existing points); returns
 // how many zero-area triangles are left.
 size_t remove_degenerate_triangles(SurfaceMesh& mesh);
+
+// Whether any two faces (fanned into triangles) meet other than where they share corners, exactly.
+bool self_intersects(SurfaceMesh mesh);
 
 // Self-intersection removal on an exact triangle mesh (see self_intersection_removal.cpp): returns
 // whether every intersection was removed.

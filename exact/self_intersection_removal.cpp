@@ -32,6 +32,15 @@ namespace meshpro::exact {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
 
+bool self_intersects(SurfaceMesh mesh) {
+  fan_triangulate(mesh);
+  try {
+    return PMP::does_self_intersect(mesh);
+  } catch (const std::exception&) {
+    return true;  // CGAL gives up on some degenerate faces: not known to be free of crossings
+  }
+}
+
 bool remove_self_intersections(SurfaceMesh& mesh) {
   fan_triangulate(mesh);
   // CGAL's autorefinement needs proper triangles (on zero-area ones it runs for minutes).
@@ -280,7 +289,7 @@ bool crosses_at_coincident_vertices(const SurfaceMesh& mesh) {
 
 SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   SelfIntersectionReport report;
-  SurfaceMesh& surface = mesh.impl().mesh;
+  SurfaceMesh& surface = mesh.impl().surface();
   const SurfaceMesh input = surface;
   fan_triangulate(surface);
   if (mesh.free_of_self_intersections || !PMP::does_self_intersect(surface)) {

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <thread>
 #include <unordered_map>
@@ -34,6 +36,24 @@ bool triangles_intersect(const std::vector<Point>& points, const SoupTriangle& a
                                 {&points[b.v[0]], &points[b.v[1]], &points[b.v[2]]});
 }
 
+// Suspect faces far larger than most (a crop's cap, a hole's patch across a wide hole) that lie
+// in a few planes: each plane holds a slab, as thick as its faces' distance from it, that any face
+// meeting them must enter. The faces near the others are found by a grid as fine as those are.
+struct SuspectSlab {
+  Vec3 normal;  // unit, in doubles
+  double offset = 0;
+  double half_width = 0;  // the faces' farthest corner from the plane, with its rounding error
+  CGAL::Bbox_3 box;       // of the faces
+  // The plane's value at p, and a bound on that value's rounding error.
+  double value(const Vec3& p, double& error) const {
+    const double terms[4] = {normal.x * p.x, normal.y * p.y, normal.z * p.z, offset};
+    error = 8 * std::numeric_limits<double>::epsilon() *
+            (std::fabs(terms[0]) + std::fabs(terms[1]) + std::fabs(terms[2]) + std::fabs(terms[3]));
+    return terms[0] + terms[1] + terms[2] + terms[3];
+  }
+};
+constexpr size_t kMaxSlabs = 4;
+
 // The faces whose boxes may overlap a suspect face's box, flagged; all of them when that cannot be
 // narrowed. The suspects go into a grid of cells as large as the largest suspect box, and a face is
 // kept when a cell its box covers holds one. Rounding moves few vertices, so the search then welds,
@@ -49,19 +69,68 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
     });
     return box;
   };
-  CGAL::Bbox_3 suspects;  // empty
-  double cell = 0;
-  for (Index f = 0; f < mesh.num_faces(); ++f) {
-    if (!suspect[f]) continue;
-    const CGAL::Bbox_3 box = box_of(f);
-    suspects += box;
-    for (int axis = 0; axis < 3; ++axis) cell = std::max(cell, box.max(axis) - box.min(axis));
+  const auto extent_of = [](const CGAL::Bbox_3& b) {
+    return std::max({b.xmax() - b.xmin(), b.ymax() - b.ymin(), b.zmax() - b.zmin()});
+  };
+  std::vector<Index> suspects;
+  std::vector<double> extents;
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    if (suspect[f]) suspects.push_back(f), extents.push_back(extent_of(box_of(f)));
+  // Faces over 8 times the median suspect's size go into plane slabs where they fit.
+  std::vector<double> sorted = extents;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double large = 8 * sorted[sorted.size() / 2];
+  std::vector<SuspectSlab> slabs;
+  std::vector<char> in_slab(mesh.num_faces(), 0);
+  for (size_t i = 0; i < suspects.size() && large > 0; ++i) {
+    if (!(extents[i] > large)) continue;
+    const Index f = suspects[i];
+    Vec3 newell{0, 0, 0};  // twice the area vector, exact for planar polygons up to rounding
+    mesh.for_each_face_halfedge(f, [&](Index h) {
+      const Vec3 &u = mesh.position(mesh.from_vertex(h)), &w = mesh.position(mesh.to_vertex(h));
+      newell += Vec3{(u.y - w.y) * (u.z + w.z), (u.z - w.z) * (u.x + w.x), (u.x - w.x) * (u.y + w.y)};
+    });
+    const double length = std::sqrt(dot(newell, newell));
+    if (!(length > 0) || !std::isfinite(length)) continue;
+    const Vec3 normal = newell / length;
+    const Vec3& first = mesh.position(mesh.to_vertex(mesh.face_halfedge(f)));
+    SuspectSlab* slab = nullptr;
+    for (SuspectSlab& s : slabs)
+      if (std::fabs(dot(s.normal, normal)) > 1 - 1e-9) slab = &s;
+    if (!slab) {
+      if (slabs.size() == kMaxSlabs) continue;
+      slab = &slabs.emplace_back();
+      slab->normal = normal;
+      slab->offset = -dot(normal, first);
+    }
+    // Its corners' distances from the slab's plane widen it; a face far from every slab's plane
+    // stays with the grid.
+    double farthest = 0;
+    mesh.for_each_face_halfedge(f, [&](Index h) {
+      double error;
+      const double value = slab->value(mesh.position(mesh.to_vertex(h)), error);
+      farthest = std::max(farthest, std::fabs(value) + error);
+    });
+    if (farthest > 1e-3 * extents[i]) continue;
+    slab->half_width = std::max(slab->half_width, farthest);
+    slab->box += box_of(f);
+    in_slab[f] = 1;
   }
+  CGAL::Bbox_3 suspects_box;  // empty
+  double cell = 0;
+  for (size_t i = 0; i < suspects.size(); ++i) {
+    if (in_slab[suspects[i]]) continue;
+    suspects_box += box_of(suspects[i]);
+    cell = std::max(cell, extents[i]);
+  }
+  const bool any_in_grid = std::any_of(suspects.begin(), suspects.end(), [&](Index f) { return !in_slab[f]; });
   std::vector<char> all(mesh.num_faces(), 1);
   // Point-sized suspects, or a grid too fine to index: no narrowing.
-  if (!(cell > 0)) return all;
-  const Vec3 origin{suspects.xmin(), suspects.ymin(), suspects.zmin()}, spacing{cell, cell, cell};
-  const GridCell last = grid_cell(Vec3{suspects.xmax(), suspects.ymax(), suspects.zmax()} - origin, spacing);
+  if (any_in_grid && !(cell > 0)) return all;
+  const Vec3 origin{suspects_box.xmin(), suspects_box.ymin(), suspects_box.zmin()}, spacing{cell, cell, cell};
+  const GridCell last =
+      any_in_grid ? grid_cell(Vec3{suspects_box.xmax(), suspects_box.ymax(), suspects_box.zmax()} - origin, spacing)
+                  : GridCell{0, 0, 0};
   if (*std::max_element(last.begin(), last.end()) > int64_t(1e12)) return all;
   // Calls `visit` on each cell of `b`, clipped to the suspects' grid (floor is monotone, so boxes
   // that overlap share a cell on every axis); false if `b` covers more cells than `limit`, without
@@ -82,15 +151,25 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
   };
   std::unordered_set<GridCell, GridCellHash> occupied;
   // A suspect box is at most a cell wide: 2 cells per axis, 3 where the division rounds up.
-  for (Index f = 0; f < mesh.num_faces(); ++f)
-    if (suspect[f] && !for_each_cell(box_of(f), 27, [&](const GridCell& c) { occupied.insert(c); })) return all;
-  // The sides of the suspects' box each vertex lies beyond, a bit per side: a face whose corners
-  // are all beyond one side misses the box, decided from a byte per corner instead of its box.
+  for (Index f : suspects)
+    if (!in_slab[f] && !for_each_cell(box_of(f), 27, [&](const GridCell& c) { occupied.insert(c); })) return all;
+  // Per vertex, a bit per side of the grid suspects' box it lies beyond, and a bit per slab side:
+  // a face whose corners are all beyond one side misses everything there, decided from a few bits
+  // per corner instead of its box.
   std::vector<uint8_t> beyond(mesh.num_vertices());
+  std::vector<uint8_t> off_slab(slabs.empty() ? 0 : mesh.num_vertices());
   for (Index v = 0; v < mesh.num_vertices(); ++v) {
     const Vec3& p = mesh.position(v);
-    beyond[v] = uint8_t((p.x < suspects.xmin()) | (p.x > suspects.xmax()) << 1 | (p.y < suspects.ymin()) << 2 |
-                        (p.y > suspects.ymax()) << 3 | (p.z < suspects.zmin()) << 4 | (p.z > suspects.zmax()) << 5);
+    beyond[v] = !any_in_grid ? uint8_t(1)
+                             : uint8_t((p.x < suspects_box.xmin()) | (p.x > suspects_box.xmax()) << 1 |
+                                       (p.y < suspects_box.ymin()) << 2 | (p.y > suspects_box.ymax()) << 3 |
+                                       (p.z < suspects_box.zmin()) << 4 | (p.z > suspects_box.zmax()) << 5);
+    for (size_t k = 0; k < slabs.size(); ++k) {
+      double error;
+      const double value = slabs[k].value(p, error);
+      off_slab[v] |= uint8_t((value - error > slabs[k].half_width) << (2 * k) | (value + error < -slabs[k].half_width)
+                                                                                    << (2 * k + 1));
+    }
   }
   std::vector<char> near(mesh.num_faces(), 0);
   for (Index f = 0; f < mesh.num_faces(); ++f) {
@@ -98,13 +177,24 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
       near[f] = 1;
       continue;
     }
-    uint8_t all_beyond = 0x3f;
-    mesh.for_each_face_halfedge(f, [&](Index h) { all_beyond &= beyond[mesh.to_vertex(h)]; });
-    if (all_beyond) continue;
+    uint8_t all_beyond = 0x3f, all_off_slab = 0xff;
+    mesh.for_each_face_halfedge(f, [&](Index h) {
+      const Index v = mesh.to_vertex(h);
+      all_beyond &= beyond[v];
+      if (!slabs.empty()) all_off_slab &= off_slab[v];
+    });
+    const bool maybe_in_grid = !all_beyond;
+    bool maybe_in_slab = false;
+    for (size_t k = 0; k < slabs.size(); ++k) maybe_in_slab |= !(all_off_slab >> (2 * k) & 3);
+    if (!maybe_in_grid && !maybe_in_slab) continue;
     const CGAL::Bbox_3 box = box_of(f);
     bool found = false;
+    for (size_t k = 0; k < slabs.size() && maybe_in_slab && !found; ++k)
+      found = !(all_off_slab >> (2 * k) & 3) && CGAL::do_overlap(box, slabs[k].box);
     // A face much larger than a cell is kept rather than visited cell by cell.
-    if (!for_each_cell(box, 512, [&](const GridCell& c) { found = found || occupied.count(c) > 0; })) found = true;
+    if (!found && maybe_in_grid &&
+        !for_each_cell(box, 512, [&](const GridCell& c) { found = found || occupied.count(c) > 0; }))
+      found = true;
     near[f] = found;
   }
   return near;

@@ -1,5 +1,7 @@
-// Building the mesh of an arrangement's selected surface (exact/mesh_arrangement.h), where it
+// Exact meshes from faces given as indices into exact points: the clean case directly, any soup by
+// CGAL's orienting builder, and an arrangement's selected surface (exact/mesh_arrangement.h), which
 // may touch itself along edges and at points.
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <algorithm>
@@ -13,6 +15,107 @@
 namespace meshpro::exact {
 
 namespace PMP = CGAL::Polygon_mesh_processing;
+
+bool build_manifold_mesh(const std::vector<Point>& points, const std::vector<std::vector<size_t>>& faces,
+                         SurfaceMesh& out) {
+  constexpr uint32_t kNone = 0xFFFFFFFFu;
+  const size_t n = points.size();
+  // Halfedge h is corner h of the faces laid end to end; it runs from its corner to the next.
+  std::vector<uint32_t> from, next, face_of;
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const uint32_t first = static_cast<uint32_t>(from.size()), degree = static_cast<uint32_t>(faces[f].size());
+    if (degree < 3) return false;
+    for (uint32_t k = 0; k < degree; ++k) {
+      from.push_back(static_cast<uint32_t>(faces[f][k]));
+      next.push_back(first + (k + 1) % degree);
+      face_of.push_back(static_cast<uint32_t>(f));
+    }
+  }
+  const uint32_t halfedges = static_cast<uint32_t>(from.size());
+  std::vector<uint32_t> previous(halfedges);
+  for (uint32_t h = 0; h < halfedges; ++h) previous[next[h]] = h;
+  auto to = [&](uint32_t h) { return from[next[h]]; };
+  std::vector<uint32_t> offset(n + 1, 0);
+  for (uint32_t h = 0; h < halfedges; ++h) ++offset[from[h] + 1];
+  for (size_t v = 0; v < n; ++v) offset[v + 1] += offset[v];
+  std::vector<uint32_t> leaving(halfedges), fill(offset.begin(), offset.end() - 1);
+  for (uint32_t h = 0; h < halfedges; ++h) leaving[fill[from[h]]++] = h;
+  // Each directed edge once; its reverse once (an inner edge) or never (a border edge).
+  std::vector<uint32_t> opposite(halfedges, kNone);
+  for (uint32_t h = 0; h < halfedges; ++h) {
+    const uint32_t u = from[h], v = to(h);
+    if (u == v) return false;
+    int same = 0, reverse = 0;
+    for (uint32_t k = offset[u]; k < offset[u + 1]; ++k) same += to(leaving[k]) == v;
+    for (uint32_t k = offset[v]; k < offset[v + 1]; ++k)
+      if (to(leaving[k]) == u) ++reverse, opposite[h] = leaving[k];
+    if (same != 1 || reverse > 1) return false;
+  }
+  // One fan per point: turning about it (from an edge leaving it to the next, through a face and
+  // across an inner edge) visits every face at it, starting after the border on a border point.
+  std::vector<uint32_t> border_leaving(n, kNone), border_arriving(n, kNone);
+  for (uint32_t h = 0; h < halfedges; ++h)
+    if (opposite[h] == kNone) {
+      if (border_leaving[from[h]] != kNone) return false;  // two border gaps at one point
+      border_leaving[from[h]] = h;
+      border_arriving[to(h)] = h;
+    }
+  for (size_t v = 0; v < n; ++v) {
+    const uint32_t degree = offset[v + 1] - offset[v];
+    if (degree == 0) continue;
+    const uint32_t start = border_leaving[v] != kNone ? border_leaving[v] : leaving[offset[v]];
+    uint32_t h = start, steps = 0;
+    while (steps <= degree) {
+      ++steps;
+      const uint32_t across = opposite[previous[h]];
+      if (across == kNone || across == start) break;
+      h = across;
+    }
+    if (steps != degree) return false;
+  }
+  using HalfedgeIndex = SurfaceMesh::Halfedge_index;
+  SurfaceMesh built;
+  built.reserve(n, halfedges, faces.size());
+  for (const Point& p : points) built.add_vertex(p);
+  std::vector<HalfedgeIndex> mine(halfedges);
+  for (uint32_t h = 0; h < halfedges; ++h)
+    if (opposite[h] == kNone || h < opposite[h]) {
+      mine[h] = built.add_edge();
+      if (opposite[h] != kNone) mine[opposite[h]] = built.opposite(mine[h]);
+    }
+  auto vertex = [](uint32_t v) { return SurfaceMesh::Vertex_index(static_cast<SurfaceMesh::size_type>(v)); };
+  for (size_t f = 0; f < faces.size(); ++f) built.add_face();
+  for (uint32_t h = 0; h < halfedges; ++h) {
+    const auto f = SurfaceMesh::Face_index(static_cast<SurfaceMesh::size_type>(face_of[h]));
+    built.set_target(mine[h], vertex(to(h)));
+    built.set_next(mine[h], mine[next[h]]);
+    built.set_face(mine[h], f);
+    built.set_halfedge(f, mine[h]);
+    built.set_halfedge(vertex(to(h)), mine[h]);
+  }
+  // The border halfedges: each runs against a face's border edge, on to the next border gap; a
+  // border point's halfedge is the border halfedge arriving at it.
+  for (uint32_t h = 0; h < halfedges; ++h) {
+    if (opposite[h] != kNone) continue;
+    const HalfedgeIndex border = built.opposite(mine[h]);
+    built.set_target(border, vertex(from[h]));
+    built.set_face(border, SurfaceMesh::null_face());
+    built.set_next(border, built.opposite(mine[border_arriving[from[h]]]));
+    built.set_halfedge(vertex(from[h]), border);
+  }
+  out = std::move(built);
+  return true;
+}
+
+bool build_from_soup(const std::vector<Point>& points, std::vector<std::vector<size_t>>& faces, SurfaceMesh& out) {
+  std::vector<Point> oriented_points = points;
+  // Duplicates points where edges are shared by more than two faces or vertices by several fans;
+  // faces already consistent keep their orientation.
+  const bool manifold = PMP::orient_polygon_soup(oriented_points, faces);
+  out.clear();
+  PMP::polygon_soup_to_polygon_mesh(oriented_points, faces, out);
+  return !manifold;
+}
 
 namespace {
 using Vector = Kernel::Vector_3;

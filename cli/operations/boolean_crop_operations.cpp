@@ -13,18 +13,8 @@ namespace meshpro::cli {
 namespace {
 
 void run_crop(Context& c, const Arguments& a, bool cap) {
-  const bool from_doubles = !c.exact_mesh;
+  // exact::crop checks what a cap needs (a mesh free of crossings) where it needs to.
   exact::ExactMesh& mesh = exact_working_mesh(c);
-  // Known to be free of self-intersections, rounding the cut must not create any.
-  size_t crossings = 0;
-  if (from_doubles) mesh.free_of_self_intersections = (crossings = exact::count_self_intersections(c.mesh)) == 0;
-  // A cap needs the cut's loops to be simple curves in the plane; faces that cross each other make
-  // loops that cross, and the cap's triangulation of them is not a surface.
-  if (cap && !mesh.free_of_self_intersections)
-    throw PreconditionError("-cropcap: the mesh intersects itself" +
-                            (crossings ? " (" + std::to_string(crossings) + " crossing face pairs)" : std::string()) +
-                            ", so the cut's loops can cross and no cap closes them; remove the crossings with "
-                            "-fixintersections first, or use -crop");
   exact::CropReport r;
   exact::crop(mesh, a[0].number, a[1].number, a[2].number, a[3].number, cap, &r);
   std::string text = std::to_string(r.clipped_faces) + " faces clipped, " + std::to_string(r.in_plane_kept) +

@@ -23,7 +23,7 @@ size_t border_halfedges(const SurfaceMesh& m) {
 
 void expect_same_counts_and_valid(const Mesh& mesh) {
   const ExactMesh exact(mesh);
-  const SurfaceMesh& m = exact.impl().mesh;
+  const SurfaceMesh& m = exact.impl().surface();
   EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
   EXPECT_EQ(m.number_of_vertices(), mesh.num_vertices());
   EXPECT_EQ(m.number_of_edges(), mesh.num_edges());
@@ -61,7 +61,7 @@ TEST(ExactMesh, ArrangementResultsAreValidMeshes) {
     prepare_solid(a, "-test", "a");
     prepare_solid(b, "-test", "b");
     boolean(a, b, BooleanOp::Union);
-    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(a.impl().mesh));
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(a.impl().surface()));
     EXPECT_TRUE(a.is_closed());
     EXPECT_EQ(exact_volume(a).to_double(), offset.x == 0.5 ? 2 - 0.5 * 0.7 * 0.8 : 2.0);
   }
@@ -75,7 +75,7 @@ TEST(ExactMesh, CropResultsBuiltDirectlyAreValidMeshes) {
       SCOPED_TRACE(std::to_string(cap) + " " + std::to_string(d));
       ExactMesh e(sphere);
       crop(e, 0, 0, 1, d, cap);
-      const SurfaceMesh& m = e.impl().mesh;
+      const SurfaceMesh& m = e.impl().surface();
       EXPECT_TRUE(CGAL::is_valid_polygon_mesh(m));
       EXPECT_EQ(e.is_closed(), cap);
       EXPECT_GT(m.number_of_faces(), sphere.num_faces() / 3);

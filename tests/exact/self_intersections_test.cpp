@@ -104,6 +104,38 @@ TEST(SelfIntersections, TheSuspectSearchFindsExactlyThePairsWithASuspectFace) {
   EXPECT_EQ(exact::self_intersecting_face_pairs(mesh, std::vector<char>(mesh.num_faces(), 1)), all);
 }
 
+TEST(SelfIntersections, TheSuspectSearchFindsFacesMeetingALargeFlatSuspectAnywhereOnIt) {
+  // A large suspect triangle in the plane x + 2y + 3z = 0 (a cap's), many small suspects far
+  // from it, so the large one is searched by its plane: a small face piercing it far from every
+  // other suspect is found, one hovering a hair above it is not, and the result is the full
+  // search's pairs that have a suspect.
+  PolygonSoup s;
+  auto add = [&](std::vector<Vec3> corners) {
+    for (const Vec3& p : corners) {
+      s.face_vertices.push_back(static_cast<uint32_t>(s.points.size()));
+      s.points.push_back(p);
+    }
+    s.close_face();
+  };
+  const Vec3 normal = normalized(Vec3{1, 2, 3});
+  const Vec3 u = normalized(Vec3{2, -1, 0}), w = cross(normal, u);
+  add({-10 * u - 10 * w, 10 * u - 10 * w, 10 * w});  // face 0: the large one
+  for (int k = 0; k < 20; ++k) {
+    const Vec3 base{30.0 + k, 30, 30};
+    add({base, base + Vec3{0.01, 0, 0}, base + Vec3{0, 0.01, 0}});
+  }
+  const Vec3 pierced = 3 * u - 2 * w, above = -4 * u - 3 * w + 1e-9 * normal;
+  add({pierced - 0.01 * normal, pierced + 0.01 * normal + 0.01 * u, pierced + 0.01 * normal - 0.01 * u});
+  add({above, above + 0.01 * u, above + 0.01 * w});  // parallel to the plane, just above it
+  const Mesh mesh = Mesh::from_soup(s);
+  ASSERT_EQ(mesh.num_faces(), 23u);
+  std::vector<char> suspect(mesh.num_faces(), 1);
+  suspect[21] = suspect[22] = 0;
+  const std::vector<std::pair<Index, Index>> found = exact::self_intersecting_face_pairs(mesh, suspect);
+  EXPECT_EQ(found, (std::vector<std::pair<Index, Index>>{{0, 21}}));
+  EXPECT_EQ(found, exact::self_intersecting_face_pairs(mesh));
+}
+
 TEST(SelfIntersections, TinyPenetrationIsFoundExactly) {
   // A triangle whose tip pierces a square by 1e-300: only exact predicates see it.
   PolygonSoup s;
