@@ -109,7 +109,10 @@ void bench_exact_boolean(const Options& options, const std::string& input, const
   measure(options, operation, input, faces, "meshpro", [&] {
     const double t0 = now();
     const Mesh out = meshpro_boolean(a, b, op);
-    return Sample{seconds_since(t0), out.num_faces()};
+    Sample sample{seconds_since(t0), out.num_faces()};
+    sample.held_bytes = double_mesh_bytes(a) + double_mesh_bytes(b);  // the working mesh and the operand
+    sample.double_mesh_bytes = sample.held_bytes + double_mesh_bytes(out);
+    return sample;
   });
   measure(options, operation, input, faces, "CGAL exact kernel", [&] {
     CgalExactMesh x = to_cgal<CgalExactMesh>(a), y = to_cgal<CgalExactMesh>(b), out;

@@ -80,10 +80,12 @@ Mesh with_small_hole(const Mesh& sphere) {
 // meshpro's -fixholes against CGAL's hole filler on the first border loop, one row per hole.
 void bench_fill(const Options& options, const std::string& operation, const std::string& input, const Mesh& holed) {
   measure(options, operation, input, holed.num_faces(), "meshpro", [&] {
-    Mesh m = holed;
+    Mesh m = holed;  // the working mesh, filled in place
     const double t0 = now();
     exact::fill_holes(m);
-    return Sample{seconds_since(t0), m.num_faces()};
+    Sample sample{seconds_since(t0), m.num_faces()};
+    sample.double_mesh_bytes = double_mesh_bytes(holed) + double_mesh_bytes(m);
+    return sample;
   });
   measure(options, operation, input, holed.num_faces(), "CGAL triangulate_refine_and_fair_hole", [&] {
     CgalMesh m = to_cgal(holed);
@@ -106,16 +108,19 @@ void bench_fill(const Options& options, const std::string& operation, const std:
 void bench_repairs(const Options& options, const std::string& input, const Mesh& sphere) {
   const size_t faces = sphere.num_faces();
   // The same half: CGAL keeps the negative side of its plane, meshpro the positive side of its.
-  // From doubles to doubles, as the pipeline runs it: the exact mesh made, cropped (and capped),
-  // and rounded with its check. CGAL's clip of a closed mesh closes it with clip_volume.
+  // From doubles to doubles, as the pipeline runs it: the exact mesh made from the working mesh,
+  // cropped (and capped), and rounded with its check. CGAL's clip of a closed mesh closes it with clip_volume.
   for (const bool cap : {false, true}) {
     const std::string operation = cap ? "crop and cap" : "crop";
     measure(options, operation, input, faces, "meshpro", [&] {
+      Mesh working = sphere;  // the pipeline's working mesh, which moves into the exact one
       const double t0 = now();
-      exact::ExactMesh m(sphere);
+      exact::ExactMesh m(std::move(working));
       exact::crop(m, 0, -0.3, -1, 0.1, cap);
       const Mesh out = exact::round_to_mesh(std::move(m), cap ? "cropcap" : "crop");
-      return Sample{seconds_since(t0), out.num_faces()};
+      Sample sample{seconds_since(t0), out.num_faces()};
+      sample.double_mesh_bytes = double_mesh_bytes(sphere) + double_mesh_bytes(out);
+      return sample;
     });
     measure(options, operation, input, faces, cap ? "CGAL clip_volume" : "CGAL clip", [&] {
       CgalMesh m = to_cgal(sphere);

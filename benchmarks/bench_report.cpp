@@ -26,6 +26,7 @@ struct Row {
   double seconds = 0, peak_mb = 0;
   double quality = -1;
   size_t input_bytes = 0, page_faults = 0;
+  double operation_mb = 0, double_meshes_mb = 0;  // what the operation held, against its double meshes
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -64,7 +65,9 @@ const Family kFamilies[] = {
      "exact meshes made beforehand; `CGAL exact kernel checked` adds the checks meshpro makes. Manifold (npm's "
      "manifold-3d, WASM) is timed in two parts, building the manifolds and the boolean. Blender's exact solver "
      "(3.4, headless) is timed on applying the modifier; its output, as Blender stores it (float32 coordinates, "
-     "polygons), is checked by meshpro's exact checks (notes). Manifold also works on float32 coordinates."},
+     "polygons), is checked by meshpro's exact checks (notes). Manifold also works on float32 coordinates. The "
+     "notes of meshpro's booleans, crops and hole fills say what the operation held at its peak (what its process "
+     "grew by, plus the inputs the pipeline keeps meanwhile) against the double meshes of its inputs and output."},
     {"Voxel operations", "voxel",
      "The voxel union: both meshes to narrow-band level sets, their union, the isosurface back to a mesh."},
 };
@@ -99,6 +102,8 @@ int main(int argc, char** argv) {
     if (f.size() > 10) r.notes = f[10];
     if (f.size() > 11 && !f[11].empty()) r.input_bytes = std::stoull(f[11]);
     if (f.size() > 12 && !f[12].empty()) r.page_faults = std::stoull(f[12]);
+    if (f.size() > 14 && !f[13].empty() && !f[14].empty())
+      r.operation_mb = std::stod(f[13]), r.double_meshes_mb = std::stod(f[14]);
     rows.push_back(r);
   }
   std::vector<std::string> notes;
@@ -188,6 +193,11 @@ int main(int argc, char** argv) {
           note = "MB/s " + fmt("%.0f", ours->input_bytes / ours->seconds / 1e6) + " / " +
                  fmt("%.0f", peer->input_bytes / peer->seconds / 1e6) + "; page faults " +
                  std::to_string(ours->page_faults) + " / " + std::to_string(peer->page_faults);
+        // The memory meshpro's operation held, against the double meshes of its inputs and output.
+        if (first && ours && ours->status == "ok" && ours->double_meshes_mb > 0)
+          note = "meshpro held " + fmt("%.0f", ours->operation_mb) + " MB, " +
+                 fmt("%.2f", ours->operation_mb / ours->double_meshes_mb) + " x its double meshes (" +
+                 fmt("%.0f", ours->double_meshes_mb) + " MB)" + (note.empty() ? "" : "; " + note);
         std::cout << ' ' << (peer ? peer->tool : "") << " | " << (peer ? seconds(peer) : "") << " | " << ratio << " | "
                   << memory << " | " << output << " | " << note << " |\n";
         first = false;

@@ -47,8 +47,24 @@ Options parse_options(int argc, char** argv) {
   return o;
 }
 
+size_t double_mesh_bytes(const Mesh& mesh) {
+  return mesh.num_vertices() * (sizeof(Vec3) + sizeof(Index)) + mesh.num_halfedges() * 4 * sizeof(Index) +
+         mesh.num_faces() * sizeof(Index);
+}
+
 double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 double seconds_since(double start) { return now() - start; }
+
+namespace {
+// A "Vm...:" line of /proc/self/status, in kilobytes; 0 when missing.
+size_t status_kilobytes(const char* field) {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+    if (line.rfind(field, 0) == 0) return std::strtoull(line.c_str() + std::strlen(field), nullptr, 10);
+  return 0;
+}
+}  // namespace
 
 void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
              const std::string& tool, const std::function<Sample()>& run) {
@@ -63,6 +79,7 @@ void measure(const Options& options, const std::string& operation, const std::st
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::close(fds[0]);
+    const size_t start_kb = status_kilobytes("VmRSS:");
     std::vector<Sample> samples;
     try {
       for (int r = 0; r < options.repetitions; ++r) samples.push_back(run());
@@ -72,9 +89,11 @@ void measure(const Options& options, const std::string& operation, const std::st
     }
     std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.seconds < b.seconds; });
     const Sample median = samples[samples.size() / 2];
-    char line[160];
-    const int n = std::snprintf(line, sizeof line, "%.9g %zu %.9g %zu\n", median.seconds, median.output_faces,
-                                median.quality, median.input_bytes);
+    const size_t peak_kb = status_kilobytes("VmHWM:");
+    char line[200];
+    const size_t held_kb = (peak_kb > start_kb ? peak_kb - start_kb : 0) + median.held_bytes / 1024;
+    const int n = std::snprintf(line, sizeof line, "%.9g %zu %.9g %zu %zu %zu\n", median.seconds, median.output_faces,
+                                median.quality, median.input_bytes, held_kb, median.double_mesh_bytes);
     if (::write(fds[1], line, static_cast<size_t>(n)) != n) ::_exit(4);
     ::_exit(0);
   }
@@ -88,10 +107,11 @@ void measure(const Options& options, const std::string& operation, const std::st
   struct rusage usage;
   ::wait4(pid, &status, 0, &usage);
   double seconds = 0, quality = -1;
-  size_t faces = 0, bytes = 0;
+  size_t faces = 0, bytes = 0, held_kb = 0, mesh_bytes = 0;
   std::string verdict = "ok";
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
-      std::sscanf(reply.c_str(), "%lf %zu %lf %zu", &seconds, &faces, &quality, &bytes) != 4)
+      std::sscanf(reply.c_str(), "%lf %zu %lf %zu %zu %zu", &seconds, &faces, &quality, &bytes, &held_kb,
+                  &mesh_bytes) != 6)
     verdict = WIFSIGNALED(status) ? "crashed" : "failed";
   const double peak_mb = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
   std::printf("  %-28s %-22s %-9s %10.4f s %8.1f MB  %s\n", operation.c_str(), input.c_str(), tool.c_str(), seconds,
@@ -102,7 +122,12 @@ void measure(const Options& options, const std::string& operation, const std::st
     csv << operation << ',' << input << ',' << input_faces << ',' << tool << ',' << seconds << ',' << peak_mb << ','
         << faces << ',' << options.repetitions << ',' << verdict << ',';
     if (quality >= 0) csv << quality;
-    csv << ",," << bytes << ',' << usage.ru_minflt / std::max(1, options.repetitions) << '\n';
+    csv << ",," << bytes << ',' << usage.ru_minflt / std::max(1, options.repetitions) << ',';
+    if (mesh_bytes > 0)
+      csv << held_kb / 1024.0 << ',' << mesh_bytes / (1024.0 * 1024.0);
+    else
+      csv << ',';
+    csv << '\n';
   }
 }
 

@@ -44,7 +44,7 @@ if [ -n "$report_only" ]; then
   [ -f "$csv" ] && [ -f "$run_info" ] || { echo "benchmarks: no earlier run in $out to report" >&2; exit 1; }
 else
   rm -rf "$work" && mkdir -p "$work"
-  echo "operation,input,input_faces,tool,median_seconds,peak_rss_mb,output_faces,repetitions,status,quality,notes,input_bytes,page_faults" > "$csv"
+  echo "operation,input,input_faces,tool,median_seconds,peak_rss_mb,output_faces,repetitions,status,quality,notes,input_bytes,page_faults,operation_mb,double_meshes_mb" > "$csv"
   : > "$notes"
   # What the report's header says of this run: the code measured, whatever changes later.
   {

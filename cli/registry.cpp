@@ -66,7 +66,8 @@ std::string elapsed_text(std::chrono::steady_clock::time_point t0) {
 }
 
 exact::ExactMesh& exact_working_mesh(Context& c) {
-  if (!c.exact_mesh) c.exact_mesh = std::make_shared<exact::ExactMesh>(c.mesh);
+  // The double mesh moves in: until the exact mesh is rounded back into it, nothing reads it.
+  if (!c.exact_mesh) c.exact_mesh = std::make_shared<exact::ExactMesh>(std::move(c.mesh));
   return *c.exact_mesh;
 }
 

@@ -110,7 +110,8 @@ void settle_exact_mesh(Context& context);
 // Seconds from t0 to now, for -v's timings, and the same as text ("0.123 s").
 double seconds_since(std::chrono::steady_clock::time_point t0);
 std::string elapsed_text(std::chrono::steady_clock::time_point t0);
-// The working mesh as an exact mesh, converted from the double one if it is not exact yet.
+// The working mesh as an exact mesh, made from the double one (which moves into it, leaving
+// Context::mesh empty until settle_exact_mesh) if it is not exact yet.
 exact::ExactMesh& exact_working_mesh(Context& context);
 // The same for the operations that read a solid's meaning from its faces (the exact booleans and
 // -fixintersections): while the working mesh is still the input, the faces as the file gave them

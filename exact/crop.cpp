@@ -319,19 +319,28 @@ class DoubleFormCropper {
         b_(b),
         c_(c),
         d_(d),
-        constructed_(mesh_.num_vertices(), nullptr),
+        constructed_(form.exact_points.empty() ? 0 : mesh_.num_vertices(), nullptr),
         sign_(mesh_.num_vertices()),
         out_index_(mesh_.num_vertices(), kInvalid) {
     for (const auto& [v, p] : form.exact_points) constructed_[v] = &p;
+    size_t positive_points = 0;
     for (Index v = 0; v < mesh_.num_vertices(); ++v) {
       const Vec3& p = mesh_.position(v);
-      sign_[v] = constructed_[v] ? CGAL::ZERO : side_from_doubles(a, b, c, d, p.x, p.y, p.z);
-      if (sign_[v] == CGAL::ZERO) sign_[v] = CGAL::sign(value_of(v));
+      CGAL::Sign side = is_constructed(v) ? CGAL::ZERO : side_from_doubles(a, b, c, d, p.x, p.y, p.z);
+      if (side == CGAL::ZERO) side = CGAL::sign(value_of(v));
+      sign_[v] = static_cast<int8_t>(side);
+      positive_points += side == CGAL::POSITIVE;
     }
+    // Room for the kept part, as the share of points kept suggests, so that the lists do not
+    // double past it.
+    const double kept = double(positive_points) / std::max<size_t>(1, mesh_.num_vertices());
+    points_.reserve(size_t(kept * mesh_.num_vertices() * 1.02) + 64);
+    offsets_.reserve(size_t(kept * mesh_.num_faces() * 1.02) + 64);
+    corners_.reserve(size_t(kept * (mesh_.num_halfedges() - border_halfedges()) * 1.02) + 64);
   }
 
   std::optional<DoubleForm> run(bool cap, CropReport& report) {
-    if (cap && std::find(sign_.begin(), sign_.end(), CGAL::ZERO) != sign_.end()) return std::nullopt;
+    if (cap && std::find(sign_.begin(), sign_.end(), int8_t(CGAL::ZERO)) != sign_.end()) return std::nullopt;
     offsets_.push_back(0);
     std::vector<Index> polygon;
     std::vector<Point> points;
@@ -368,20 +377,26 @@ class DoubleFormCropper {
         for (size_t i = 1; i + 1 < polygon.size(); ++i) clip({polygon[0], polygon[i], polygon[i + 1]});
       }
     }
+    if (cap && !add_cap(report)) return std::nullopt;
     DoubleForm result;
     result.exact_points = std::move(exact_);
     if (corners_.empty()) return result;
-    std::optional<Mesh> built = Mesh::build_oriented_manifold(points_, offsets_, corners_, /*closed=*/false);
+    std::optional<Mesh> built = Mesh::build_oriented_manifold(points_, offsets_, corners_, /*closed=*/cap);
     if (!built) return std::nullopt;
     result.mesh = std::move(*built);
-    if (cap && !close_with_cap(result, report)) return std::nullopt;
     return result;
   }
 
  private:
+  bool is_constructed(Index v) const { return !constructed_.empty() && constructed_[v]; }
+  size_t border_halfedges() const {
+    size_t n = 0;
+    for (Index h = 0; h < mesh_.num_halfedges(); ++h) n += mesh_.is_boundary_halfedge(h);
+    return n;
+  }
   Point point(Index v) const {
     const Vec3& p = mesh_.position(v);
-    return constructed_[v] ? *constructed_[v] : Point(p.x, p.y, p.z);
+    return is_constructed(v) ? *constructed_[v] : Point(p.x, p.y, p.z);
   }
   FT value_of(Index v) const {
     const Point p = point(v);
@@ -392,7 +407,7 @@ class DoubleFormCropper {
     if (out_index_[v] == kInvalid) {
       out_index_[v] = static_cast<Index>(points_.size());
       points_.push_back(mesh_.position(v));
-      if (constructed_[v]) exact_.emplace_back(out_index_[v], *constructed_[v]);
+      if (is_constructed(v)) exact_.emplace_back(out_index_[v], *constructed_[v]);
     }
     return out_index_[v];
   }
@@ -403,7 +418,7 @@ class DoubleFormCropper {
     const auto [it, inserted] = crossing_index_.emplace(key, static_cast<Index>(points_.size()));
     if (inserted) {
       Point x;
-      if (!constructed_[u] && !constructed_[w]) {
+      if (!is_constructed(u) && !is_constructed(w)) {
         x = crossing_of_doubles(mesh_.position(u), mesh_.position(w));
       } else {
         const Point p = point(u), q = point(w);
@@ -443,83 +458,91 @@ class DoubleFormCropper {
     close_face();
   }
   // Sutherland-Hodgman against one half-space: exact for a convex polygon.
+  // The piece's edge from where it leaves the positive side to where it comes back lies in the
+  // plane: with no corner on the plane, one per piece, and together they make the cut's loops.
   void clip(const std::vector<Index>& polygon) {
     const size_t begin = corners_.size();
+    Index leaves = kInvalid, returns = kInvalid;
     for (size_t i = 0; i < polygon.size(); ++i) {
       const Index u = polygon[i], w = polygon[(i + 1) % polygon.size()];
       if (sign_[u] != CGAL::NEGATIVE) corners_.push_back(vertex(u));
-      if (sign_[u] * sign_[w] == CGAL::NEGATIVE)
-        corners_.push_back(sign_[u] == CGAL::POSITIVE ? crossing(u, w) : crossing(w, u));
+      if (sign_[u] * sign_[w] == CGAL::NEGATIVE) {
+        const bool leaving = sign_[u] == CGAL::POSITIVE;
+        corners_.push_back(leaving ? crossing(u, w) : crossing(w, u));
+        (leaving ? leaves : returns) = corners_.back();
+      }
     }
-    if (corners_.size() - begin >= 3)
-      close_face();
-    else
+    if (corners_.size() - begin < 3) {
       corners_.resize(begin);
+      return;
+    }
+    close_face();
+    cut_edges_.emplace_back(leaves, returns);
   }
 
-  // Closes the cut, whose border loops are made of constructed points only (no input point is on
-  // the plane), with a constrained Delaunay triangulation of them that refuses any contact between
-  // loops; the triangles go onto the border halfedges in place.
-  bool close_with_cap(DoubleForm& form, CropReport& report) const {
+  // The cap of the cut: a constrained Delaunay triangulation of its loops that refuses any contact
+  // between them, its triangles added to the faces so that the result builds closed. The loops are
+  // the pieces' in-plane edges, made of constructed points only (no input point is on the plane).
+  bool add_cap(CropReport& report) {
     using Triangulation =
         CGAL::Constrained_Delaunay_triangulation_2<Kernel, CapTds, CGAL::No_constraint_intersection_tag>;
-    Mesh& mesh = form.mesh;
-    std::vector<const Point*> exact(mesh.num_vertices(), nullptr);
-    for (const auto& [v, p] : form.exact_points) exact[v] = &p;
-    std::vector<Index> border;
-    for (Index h = 0; h < mesh.num_halfedges(); ++h) {
-      if (!mesh.is_boundary_halfedge(h)) continue;
-      if (!exact[mesh.to_vertex(h)]) return false;
-      border.push_back(h);
-    }
-    if (border.empty()) return true;
-    std::vector<char> seen(mesh.num_halfedges(), 0);
-    for (Index h : border) {
-      if (seen[h]) continue;
+    // The cap runs along each in-plane edge the other way; a point starting two such edges is where
+    // loops touch.
+    std::unordered_map<Index, Index> cap_next;
+    for (const auto& [from, to] : cut_edges_)
+      if (from == kInvalid || to == kInvalid || !cap_next.emplace(to, from).second) return false;
+    std::unordered_map<Index, bool> visited;
+    for (const auto& [start, unused] : cap_next) {
+      if (visited[start]) continue;
       ++report.cap_loops;
-      for (Index g = h; !seen[g]; g = mesh.next(g)) seen[g] = 1;
+      for (Index v = start; !visited[v]; v = cap_next.at(v)) {
+        visited[v] = true;
+        if (!cap_next.count(cap_next.at(v))) return false;  // a loop that does not close
+      }
     }
+    if (cut_edges_.empty()) return true;
+    std::vector<const Point*> exact(points_.size(), nullptr);
+    for (const auto& [v, p] : exact_) exact[v] = &p;
     const CapProjection project(a_plane_, b_plane_, c_plane_);
     Triangulation cdt;
     std::unordered_map<Index, Triangulation::Vertex_handle> handle;
     try {
-      for (Index h : border) {
-        const Index v = mesh.to_vertex(h);
+      for (const auto& [v, unused] : cap_next) {
         const size_t before = cdt.number_of_vertices();
         const auto inserted = cdt.insert(project(*exact[v]));
         if (cdt.number_of_vertices() == before) return false;  // two loop points project onto one
         inserted->info() = v;
         handle.emplace(v, inserted);
       }
-      for (Index h : border) cdt.insert_constraint(handle.at(mesh.from_vertex(h)), handle.at(mesh.to_vertex(h)));
+      for (const auto& [from, to] : cut_edges_) cdt.insert_constraint(handle.at(from), handle.at(to));
     } catch (const Triangulation::Intersection_of_constraints_exception&) {
       return false;
     }
     mark_depths(cdt);
     const Vector normal(a_, b_, c_);
-    std::vector<std::array<Index, 3>> triangles;
     for (auto f : cdt.finite_face_handles()) {
       if (f->info().depth % 2 != 1) continue;
       std::array<Index, 3> t = {Index(f->vertex(0)->info()), Index(f->vertex(1)->info()), Index(f->vertex(2)->info())};
       const Vector face_normal = CGAL::cross_product(*exact[t[1]] - *exact[t[0]], *exact[t[2]] - *exact[t[0]]);
       if (CGAL::sign(face_normal * normal) == CGAL::POSITIVE) std::swap(t[1], t[2]);
-      triangles.push_back(t);
+      corners_.insert(corners_.end(), t.begin(), t.end());
+      close_face();
+      ++report.cap_faces;
     }
-    if (!mesh.close_borders({}, triangles) || !mesh.is_closed()) return false;
-    report.cap_faces = triangles.size();
     return true;
   }
 
   const Mesh& mesh_;
   const double a_plane_, b_plane_, c_plane_, d_plane_;
   const FT a_, b_, c_, d_;
-  std::vector<const Point*> constructed_;
-  std::vector<CGAL::Sign> sign_;
+  std::vector<const Point*> constructed_;  // by vertex; empty when none is
+  std::vector<int8_t> sign_;               // CGAL::Sign, in a byte
   std::vector<Index> out_index_;
   std::unordered_map<std::pair<uint32_t, uint32_t>, Index, PairHash> crossing_index_;
   std::vector<Vec3> points_;
   std::vector<std::pair<Index, Point>> exact_;
   std::vector<uint32_t> offsets_, corners_;
+  std::vector<std::pair<Index, Index>> cut_edges_;  // each piece's in-plane edge, in its direction
 };
 
 }  // namespace

@@ -1,6 +1,5 @@
 #include "exact/exact_mesh.h"
 
-#include <CGAL/Mpzf.h>
 #include <CGAL/Polygon_mesh_processing/repair_degeneracies.h>
 #include <CGAL/box_intersection_d.h>
 
@@ -79,17 +78,35 @@ void ExactMesh::Impl::make_surface() const {
   surface_made_ = true;
 }
 
+namespace {
+// Whether the mesh can be an exact mesh's double form as it is: as its surface would be (isolated
+// vertices dropped, polygons fanned when asked), which it can then be made from.
+bool fits_double_form(const Mesh& mesh, bool triangulate) {
+  size_t face_halfedges = 0;
+  for (Index h = 0; h < mesh.num_halfedges(); ++h) face_halfedges += !mesh.is_boundary_halfedge(h);
+  if (triangulate && face_halfedges != 3 * mesh.num_faces()) return false;
+  for (Index v = 0; v < mesh.num_vertices(); ++v)
+    if (mesh.is_isolated(v)) return false;
+  return !mesh.has_garbage();
+}
+}  // namespace
+
+ExactMesh::ExactMesh(Mesh&& mesh) : impl_(std::make_unique<Impl>()) {
+  if (!fits_double_form(mesh, false)) {
+    *this = ExactMesh(static_cast<const Mesh&>(mesh));
+    return;
+  }
+  impl_->set_doubles(DoubleForm{std::move(mesh), {}});
+}
+
 ExactMesh::ExactMesh(const Mesh& mesh, bool triangulate) : impl_(std::make_unique<Impl>()) {
+  if (fits_double_form(mesh, triangulate)) {
+    impl_->set_doubles(DoubleForm{mesh, {}});
+    return;
+  }
   size_t face_halfedges = 0;
   for (Index h = 0; h < mesh.num_halfedges(); ++h) face_halfedges += !mesh.is_boundary_halfedge(h);
   if (!triangulate || face_halfedges == 3 * mesh.num_faces()) {
-    // Isolated vertices are dropped, as the surface drops them; the double form cannot.
-    bool isolated = false;
-    for (Index v = 0; v < mesh.num_vertices() && !isolated; ++v) isolated = mesh.is_isolated(v);
-    if (!isolated && !mesh.has_garbage()) {
-      impl_->set_doubles(DoubleForm{mesh, {}});
-      return;
-    }
     SurfaceMesh out;
     copy_connectivity(mesh, {}, out);
     impl_->set_surface(std::move(out));
@@ -166,38 +183,6 @@ bool ExactScalar::operator==(const ExactScalar& o) const { return impl_->value =
 double ExactScalar::to_double() const { return CGAL::to_double(impl_->value); }
 int ExactScalar::sign() const { return static_cast<int>(CGAL::sign(impl_->value)); }
 
-ExactScalar exact_volume(const ExactMesh& exact_mesh) {
-  const SurfaceMesh& mesh = exact_mesh.impl().surface();
-  // Triangles whose corners are doubles (most of a boolean's result) are summed in CGAL's Mpzf,
-  // an exact multiprecision float without a rational's gcds; the rest in rationals.
-  CGAL::Mpzf six_volume_of_doubles = 0;
-  Rational six_volume = 0;
-  for (auto f : mesh.faces()) {
-    const auto h0 = mesh.halfedge(f);
-    const Point& a = mesh.point(mesh.target(h0));
-    for (auto h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h)) {
-      const Point& b = mesh.point(mesh.target(h));
-      const Point& c = mesh.point(mesh.target(mesh.next(h)));
-      std::array<double, 3> da, db, dc;
-      if (known_doubles(a, da) && known_doubles(b, db) && known_doubles(c, dc)) {
-        const CGAL::Mpzf ax(da[0]), ay(da[1]), az(da[2]), bx(db[0]), by(db[1]), bz(db[2]), cx(dc[0]), cy(dc[1]),
-            cz(dc[2]);
-        six_volume_of_doubles =
-            six_volume_of_doubles + (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx));
-        continue;
-      }
-      const Rational ax = CGAL::exact(a.x()), ay = CGAL::exact(a.y()), az = CGAL::exact(a.z());
-      const Rational bx = CGAL::exact(b.x()), by = CGAL::exact(b.y()), bz = CGAL::exact(b.z());
-      const Rational cx = CGAL::exact(c.x()), cy = CGAL::exact(c.y()), cz = CGAL::exact(c.z());
-      six_volume += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
-    }
-  }
-  Rational of_doubles;  // zero, as the export requires
-  six_volume_of_doubles.export_to_mpq_t(of_doubles.get_mpq_t());
-  six_volume += of_doubles;
-  return ExactScalar(std::make_shared<const ExactScalar::Impl>(ExactScalar::Impl{Rational(six_volume / Rational(6))}));
-}
-
 void fan_triangulate(SurfaceMesh& mesh) {
   bool any_polygon = false;
   for (auto f : mesh.faces()) any_polygon |= mesh.degree(f) > 3;
@@ -214,46 +199,6 @@ void fan_triangulate(SurfaceMesh& mesh) {
     for (size_t i = 1; i + 1 < corners.size(); ++i) fanned.add_face(corners[0], corners[i], corners[i + 1]);
   }
   mesh = std::move(fanned);
-}
-
-// The sign of the enclosed volume: from doubles when their error bound (n eps times the sum of the
-// terms' magnitudes, with a wide margin, plus what the intervals' widths can change) cannot change
-// it, exactly otherwise. The doubles are the midpoints of the points' interval approximations:
-// reading those makes no lazy numbers, and for points that are doubles they are exact.
-int volume_sign(const SurfaceMesh& mesh) {
-  auto triangle = [&](SurfaceMesh::Face_index f) {
-    const auto h = mesh.halfedge(f);
-    return std::array<const Point*, 3>{&mesh.point(mesh.source(h)), &mesh.point(mesh.target(h)),
-                                       &mesh.point(mesh.target(mesh.next(h)))};
-  };
-  double sum = 0, magnitude = 0, width_error = 0;
-  for (auto f : mesh.faces()) {
-    const auto t = triangle(f);
-    double c[9], width = 0, largest = 0;
-    for (int k = 0; k < 3; ++k) {
-      const auto& a = t[k]->approx();
-      const CGAL::Interval_nt<false> xyz[3] = {a.x(), a.y(), a.z()};
-      for (int i = 0; i < 3; ++i) {
-        c[3 * k + i] = 0.5 * (xyz[i].inf() + xyz[i].sup());
-        width = std::max(width, xyz[i].sup() - xyz[i].inf());
-        largest = std::max({largest, std::fabs(xyz[i].inf()), std::fabs(xyz[i].sup())});
-      }
-    }
-    // Each of the term's six products moves by at most width x largest per factor.
-    width_error += 6 * width * (2 * largest + width) * (largest + width);
-    const double ax = c[0], ay = c[1], az = c[2], bx = c[3], by = c[4], bz = c[5], cx = c[6], cy = c[7], cz = c[8];
-    const double term = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
-    sum += term;
-    magnitude += std::fabs(ax) * (std::fabs(by * cz) + std::fabs(bz * cy)) +
-                 std::fabs(ay) * (std::fabs(bz * cx) + std::fabs(bx * cz)) +
-                 std::fabs(az) * (std::fabs(bx * cy) + std::fabs(by * cx));
-  }
-  const double bound = 1e-6 * magnitude + 2 * width_error + 1e-300;  // far above n eps for any mesh that fits in memory
-  if (sum > bound) return 1;
-  if (sum < -bound) return -1;
-  ExactMesh copy;
-  copy.impl().set_surface(mesh);
-  return exact_volume(copy).sign();
 }
 
 double round_coordinate(const Kernel::FT& x) {

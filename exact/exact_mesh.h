@@ -17,6 +17,8 @@ class ExactMesh {
   // The double coordinates taken exactly. `triangulate` fans every polygon (as the rest of meshpro
   // triangulates), which booleans and self-intersection removal need.
   explicit ExactMesh(const Mesh& mesh, bool triangulate = false);
+  // The same, taking the mesh instead of copying it.
+  explicit ExactMesh(Mesh&& mesh);
   ExactMesh(const ExactMesh& other);
   ExactMesh(ExactMesh&& other) noexcept;
   ExactMesh& operator=(const ExactMesh& other);

@@ -1,7 +1,14 @@
+// The exact volumes: of a double mesh (exact/volume.h) and of an exact one (exact/exact_mesh.h),
+// with the sign of an exact mesh's volume that orients solids.
 #include "exact/volume.h"
 
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Mpzf.h>
+
+#include <array>
+#include <cmath>
+
+#include "exact/exact_mesh_impl.h"
 
 namespace meshpro::exact {
 
@@ -22,6 +29,78 @@ double exact_volume(const Mesh& mesh) {
   six_volume.export_to_mpq_t(volume.get_mpq_t());
   volume /= 6;
   return CGAL::to_double(volume);
+}
+
+ExactScalar exact_volume(const ExactMesh& exact_mesh) {
+  const SurfaceMesh& mesh = exact_mesh.impl().surface();
+  // Triangles whose corners are doubles (most of a boolean's result) are summed in CGAL's Mpzf,
+  // an exact multiprecision float without a rational's gcds; the rest in rationals.
+  CGAL::Mpzf six_volume_of_doubles = 0;
+  Rational six_volume = 0;
+  for (auto f : mesh.faces()) {
+    const auto h0 = mesh.halfedge(f);
+    const Point& a = mesh.point(mesh.target(h0));
+    for (auto h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h)) {
+      const Point& b = mesh.point(mesh.target(h));
+      const Point& c = mesh.point(mesh.target(mesh.next(h)));
+      std::array<double, 3> da, db, dc;
+      if (known_doubles(a, da) && known_doubles(b, db) && known_doubles(c, dc)) {
+        const CGAL::Mpzf ax(da[0]), ay(da[1]), az(da[2]), bx(db[0]), by(db[1]), bz(db[2]), cx(dc[0]), cy(dc[1]),
+            cz(dc[2]);
+        six_volume_of_doubles =
+            six_volume_of_doubles + (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx));
+        continue;
+      }
+      const Rational ax = CGAL::exact(a.x()), ay = CGAL::exact(a.y()), az = CGAL::exact(a.z());
+      const Rational bx = CGAL::exact(b.x()), by = CGAL::exact(b.y()), bz = CGAL::exact(b.z());
+      const Rational cx = CGAL::exact(c.x()), cy = CGAL::exact(c.y()), cz = CGAL::exact(c.z());
+      six_volume += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+    }
+  }
+  Rational of_doubles;  // zero, as the export requires
+  six_volume_of_doubles.export_to_mpq_t(of_doubles.get_mpq_t());
+  six_volume += of_doubles;
+  return ExactScalar(std::make_shared<const ExactScalar::Impl>(ExactScalar::Impl{Rational(six_volume / Rational(6))}));
+}
+
+// The sign of the enclosed volume: from doubles when their error bound (n eps times the sum of the
+// terms' magnitudes, with a wide margin, plus what the intervals' widths can change) cannot change
+// it, exactly otherwise. The doubles are the midpoints of the points' interval approximations:
+// reading those makes no lazy numbers, and for points that are doubles they are exact.
+int volume_sign(const SurfaceMesh& mesh) {
+  auto triangle = [&](SurfaceMesh::Face_index f) {
+    const auto h = mesh.halfedge(f);
+    return std::array<const Point*, 3>{&mesh.point(mesh.source(h)), &mesh.point(mesh.target(h)),
+                                       &mesh.point(mesh.target(mesh.next(h)))};
+  };
+  double sum = 0, magnitude = 0, width_error = 0;
+  for (auto f : mesh.faces()) {
+    const auto t = triangle(f);
+    double c[9], width = 0, largest = 0;
+    for (int k = 0; k < 3; ++k) {
+      const auto& a = t[k]->approx();
+      const CGAL::Interval_nt<false> xyz[3] = {a.x(), a.y(), a.z()};
+      for (int i = 0; i < 3; ++i) {
+        c[3 * k + i] = 0.5 * (xyz[i].inf() + xyz[i].sup());
+        width = std::max(width, xyz[i].sup() - xyz[i].inf());
+        largest = std::max({largest, std::fabs(xyz[i].inf()), std::fabs(xyz[i].sup())});
+      }
+    }
+    // Each of the term's six products moves by at most width x largest per factor.
+    width_error += 6 * width * (2 * largest + width) * (largest + width);
+    const double ax = c[0], ay = c[1], az = c[2], bx = c[3], by = c[4], bz = c[5], cx = c[6], cy = c[7], cz = c[8];
+    const double term = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+    sum += term;
+    magnitude += std::fabs(ax) * (std::fabs(by * cz) + std::fabs(bz * cy)) +
+                 std::fabs(ay) * (std::fabs(bz * cx) + std::fabs(bx * cz)) +
+                 std::fabs(az) * (std::fabs(bx * cy) + std::fabs(by * cx));
+  }
+  const double bound = 1e-6 * magnitude + 2 * width_error + 1e-300;  // far above n eps for any mesh that fits in memory
+  if (sum > bound) return 1;
+  if (sum < -bound) return -1;
+  ExactMesh copy;
+  copy.impl().set_surface(mesh);
+  return exact_volume(copy).sign();
 }
 
 }  // namespace meshpro::exact
