@@ -80,14 +80,18 @@ void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* repo
                              : op == BooleanOp::Intersection ? CellSelection::Intersection
                                                              : CellSelection::Difference;
   const ArrangementSolid solid = select_cells({&first, &second}, keep, &r.arrangement);
-  SurfaceMesh result;
-  try {
-    r.split_elements = build_solid_mesh(solid, result);
-  } catch (const PreconditionError& e) {
-    throw PreconditionError(std::string(op_name(op)) + ": " + e.what() + " (the operands touch along an edge)");
+  if (std::optional<DoubleForm> form = closed_double_form(solid)) {
+    a.impl().set_doubles(std::move(*form));
+  } else {
+    SurfaceMesh result;
+    try {
+      r.split_elements = build_solid_mesh(solid, result);
+    } catch (const PreconditionError& e) {
+      throw PreconditionError(std::string(op_name(op)) + ": " + e.what() + " (the operands touch along an edge)");
+    }
+    first = std::move(result);
   }
   r.non_manifold_result = r.split_elements > 0;
-  first = std::move(result);
   a.free_of_self_intersections = true;
   if (report) *report = r;
 }

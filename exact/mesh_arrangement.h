@@ -9,6 +9,7 @@
 // where faces meet; every other face passes through as it is.
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -59,5 +60,11 @@ ArrangementSolid select_cells(const std::vector<const SurfaceMesh*>& operands, C
 // gets one copy per fan of faces. Returns how many point copies that made. Throws PreconditionError
 // when the faces at an edge cannot be paired so.
 size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out);
+
+// The selected surface as an exact mesh's double form (input points as their doubles, constructed
+// ones exact) when it is a closed manifold: every edge used once each way, one fan per point. So
+// the result keeps doubles wherever the operands had them, and its rounding is checked only
+// around the constructed points. nullopt for any other surface, which build_solid_mesh builds.
+std::optional<DoubleForm> closed_double_form(const ArrangementSolid& solid);
 
 }  // namespace meshpro::exact

@@ -304,13 +304,17 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
     if (volume_sign(surface) < 0) PMP::reverse_face_orientations(surface);
     SurfaceMesh result;
     try {
-      report.split_elements =
-          build_solid_mesh(select_cells({&surface}, CellSelection::Inside, &report.arrangement), result);
+      const ArrangementSolid solid = select_cells({&surface}, CellSelection::Inside, &report.arrangement);
+      if (std::optional<DoubleForm> form = closed_double_form(solid)) {
+        mesh.impl().set_doubles(std::move(*form));
+      } else {
+        report.split_elements = build_solid_mesh(solid, result);
+        surface = std::move(result);
+      }
     } catch (...) {
       surface = input;
       throw;
     }
-    surface = std::move(result);
     report.self_union = true;
     mesh.free_of_self_intersections = true;
     return report;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <vector>
 
 #include "approx/common/errors.h"
@@ -188,6 +189,33 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std
 }
 
 }  // namespace
+
+std::optional<DoubleForm> closed_double_form(const ArrangementSolid& solid) {
+  DoubleForm form;
+  std::vector<Vec3> positions;
+  positions.reserve(solid.points.size());
+  for (size_t i = 0; i < solid.points.size(); ++i) {
+    const Point& p = solid.points[i];
+    std::array<double, 3> d;
+    if (known_doubles(p, d)) {
+      positions.push_back({d[0], d[1], d[2]});
+      continue;
+    }
+    positions.push_back({round_coordinate(p.x()), round_coordinate(p.y()), round_coordinate(p.z())});
+    form.exact_points.emplace_back(static_cast<Index>(i), p);
+  }
+  std::vector<uint32_t> offsets(1, 0), corners;
+  offsets.reserve(solid.triangles.size() + 1);
+  corners.reserve(3 * solid.triangles.size());
+  for (const auto& t : solid.triangles) {
+    for (size_t v : t) corners.push_back(static_cast<uint32_t>(v));
+    offsets.push_back(static_cast<uint32_t>(corners.size()));
+  }
+  std::optional<Mesh> mesh = Mesh::build_oriented_manifold(positions, offsets, corners, /*closed=*/true);
+  if (!mesh) return std::nullopt;
+  form.mesh = std::move(*mesh);
+  return form;
+}
 
 size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out) {
   std::vector<std::vector<size_t>> faces;
