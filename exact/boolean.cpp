@@ -36,10 +36,16 @@ std::string point_text(const Point& p) {
 }  // namespace
 
 void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::string& operand, bool* reoriented) {
+  if (reoriented) *reoriented = false;
+  // A closed double mesh of triangles is closed in the winding sense (each edge once each way), and
+  // its doubles tell the sign of its volume: nothing to make exact yet, unless it faces in.
+  if (const auto& form = exact_mesh.impl().doubles; form && form->exact_points.empty() && form->mesh.is_closed() &&
+                                                    exact_mesh.is_triangle_mesh() &&
+                                                    (form->mesh.num_faces() == 0 || volume_sign(form->mesh) > 0))
+    return;
   const std::string what = op + ": " + operand;
   SurfaceMesh& mesh = exact_mesh.impl().surface();
   fan_triangulate(mesh);
-  if (reoriented) *reoriented = false;
   if (mesh.is_empty()) return;
   OpenEdge open;
   if (find_open_edge({&mesh}, open))
@@ -57,6 +63,8 @@ void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::stri
 }
 
 bool closed_in_winding_sense(const ExactMesh& mesh) {
+  // Each edge of a closed double mesh is used once each way.
+  if (mesh.impl().doubles && mesh.impl().doubles->mesh.is_closed()) return true;
   OpenEdge open;
   return !find_open_edge({&mesh.impl().surface()}, open);
 }

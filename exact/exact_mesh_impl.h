@@ -107,6 +107,8 @@ double round_coordinate(const Kernel::FT& x);
 // The sign of the volume the (triangular) faces enclose, from doubles when their error bound
 // decides it, exactly otherwise.
 int volume_sign(const SurfaceMesh& mesh);
+// The same for a double mesh, its polygons fanned.
+int volume_sign(const Mesh& mesh);
 
 // Removes zero-area triangles exactly (collapses and flips that reuse existing points); returns
 // how many zero-area triangles are left.

@@ -5,6 +5,7 @@
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Mpzf.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -63,19 +64,39 @@ ExactScalar exact_volume(const ExactMesh& exact_mesh) {
   return ExactScalar(std::make_shared<const ExactScalar::Impl>(ExactScalar::Impl{Rational(six_volume / Rational(6))}));
 }
 
-// The sign of the enclosed volume: from doubles when their error bound (n eps times the sum of the
-// terms' magnitudes, with a wide margin, plus what the intervals' widths can change) cannot change
-// it, exactly otherwise. The doubles are the midpoints of the points' interval approximations:
-// reading those makes no lazy numbers, and for points that are doubles they are exact.
-int volume_sign(const SurfaceMesh& mesh) {
-  auto triangle = [&](SurfaceMesh::Face_index f) {
-    const auto h = mesh.halfedge(f);
-    return std::array<const Point*, 3>{&mesh.point(mesh.source(h)), &mesh.point(mesh.target(h)),
-                                       &mesh.point(mesh.target(mesh.next(h)))};
-  };
+namespace {
+// The sum of the faces' triple products in doubles, and the bound past which its sign is the exact
+// sum's: n eps times the sum of the terms' magnitudes with a wide margin, plus what the widths of
+// interval approximations can change.
+struct FilteredVolumeSum {
   double sum = 0, magnitude = 0, width_error = 0;
+  // c: a triangle's corners' coordinates; width and largest, of their intervals (0 for doubles).
+  void add(const double c[9], double width = 0, double largest = 0) {
+    // Each of the term's six products moves by at most width x largest per factor.
+    width_error += 6 * width * (2 * largest + width) * (largest + width);
+    const double ax = c[0], ay = c[1], az = c[2], bx = c[3], by = c[4], bz = c[5], cx = c[6], cy = c[7], cz = c[8];
+    sum += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+    magnitude += std::fabs(ax) * (std::fabs(by * cz) + std::fabs(bz * cy)) +
+                 std::fabs(ay) * (std::fabs(bz * cx) + std::fabs(bx * cz)) +
+                 std::fabs(az) * (std::fabs(bx * cy) + std::fabs(by * cx));
+  }
+  // 1 or -1, or 0 when the doubles do not decide it.
+  int sign() const {
+    const double bound = 1e-6 * magnitude + 2 * width_error + 1e-300;  // far above n eps for any mesh in memory
+    return sum > bound ? 1 : sum < -bound ? -1 : 0;
+  }
+};
+}  // namespace
+
+// The sign of the enclosed volume: from doubles when their error bound cannot change it, exactly
+// otherwise. The doubles are the midpoints of the points' interval approximations: reading those
+// makes no lazy numbers, and for points that are doubles they are exact.
+int volume_sign(const SurfaceMesh& mesh) {
+  FilteredVolumeSum sum;
   for (auto f : mesh.faces()) {
-    const auto t = triangle(f);
+    const auto h = mesh.halfedge(f);
+    const Point* t[3] = {&mesh.point(mesh.source(h)), &mesh.point(mesh.target(h)),
+                         &mesh.point(mesh.target(mesh.next(h)))};
     double c[9], width = 0, largest = 0;
     for (int k = 0; k < 3; ++k) {
       const auto& a = t[k]->approx();
@@ -86,21 +107,26 @@ int volume_sign(const SurfaceMesh& mesh) {
         largest = std::max({largest, std::fabs(xyz[i].inf()), std::fabs(xyz[i].sup())});
       }
     }
-    // Each of the term's six products moves by at most width x largest per factor.
-    width_error += 6 * width * (2 * largest + width) * (largest + width);
-    const double ax = c[0], ay = c[1], az = c[2], bx = c[3], by = c[4], bz = c[5], cx = c[6], cy = c[7], cz = c[8];
-    const double term = ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
-    sum += term;
-    magnitude += std::fabs(ax) * (std::fabs(by * cz) + std::fabs(bz * cy)) +
-                 std::fabs(ay) * (std::fabs(bz * cx) + std::fabs(bx * cz)) +
-                 std::fabs(az) * (std::fabs(bx * cy) + std::fabs(by * cx));
+    sum.add(c, width, largest);
   }
-  const double bound = 1e-6 * magnitude + 2 * width_error + 1e-300;  // far above n eps for any mesh that fits in memory
-  if (sum > bound) return 1;
-  if (sum < -bound) return -1;
+  if (const int sign = sum.sign()) return sign;
   ExactMesh copy;
   copy.impl().set_surface(mesh);
   return exact_volume(copy).sign();
+}
+
+int volume_sign(const Mesh& mesh) {
+  FilteredVolumeSum sum;
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      const Vec3 &p = mesh.position(a), &q = mesh.position(b), &r = mesh.position(c);
+      const double corners[9] = {p.x, p.y, p.z, q.x, q.y, q.z, r.x, r.y, r.z};
+      sum.add(corners);
+    });
+  }
+  if (const int sign = sum.sign()) return sign;
+  const double volume = exact_volume(mesh);  // exact, then rounded: the sign survives
+  return (volume > 0) - (volume < 0);
 }
 
 }  // namespace meshpro::exact

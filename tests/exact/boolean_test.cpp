@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <random>
+#include <unordered_set>
 
+#include "approx/analysis/winding_number.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
 #include "approx/mesh/bounding_box.h"
@@ -14,6 +16,7 @@
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
 #include "exact/exact_mesh.h"
+#include "exact/exact_mesh_impl.h"
 #include "exact/self_intersections.h"
 #include "exact/volume.h"
 #include "test_support.h"
@@ -292,6 +295,32 @@ TEST(BooleanPreconditions, RefusesOpenOperandsAndTakesSelfIntersectingOnes) {
   // Closed in the winding sense but crossing itself: accepted, as it has one meaning.
   ExactMesh crossing(read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj")));
   EXPECT_NO_THROW(prepare_solid(crossing, "-union", "A"));
+}
+
+TEST(BooleanDoubleForm, TheUnionOfTwoSpheresKeepsTheirPointsAsDoublesAndMakesPointsOnlyWhereTheyCross) {
+  const Mesh a = geodesic_sphere(8), b = geodesic_sphere(8, 1.0, {0.6, 0.2, 0.1});
+  // A closed, outward triangle mesh is a solid as it is: nothing made exact to check it.
+  ExactMesh u = solid(a);
+  EXPECT_TRUE(u.impl().doubles.has_value());
+  BooleanReport report;
+  boolean(u, solid(b), BooleanOp::Union, &report);
+  const auto& form = u.impl().doubles;
+  ASSERT_TRUE(form.has_value()) << "a closed manifold union was not kept in the double form";
+  EXPECT_GT(form->exact_points.size(), 0u);
+  EXPECT_LE(form->exact_points.size(), report.arrangement.constructed_points);
+  // Every input point outside the other sphere is in the union as its doubles, none made exact.
+  const WindingNumber inside_a(a), inside_b(b);
+  size_t outside_the_other = 0;
+  for (const Vec3& p : a.positions()) outside_the_other += inside_b(p) < 0.5;
+  for (const Vec3& p : b.positions()) outside_the_other += inside_a(p) < 0.5;
+  std::unordered_set<Vec3, Vec3Hash> inputs(a.positions().begin(), a.positions().end());
+  inputs.insert(b.positions().begin(), b.positions().end());
+  size_t from_inputs = 0;
+  for (Index v = 0; v < form->mesh.num_vertices(); ++v) from_inputs += inputs.count(form->mesh.position(v));
+  EXPECT_EQ(from_inputs, outside_the_other);
+  for (const auto& [v, p] : form->exact_points) EXPECT_EQ(inputs.count(form->mesh.position(v)), 0u);
+  EXPECT_TRUE(is_valid_solid(u));
+  check_pair(a, b);  // the volume identities, exactly
 }
 
 TEST(BooleanPreconditions, InsideOutOperandIsReoriented) {
