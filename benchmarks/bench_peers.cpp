@@ -17,12 +17,15 @@
 #include <iostream>
 #include <iterator>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/mesh_append.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
+#include "exact/self_intersection_removal.h"
 #include "harness.h"
 #include "peers.h"
 
@@ -165,6 +168,29 @@ namespace {
 using namespace meshpro;
 using namespace meshpro::bench;
 
+// -fixintersections of two overlapping spheres given as one mesh, against meshpro's union of the
+// two given apart: the self-union of one file should cost about what the union of two does.
+void bench_self_union(const Options& options, const std::string& name, const Mesh& a, const Mesh& b) {
+  Mesh both = a;
+  append_mesh(both, b);
+  const std::string operation = "fix intersections of two spheres in one mesh";
+  measure(options, operation, name, both.num_faces(), "meshpro", [&] {
+    const double t0 = now();
+    exact::ExactMesh m(both);
+    exact::fix_self_intersections(m);
+    const Mesh out = exact::round_to_mesh(std::move(m), "fixintersections");
+    Sample sample{seconds_since(t0), out.num_faces()};
+    sample.held_bytes = double_mesh_bytes(both);
+    sample.double_mesh_bytes = sample.held_bytes + double_mesh_bytes(out);
+    return sample;
+  });
+  measure(options, operation, name, both.num_faces(), "meshpro union of the two apart", [&] {
+    const double t0 = now();
+    const Mesh out = meshpro_boolean(a, b, BooleanOp::Union);
+    return Sample{seconds_since(t0), out.num_faces()};
+  });
+}
+
 // The booleans of one pair, and the pair written as OFF files (every double as it is) for the peers
 // that run in their own programs (Manifold under node, Blender): a line of `peer-pairs.txt` in the
 // work folder names the case, the two files and the operations, for benchmarks/run.sh.
@@ -207,6 +233,11 @@ int main(int argc, char** argv) {
                pair.frequency <= 32);
     bench_voxel_union(options, name, a, b);
     bench_repairs(options, "sphere-" + pair.name, a);
+  }
+  {
+    const int frequency = options.quick ? 32 : 64;  // 20k or 82k faces a sphere
+    const Mesh a = geodesic_sphere(frequency), b = geodesic_sphere(frequency, 1.0, {0.6, 0.2, 0.1});
+    bench_self_union(options, "sphere pair 2x" + std::string(options.quick ? "20k" : "82k"), a, b);
   }
   // Real pairs shipped with the tests (Cork's balls; EMBER case 582, Thingi10K models, full mode).
   const std::string booleans = std::string(MESHPRO_TEST_DATA) + "/meshes/real/booleans/";

@@ -77,7 +77,7 @@ size_t family_of(const std::string& operation) {
   if (starts("read ") || starts("write ") || starts("build from soup") || starts("whole process")) return 0;
   if (operation.find("(voxel") != std::string::npos) return 3;
   if (starts("union") || starts("intersection") || starts("difference") || starts("crop") || starts("stitch") ||
-      starts("fill a ") || starts("count crossing"))
+      starts("fill a ") || starts("count crossing") || starts("fix intersections"))
     return 2;
   return 1;
 }
