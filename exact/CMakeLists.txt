@@ -5,6 +5,7 @@ add_library(meshpro_exact STATIC
   crop.cpp
   exact_mesh.cpp
   hole_filling.cpp
+  cell_labelling.cpp
   mesh_arrangement.cpp
   self_intersection_removal.cpp
   self_intersections.cpp

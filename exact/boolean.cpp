@@ -82,12 +82,11 @@ void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, Bo
 
 void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report) {
   BooleanReport r;
-  SurfaceMesh& first = a.impl().surface();
-  const SurfaceMesh& second = b.impl().surface();
   const CellSelection keep = op == BooleanOp::Union          ? CellSelection::Union
                              : op == BooleanOp::Intersection ? CellSelection::Intersection
                                                              : CellSelection::Difference;
-  const ArrangementSolid solid = select_cells({&first, &second}, keep, &r.arrangement);
+  // Double forms are read as they are: their input points never become exact kernel points.
+  ArrangementSolid solid = select_cells({operand_of(a), operand_of(b)}, keep, &r.arrangement);
   if (std::optional<DoubleForm> form = closed_double_form(solid)) {
     a.impl().set_doubles(std::move(*form));
   } else {
@@ -97,7 +96,7 @@ void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* repo
     } catch (const PreconditionError& e) {
       throw PreconditionError(std::string(op_name(op)) + ": " + e.what() + " (the operands touch along an edge)");
     }
-    first = std::move(result);
+    a.impl().set_surface(std::move(result));
   }
   r.non_manifold_result = r.split_elements > 0;
   a.free_of_self_intersections = true;

@@ -432,24 +432,12 @@ class DoubleFormCropper {
     return it->second;
   }
 
-  // The same point from doubles p and q, without the exact kernel's expression DAG:
-  // (v(p) q - v(q) p) / (v(p) - v(q)), v the plane's value, summed exactly in Mpzf (binary
-  // floats of any length, no gcds) with one rational division per coordinate.
+  // The same point from doubles p and q, without the exact kernel's expression DAG.
   Point crossing_of_doubles(const Vec3& p, const Vec3& q) const {
     using CGAL::Mpzf;
     const Mpzf a(a_plane_), b(b_plane_), c(c_plane_), d(d_plane_);
     auto value = [&](const Vec3& x) { return a * Mpzf(x.x) + b * Mpzf(x.y) + c * Mpzf(x.z) + d; };
-    const Mpzf value_p = value(p), value_q = value(q);
-    Rational denominator;
-    (value_p - value_q).export_to_mpq_t(denominator.get_mpq_t());
-    const double pc[3] = {p.x, p.y, p.z}, qc[3] = {q.x, q.y, q.z};
-    FT coordinate[3];
-    for (int i = 0; i < 3; ++i) {
-      Rational numerator;
-      (value_p * Mpzf(qc[i]) - value_q * Mpzf(pc[i])).export_to_mpq_t(numerator.get_mpq_t());
-      coordinate[i] = FT(Rational(numerator / denominator));
-    }
-    return Point(coordinate[0], coordinate[1], coordinate[2]);
+    return crossing_point({p.x, p.y, p.z}, {q.x, q.y, q.z}, value(p), value(q));
   }
 
   void close_face() { offsets_.push_back(static_cast<uint32_t>(corners_.size())); }

@@ -201,6 +201,20 @@ void fan_triangulate(SurfaceMesh& mesh) {
   mesh = std::move(fanned);
 }
 
+Point crossing_point(const std::array<double, 3>& p, const std::array<double, 3>& q, const CGAL::Mpzf& value_p,
+                     const CGAL::Mpzf& value_q) {
+  using CGAL::Mpzf;
+  Rational denominator;
+  (value_p - value_q).export_to_mpq_t(denominator.get_mpq_t());
+  Kernel::FT coordinate[3];
+  for (int i = 0; i < 3; ++i) {
+    Rational numerator;
+    (value_p * Mpzf(q[i]) - value_q * Mpzf(p[i])).export_to_mpq_t(numerator.get_mpq_t());
+    coordinate[i] = Kernel::FT(Rational(numerator / denominator));
+  }
+  return Point(coordinate[0], coordinate[1], coordinate[2]);
+}
+
 double round_coordinate(const Kernel::FT& x) {
   const auto interval = x.approx();
   if (interval.inf() == interval.sup()) return interval.inf();

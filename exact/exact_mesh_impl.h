@@ -2,6 +2,7 @@
 // The CGAL types behind ExactMesh, for the translation units of exact/ only: nothing outside
 // exact/ includes CGAL's exact kernel.
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Mpzf.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <array>
@@ -100,6 +101,12 @@ inline bool known_doubles(const Point& p, std::array<double, 3>& xyz) {
   }
   return true;
 }
+// The point where the segment from p to q crosses a plane, given the plane's exact values at p and
+// q (of opposite signs): (v(p) q - v(q) p) / (v(p) - v(q)), summed in Mpzf (binary floats of any
+// length: no gcds, no expression DAG) with one rational division per coordinate. Its exact value
+// is known at once, so comparing it costs no re-evaluation.
+Point crossing_point(const std::array<double, 3>& p, const std::array<double, 3>& q, const CGAL::Mpzf& value_p,
+                     const CGAL::Mpzf& value_q);
 // Rounds one coordinate: the nearest double when the filtered approximation already pins it down,
 // otherwise from the exact value.
 double round_coordinate(const Kernel::FT& x);
@@ -134,8 +141,10 @@ struct AboutAxis {
     return CGAL::sign((start * d) * (axis * axis) - (start * axis) * (d * axis)) == CGAL::POSITIVE ? 0 : 2;
   }
   // -1, 0 or 1 as a comes before, with or after b.
-  int compare(const Vector& a, const Vector& b) const {
-    const int ha = half(a), hb = half(b);
+  int compare(const Vector& a, const Vector& b) const { return compare(a, half(a), b, half(b)); }
+  // The same with their halves known (the start's is 0: testing it would need its exact value,
+  // since its turn is exactly zero).
+  int compare(const Vector& a, int ha, const Vector& b, int hb) const {
     if (ha != hb) return ha < hb ? -1 : 1;
     if (ha == 0 || ha == 2) return 0;
     return -static_cast<int>(CGAL::sign(CGAL::determinant(a, b, axis)));

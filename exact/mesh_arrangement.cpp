@@ -16,6 +16,7 @@
 
 #include "approx/common/errors.h"
 #include "approx/mesh/disjoint_sets.h"
+#include "exact/arrangement_pieces.h"
 #include "exact/point_table.h"
 #include "exact/triangle_contact.h"
 
@@ -26,79 +27,42 @@ namespace {
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point2 = Kernel::Point_2;
 using Vector = Kernel::Vector_3;
-using Id = PointId;
 constexpr Id kNone = kNoPoint;
-using Corners = std::array<Id, 3>;
-using Winding = std::array<int, 2>;  // per operand; at most two
-
-Winding operator+(Winding a, const Winding& b) { return {a[0] + b[0], a[1] + b[1]}; }
-Winding operator-(Winding a, const Winding& b) { return {a[0] - b[0], a[1] - b[1]}; }
-Winding times(int s, const Winding& w) { return {s * w[0], s * w[1]}; }
 
 // Calls visit(corners, operand) for each triangle of the operands with three distinct corners,
 // its points welded into `table` (a triangle with two equal corners has no area, and its uses of
-// an edge cancel).
+// an edge cancel). A double form's polygons are fanned from their first corner, as everywhere.
 template <class Visit>
-void for_each_welded_triangle(const std::vector<const SurfaceMesh*>& operands, PointTable& table, Visit visit) {
+void for_each_welded_triangle(const std::vector<ArrangementOperand>& operands, PointTable& table, Visit visit) {
+  auto visit_proper = [&](const Corners& c, size_t o) {
+    if (c[0] != c[1] && c[1] != c[2] && c[2] != c[0]) visit(c, static_cast<uint8_t>(o));
+  };
   for (size_t o = 0; o < operands.size(); ++o) {
-    const SurfaceMesh& mesh = *operands[o];
+    if (const DoubleForm* form = operands[o].doubles) {
+      const Mesh& mesh = form->mesh;
+      std::vector<Id> id(mesh.num_vertices(), kNone);
+      auto exact = form->exact_points.begin();
+      for (Index v = 0; v < mesh.num_vertices(); ++v) {
+        if (exact != form->exact_points.end() && exact->first == v) {
+          id[v] = table.index_of((exact++)->second);
+          continue;
+        }
+        const Vec3& p = mesh.position(v);
+        id[v] = table.index_of(Doubles{p.x, p.y, p.z});
+      }
+      for (Index f = 0; f < mesh.num_faces(); ++f)
+        if (!mesh.is_deleted_face(f))
+          mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) { visit_proper({id[a], id[b], id[c]}, o); });
+      continue;
+    }
+    const SurfaceMesh& mesh = *operands[o].surface;
     std::vector<Id> id(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), kNone);
     for (auto v : mesh.vertices()) id[v] = table.index_of(mesh.point(v));
     for (auto f : mesh.faces()) {
       const auto h = mesh.halfedge(f);
-      const Corners c{id[mesh.source(h)], id[mesh.target(h)], id[mesh.target(mesh.next(h))]};
-      if (c[0] != c[1] && c[1] != c[2] && c[2] != c[0]) visit(c, static_cast<uint8_t>(o));
+      visit_proper({id[mesh.source(h)], id[mesh.target(h)], id[mesh.target(mesh.next(h))]}, o);
     }
   }
-}
-
-bool is_double(const CGAL::Bbox_3& b) { return b.xmin() == b.xmax() && b.ymin() == b.ymax() && b.zmin() == b.zmax(); }
-
-// The triangles around each point (compressed rows).
-struct Star {
-  std::vector<Id> offset, triangle;
-  Star(const std::vector<Corners>& triangles, size_t num_points) : offset(num_points + 1, 0) {
-    for (const Corners& t : triangles)
-      for (Id v : t) ++offset[v + 1];
-    for (size_t v = 0; v < num_points; ++v) offset[v + 1] += offset[v];
-    triangle.resize(offset.back());
-    std::vector<Id> fill(offset.begin(), offset.end() - 1);
-    for (size_t t = 0; t < triangles.size(); ++t)
-      for (Id v : triangles[t]) triangle[fill[v]++] = static_cast<Id>(t);
-  }
-};
-
-// The first edge whose uses, weighted by each triangle's winding change, do not cancel: a point
-// of a closed surface has its edges used as often one way as the other.
-template <class DeltaOf>
-bool find_unbalanced_edge(const std::vector<Corners>& triangles, size_t num_points, DeltaOf delta_of, Id& from, Id& to,
-                          size_t& operand, int& excess) {
-  const Star star(triangles, num_points);
-  std::vector<std::pair<Id, Winding>> uses;
-  for (Id a = 0; a < num_points; ++a) {
-    uses.clear();
-    for (Id k = star.offset[a]; k < star.offset[a + 1]; ++k) {
-      const Id t = star.triangle[k];
-      const Corners& c = triangles[t];
-      const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
-      const Id next = c[(at + 1) % 3], previous = c[(at + 2) % 3];
-      if (next > a) uses.push_back({next, delta_of(t)});
-      if (previous > a) uses.push_back({previous, times(-1, delta_of(t))});
-    }
-    std::sort(uses.begin(), uses.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    for (size_t i = 0; i < uses.size();) {
-      Winding sum{0, 0};
-      size_t j = i;
-      for (; j < uses.size() && uses[j].first == uses[i].first; ++j) sum = sum + uses[j].second;
-      for (size_t o = 0; o < 2; ++o)
-        if (sum[o] != 0) {
-          from = a, to = uses[i].first, operand = o, excess = sum[o];
-          return true;
-        }
-      i = j;
-    }
-  }
-  return false;
 }
 
 // Where a triangle meets the plane of another: its corners on the plane and the points where its
@@ -118,11 +82,31 @@ PlaneCut cut_by_plane(const std::array<const Point*, 3>& t, const std::array<con
     return cut;
   }
   if (side[0] == side[1] && side[1] == side[2]) return cut;
-  const Vector normal = CGAL::cross_product(*plane[1] - *plane[0], *plane[2] - *plane[0]);
+  // On doubles (input points), the crossings are made in Mpzf with their exact values known.
+  std::array<double, 3> td[3], pd[3];
+  bool doubles = true;
+  for (int k = 0; k < 3 && doubles; ++k) doubles = known_doubles(*t[k], td[k]) && known_doubles(*plane[k], pd[k]);
+  CGAL::Mpzf normal_of_doubles[3];
+  if (doubles) {
+    CGAL::Mpzf u[3], w[3];
+    for (int i = 0; i < 3; ++i) u[i] = CGAL::Mpzf(pd[1][i]) - pd[0][i], w[i] = CGAL::Mpzf(pd[2][i]) - pd[0][i];
+    for (int i = 0; i < 3; ++i)
+      normal_of_doubles[i] = u[(i + 1) % 3] * w[(i + 2) % 3] - u[(i + 2) % 3] * w[(i + 1) % 3];
+  }
+  auto value_of_doubles = [&](const std::array<double, 3>& x) {
+    CGAL::Mpzf v = 0;
+    for (int i = 0; i < 3; ++i) v = v + normal_of_doubles[i] * (CGAL::Mpzf(x[i]) - pd[0][i]);
+    return v;
+  };
+  const Vector normal = doubles ? Vector() : CGAL::cross_product(*plane[1] - *plane[0], *plane[2] - *plane[0]);
   for (int k = 0; k < 3; ++k) {
     const int l = (k + 1) % 3;
     if (side[k] == 0) cut.ends[cut.count++] = *t[k];
     if (side[k] * side[l] < 0) {
+      if (doubles) {
+        cut.ends[cut.count++] = crossing_point(td[k], td[l], value_of_doubles(td[k]), value_of_doubles(td[l]));
+        continue;
+      }
       const Kernel::FT dk = normal * (*t[k] - *plane[0]), dl = normal * (*t[l] - *plane[0]);
       cut.ends[cut.count++] = *t[k] + (*t[l] - *t[k]) * (dk / (dk - dl));
     }
@@ -146,40 +130,30 @@ using Fb = CGAL::Constrained_triangulation_face_base_2<Kernel>;
 using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
 using Triangulation = CGAL::Constrained_Delaunay_triangulation_2<Kernel, Tds, CGAL::Exact_intersections_tag>;
 
-// A triangle of the arrangement, with how crossing it from front to back changes each operand's
-// winding number (+1 for one copy of the operand's face with this orientation, -1 reversed).
-struct Piece {
-  Corners v;
-  Winding delta;
-};
-
-// Sorted corners as a hashable key (the hash of PointKey reused on the ids' bits).
+// Sorted corners as a hashable key (the points' hash reused on the ids' bits).
 struct CornerKeyHash {
-  size_t operator()(const std::array<Id, 3>& k) const {
-    return PointKeyHash()(PointKey{{double(k[0]), double(k[1]), double(k[2])}});
-  }
+  size_t operator()(const std::array<Id, 3>& k) const { return hash_of({double(k[0]), double(k[1]), double(k[2])}); }
 };
 using CoincidentPieces = std::unordered_map<std::array<Id, 3>, Id, CornerKeyHash>;
 
 class Arrangement {
  public:
-  Arrangement(const std::vector<const SurfaceMesh*>& operands, ArrangementReport& report);
+  Arrangement(const std::vector<ArrangementOperand>& operands, ArrangementReport& report);
   ArrangementSolid select(CellSelection keep) const;
 
  private:
-  void weld(const std::vector<const SurfaceMesh*>& operands);
+  void weld(const std::vector<ArrangementOperand>& operands);
   void find_contacts();
   void meet_triangles(Id a, Id b);
   void meet_degenerate(Id degenerate, Id t);
   void cut();
   void triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident);
   void label();
-  Winding seed_winding(Id piece) const;
 
   const std::array<const Point*, 3> corners_of(const Corners& c) const {
-    return {&table_.points[c[0]], &table_.points[c[1]], &table_.points[c[2]]};
+    return {&table_.point(c[0]), &table_.point(c[1]), &table_.point(c[2])};
   }
-  CGAL::Bbox_3 box_of(const Corners& c) const { return table_.boxes[c[0]] + table_.boxes[c[1]] + table_.boxes[c[2]]; }
+  CGAL::Bbox_3 box_of(const Corners& c) const { return table_.box(c[0]) + table_.box(c[1]) + table_.box(c[2]); }
 
   ArrangementReport& report_;
   PointTable table_;
@@ -195,22 +169,33 @@ class Arrangement {
   std::vector<Winding> front_;  // winding numbers in front of each piece
 };
 
-Arrangement::Arrangement(const std::vector<const SurfaceMesh*>& operands, ArrangementReport& report) : report_(report) {
+Arrangement::Arrangement(const std::vector<ArrangementOperand>& operands, ArrangementReport& report) : report_(report) {
   weld(operands);
   find_contacts();
   cut();
   label();
 }
 
-void Arrangement::weld(const std::vector<const SurfaceMesh*>& operands) {
+void Arrangement::weld(const std::vector<ArrangementOperand>& operands) {
   size_t points = 0, faces = 0;
-  for (const SurfaceMesh* mesh : operands) points += mesh->number_of_vertices(), faces += mesh->number_of_faces();
+  for (const ArrangementOperand& operand : operands) {
+    points += operand.doubles ? operand.doubles->mesh.num_vertices() : operand.surface->number_of_vertices();
+    faces += operand.doubles ? operand.doubles->mesh.num_faces() : operand.surface->number_of_faces();
+  }
   table_.reserve(points + points / 8);  // and room for the constructed points
   triangles_.reserve(faces);
   operand_.reserve(faces);
-  for_each_welded_triangle(operands, table_, [&](const Corners& c, uint8_t o) {
+  auto collinear = [&](const Corners& c) {
+    if (table_.is_double(c[0]) && table_.is_double(c[1]) && table_.is_double(c[2])) {
+      const Doubles &p = table_.doubles_of(c[0]), &q = table_.doubles_of(c[1]), &r = table_.doubles_of(c[2]);
+      return CGAL::collinear(Epick::Point_3(p[0], p[1], p[2]), Epick::Point_3(q[0], q[1], q[2]),
+                             Epick::Point_3(r[0], r[1], r[2]));
+    }
     const auto p = corners_of(c);
-    if (CGAL::collinear(*p[0], *p[1], *p[2])) {
+    return CGAL::collinear(*p[0], *p[1], *p[2]);
+  };
+  for_each_welded_triangle(operands, table_, [&](const Corners& c, uint8_t o) {
+    if (collinear(c)) {
       degenerate_.push_back(c);
       degenerate_operand_.push_back(o);
     } else {
@@ -218,7 +203,7 @@ void Arrangement::weld(const std::vector<const SurfaceMesh*>& operands) {
       operand_.push_back(o);
     }
   });
-  input_points_ = table_.points.size();
+  input_points_ = table_.size();
   coplanar_ = DisjointSets(triangles_.size());
   in_group_.assign(triangles_.size(), 0);
 }
@@ -232,10 +217,10 @@ void Arrangement::find_contacts() {
   // Input points that are doubles, for the fast filtered tests on doubles.
   std::vector<Epick::Point_3> doubles(input_points_);
   std::vector<char> exact_double(input_points_);
-  for (size_t i = 0; i < input_points_; ++i) {
-    const CGAL::Bbox_3& b = table_.boxes[i];
-    exact_double[i] = is_double(b);
-    doubles[i] = Epick::Point_3(b.xmin(), b.ymin(), b.zmin());
+  for (Id i = 0; i < input_points_; ++i) {
+    const Doubles& d = table_.doubles_of(i);
+    exact_double[i] = table_.is_double(i);
+    doubles[i] = Epick::Point_3(d[0], d[1], d[2]);
   }
   // Pairs that meet (decided on doubles) or may (points not doubles, or a degenerate triangle),
   // one list per thread of the box search.
@@ -363,7 +348,7 @@ void Arrangement::cut() {
       ++report_.cut_faces;
       continue;
     }
-    Piece piece{triangles_[t], {0, 0}};
+    Piece piece{triangles_[t], {0, 0}, t};
     piece.delta[operand_[t]] = 1;
     pieces_.push_back(piece);
   }
@@ -378,7 +363,7 @@ void Arrangement::cut() {
     if (members->size() > 1) ++report_.coplanar_groups;
     triangulate_group(*members, members->size() > 1 ? &coincident : nullptr);
   }
-  report_.constructed_points = table_.points.size() - input_points_;
+  report_.constructed_points = table_.size() - input_points_;
   // Coincident copies that cancel (back-to-back faces) bound nothing.
   pieces_.erase(
       std::remove_if(pieces_.begin(), pieces_.end(), [](const Piece& p) { return p.delta[0] == 0 && p.delta[1] == 0; }),
@@ -453,7 +438,7 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
       const Corners v = facing == CGAL::POSITIVE ? ccw : Corners{ccw[0], ccw[2], ccw[1]};
       const int o = operand_[members[m]];
       if (!coincident) {
-        Piece piece{v, {0, 0}};
+        Piece piece{v, {0, 0}, members.front()};
         piece.delta[o] = 1;
         pieces_.push_back(piece);
         continue;
@@ -462,7 +447,7 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
       std::sort(key.begin(), key.end());
       const auto [it, inserted] = coincident->emplace(key, static_cast<Id>(pieces_.size()));
       if (inserted) {
-        Piece piece{v, {0, 0}};
+        Piece piece{v, {0, 0}, members.front()};
         piece.delta[o] = 1;
         pieces_.push_back(piece);
         continue;
@@ -475,139 +460,7 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
   }
 }
 
-void Arrangement::label() {
-  std::vector<Corners> corners;
-  corners.reserve(pieces_.size());
-  for (const Piece& p : pieces_) corners.push_back(p.v);
-  Id from, to;
-  size_t operand;
-  int excess;
-  if (find_unbalanced_edge(
-          corners, table_.points.size(), [&](Id t) { return pieces_[t].delta; }, from, to, operand, excess))
-    throw std::logic_error("the arrangement of closed surfaces is open at an edge (a bug in its cutting)");
-  front_.assign(pieces_.size(), {0, 0});
-  std::vector<char> known(pieces_.size(), 0);
-  const Star star(corners, table_.points.size());
-
-  std::deque<Id> queue;
-  std::vector<std::pair<Id, bool>> around;  // pieces at an edge, and whether they run along it
-  report_.components = 0;
-  for (Id seed = 0; seed < pieces_.size(); ++seed) {
-    if (known[seed]) continue;
-    ++report_.components;
-    front_[seed] = seed_winding(seed);
-    known[seed] = 1;
-    queue.push_back(seed);
-    while (!queue.empty()) {
-      const Id t = queue.front();
-      queue.pop_front();
-      for (int e = 0; e < 3; ++e) {
-        const Id a = pieces_[t].v[e], b = pieces_[t].v[(e + 1) % 3];
-        around.clear();
-        bool all_known = true;
-        for (Id k = star.offset[a]; k < star.offset[a + 1]; ++k) {
-          const Id q = star.triangle[k];
-          const Corners& c = pieces_[q].v;
-          const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
-          if (c[(at + 1) % 3] == b)
-            around.push_back({q, true});
-          else if (c[(at + 2) % 3] == b)
-            around.push_back({q, false});
-          else
-            continue;
-          all_known = all_known && known[q];
-        }
-        if (all_known) continue;
-        if (around.size() > 2) {
-          // Sorted counter-clockwise about a -> b from t, which comes first.
-          const Point& pa = table_.points[a];
-          auto third = [&](Id q) {
-            const Corners& c = pieces_[q].v;
-            for (Id v : c)
-              if (v != a && v != b) return table_.points[v] - pa;
-            return Vector();
-          };
-          const AboutAxis order{table_.points[b] - pa, third(t)};
-          std::vector<std::pair<Vector, std::pair<Id, bool>>> keyed;
-          for (const auto& x : around) keyed.push_back({third(x.first), x});
-          std::sort(keyed.begin(), keyed.end(), [&](const auto& x, const auto& y) {
-            if (x.second.first == t) return y.second.first != t;
-            if (y.second.first == t) return false;
-            return order.compare(x.first, y.first) < 0;
-          });
-          for (size_t k = 0; k < keyed.size(); ++k) {
-            around[k] = keyed[k].second;
-            if (k > 0 && order.compare(keyed[k - 1].first, keyed[k].first) == 0)
-              throw std::logic_error("two pieces of the arrangement overlap at an edge (a bug in its cutting)");
-          }
-        } else if (around[0].first != t) {
-          std::swap(around[0], around[1]);
-        }
-        // Walking counter-clockwise: a piece running along the axis has its front ahead.
-        Winding wedge = front_[t];
-        for (size_t k = 1; k < around.size(); ++k) {
-          const auto [q, forward] = around[k];
-          const Winding front = forward ? wedge - pieces_[q].delta : wedge;
-          wedge = forward ? front : wedge + pieces_[q].delta;
-          if (known[q]) {
-            if (front_[q] != front) throw std::logic_error("the arrangement's winding numbers disagree (a bug)");
-            continue;
-          }
-          front_[q] = front;
-          known[q] = 1;
-          queue.push_back(q);
-        }
-      }
-    }
-  }
-}
-
-// The winding numbers in front of a piece that nothing labelled yet reaches: counted exactly along
-// a ray from its centroid parallel to an axis, the ray's start perturbed symbolically (by e along
-// the next axis, e^2 along the one after) so that it meets no edge or corner.
-Winding Arrangement::seed_winding(Id seed) const {
-  const auto s = corners_of(pieces_[seed].v);
-  const Vector n = CGAL::cross_product(*s[1] - *s[0], *s[2] - *s[0]);
-  int a = 0;  // the ray's axis: the one the normal is smallest on, so that it is not along the normal
-  for (int k = 1; k < 3; ++k)
-    if (std::fabs(CGAL::to_double(n[k])) < std::fabs(CGAL::to_double(n[a]))) a = k;
-  const int i = (a + 1) % 3, j = (a + 2) % 3;
-  const Point p = CGAL::centroid(*s[0], *s[1], *s[2]);
-  const CGAL::Bbox_3 pb = p.bbox();
-  const Point2 q(p[i], p[j]);
-  // Perturbed, the start is off every line through two projected corners.
-  auto turn = [&](const Point2& u, const Point2& v) {
-    const CGAL::Orientation o = CGAL::orientation(u, v, q);
-    if (o != CGAL::COLLINEAR) return static_cast<int>(o);
-    const CGAL::Comparison_result y = CGAL::compare_y(u, v);
-    return y != CGAL::EQUAL ? static_cast<int>(y) : static_cast<int>(CGAL::compare_x(v, u));
-  };
-  Winding w{0, 0};
-  for (Id t = 0; t < pieces_.size(); ++t) {
-    if (t == seed) continue;
-    const CGAL::Bbox_3 b = box_of(pieces_[t].v);
-    if (b.max(a) < pb.min(a) || b.max(i) < pb.min(i) || b.min(i) > pb.max(i) || b.max(j) < pb.min(j) ||
-        b.min(j) > pb.max(j))
-      continue;
-    const auto c = corners_of(pieces_[t].v);
-    const Point2 u(c[0]->cartesian(i), c[0]->cartesian(j)), v(c[1]->cartesian(i), c[1]->cartesian(j)),
-        x(c[2]->cartesian(i), c[2]->cartesian(j));
-    const int facing = static_cast<int>(CGAL::orientation(u, v, x));  // the sign of the normal along the ray
-    if (facing == 0 || turn(u, v) != facing || turn(v, x) != facing || turn(x, u) != facing) continue;
-    const int side = static_cast<int>(
-        CGAL::sign((p - *c[0]) * CGAL::cross_product(*c[1] - *c[0], *c[2] - *c[0])));  // where p is from its plane
-    if (side == 0) throw std::logic_error("a piece's centroid lies on another piece (a bug in the arrangement)");
-    // The ray meets the plane ahead of p when p is behind it along the ray's direction.
-    if (side != facing) w = w + times(facing, pieces_[t].delta);
-  }
-  const int along = static_cast<int>(CGAL::sign(n[a]));
-  const int offside =
-      CGAL::sign(n[i]) != CGAL::ZERO ? static_cast<int>(CGAL::sign(n[i])) : static_cast<int>(CGAL::sign(n[j]));
-  // The perturbed start is off the seed's plane, on the side `offside` says; the ray crosses the
-  // seed itself when it heads back through the plane.
-  if (along != 0 && offside != along) w = w + times(along, pieces_[seed].delta);
-  return offside > 0 ? w : w - pieces_[seed].delta;
-}
+void Arrangement::label() { front_ = label_cells(pieces_, table_, report_.components); }
 
 ArrangementSolid Arrangement::select(CellSelection keep) const {
   auto inside = [keep](const Winding& w) {
@@ -624,11 +477,17 @@ ArrangementSolid Arrangement::select(CellSelection keep) const {
     return false;
   };
   ArrangementSolid solid;
-  std::vector<size_t> index(table_.points.size(), SIZE_MAX);
+  std::vector<size_t> index(table_.size(), SIZE_MAX);
   auto point = [&](Id v) {
-    if (index[v] == SIZE_MAX) {
-      index[v] = solid.points.size();
-      solid.points.push_back(table_.points[v]);
+    if (index[v] != SIZE_MAX) return index[v];
+    index[v] = solid.positions.size();
+    if (table_.is_double(v)) {
+      const Doubles& d = table_.doubles_of(v);
+      solid.positions.push_back({d[0], d[1], d[2]});
+    } else {
+      const Point& p = table_.point(v);
+      solid.positions.push_back({round_coordinate(p.x()), round_coordinate(p.y()), round_coordinate(p.z())});
+      solid.exact_points.emplace_back(static_cast<Index>(index[v]), p);
     }
     return index[v];
   };
@@ -647,15 +506,25 @@ ArrangementSolid Arrangement::select(CellSelection keep) const {
 
 }  // namespace
 
-bool find_open_edge(const std::vector<const SurfaceMesh*>& operands, OpenEdge& open) {
+ArrangementOperand operand_of(const ExactMesh& mesh) {
+  if (const auto& form = mesh.impl().doubles) return &*form;
+  return &mesh.impl().surface();
+}
+
+bool find_open_edge(const std::vector<ArrangementOperand>& operands, OpenEdge& open) {
   // A halfedge mesh without border edges uses each edge once each way: closed already.
   bool any_border = false;
-  for (const SurfaceMesh* mesh : operands)
-    for (auto h : mesh->halfedges())
-      if (mesh->is_border(h)) {
+  for (const ArrangementOperand& operand : operands) {
+    if (operand.doubles) {
+      any_border = any_border || !operand.doubles->mesh.is_closed();
+      continue;
+    }
+    for (auto h : operand.surface->halfedges())
+      if (operand.surface->is_border(h)) {
         any_border = true;
         break;
       }
+  }
   if (!any_border) return false;
   PointTable table;
   std::vector<Corners> triangles;
@@ -670,13 +539,13 @@ bool find_open_edge(const std::vector<const SurfaceMesh*>& operands, OpenEdge& o
     w[operand[t]] = 1;
     return w;
   };
-  if (!find_unbalanced_edge(triangles, table.points.size(), unit, from, to, open.operand, open.excess)) return false;
-  open.from = table.points[from];
-  open.to = table.points[to];
+  if (!find_unbalanced_edge(triangles, table.size(), unit, from, to, open.operand, open.excess)) return false;
+  open.from = table.point(from);
+  open.to = table.point(to);
   return true;
 }
 
-ArrangementSolid select_cells(const std::vector<const SurfaceMesh*>& operands, CellSelection keep,
+ArrangementSolid select_cells(const std::vector<ArrangementOperand>& operands, CellSelection keep,
                               ArrangementReport* report) {
   if (operands.empty() || operands.size() > 2) throw std::invalid_argument("select_cells takes one or two operands");
   ArrangementReport r;

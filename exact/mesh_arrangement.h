@@ -32,9 +32,22 @@ enum class CellSelection {
 using ArrangementReport = BooleanReport::Arrangement;
 
 struct ArrangementSolid {
-  std::vector<Point> points;
-  std::vector<std::array<size_t, 3>> triangles;  // outward-oriented
+  std::vector<Vec3> positions;  // every point's doubles: exact for input points, the nearest for the others
+  std::vector<std::pair<Index, Point>> exact_points;  // the points that are not doubles, ascending
+  std::vector<std::array<size_t, 3>> triangles;       // outward-oriented
+  std::vector<Point> points() const;                  // every point, exact
 };
+
+// An operand of the arrangement: an exact mesh's double form, read as it is (its input points
+// stay doubles), or an exact surface.
+struct ArrangementOperand {
+  ArrangementOperand(const SurfaceMesh* surface_) : surface(surface_) {}
+  ArrangementOperand(const DoubleForm* doubles_) : doubles(doubles_) {}
+  const SurfaceMesh* surface = nullptr;
+  const DoubleForm* doubles = nullptr;
+};
+// The form the exact mesh holds.
+ArrangementOperand operand_of(const ExactMesh& mesh);
 
 // The edge that shows an operand is not closed in the winding sense (some edge, its coincident
 // points welded, is not used equally often in each direction by the operand's triangles).
@@ -46,13 +59,13 @@ struct OpenEdge {
 
 // The first unbalanced edge of any operand (the operands' triangles, their equal points welded),
 // or none. The arrangement needs every operand closed in that sense; manifoldness is not needed.
-bool find_open_edge(const std::vector<const SurfaceMesh*>& operands, OpenEdge& open);
+bool find_open_edge(const std::vector<ArrangementOperand>& operands, OpenEdge& open);
 
 // The surface of the cells `keep` selects, from one operand (Inside) or two (the others), each a
 // triangle mesh closed in the winding sense (find_open_edge finds none). The result's triangles
 // meet only along shared edges and corners, each edge used once in each direction; it may touch
 // itself along edges and at points, which the caller resolves when building a mesh.
-ArrangementSolid select_cells(const std::vector<const SurfaceMesh*>& operands, CellSelection keep,
+ArrangementSolid select_cells(const std::vector<ArrangementOperand>& operands, CellSelection keep,
                               ArrangementReport* report = nullptr);
 
 // The selected surface as a closed mesh: where it touches itself along an edge (four or more faces
@@ -64,7 +77,8 @@ size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out);
 // The selected surface as an exact mesh's double form (input points as their doubles, constructed
 // ones exact) when it is a closed manifold: every edge used once each way, one fan per point. So
 // the result keeps doubles wherever the operands had them, and its rounding is checked only
-// around the constructed points. nullopt for any other surface, which build_solid_mesh builds.
-std::optional<DoubleForm> closed_double_form(const ArrangementSolid& solid);
+// around the constructed points. The solid's points move into the result. nullopt for any other
+// surface, which build_solid_mesh builds, leaving the solid as it was.
+std::optional<DoubleForm> closed_double_form(ArrangementSolid& solid);
 
 }  // namespace meshpro::exact

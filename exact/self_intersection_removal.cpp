@@ -304,7 +304,7 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
     if (volume_sign(surface) < 0) PMP::reverse_face_orientations(surface);
     SurfaceMesh result;
     try {
-      const ArrangementSolid solid = select_cells({&surface}, CellSelection::Inside, &report.arrangement);
+      ArrangementSolid solid = select_cells({&surface}, CellSelection::Inside, &report.arrangement);
       if (std::optional<DoubleForm> form = closed_double_form(solid)) {
         mesh.impl().set_doubles(std::move(*form));
       } else {

@@ -190,20 +190,22 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std
 
 }  // namespace
 
-std::optional<DoubleForm> closed_double_form(const ArrangementSolid& solid) {
-  DoubleForm form;
-  std::vector<Vec3> positions;
-  positions.reserve(solid.points.size());
-  for (size_t i = 0; i < solid.points.size(); ++i) {
-    const Point& p = solid.points[i];
-    std::array<double, 3> d;
-    if (known_doubles(p, d)) {
-      positions.push_back({d[0], d[1], d[2]});
+std::vector<Point> ArrangementSolid::points() const {
+  std::vector<Point> all;
+  all.reserve(positions.size());
+  auto exact = exact_points.begin();
+  for (size_t i = 0; i < positions.size(); ++i) {
+    if (exact != exact_points.end() && exact->first == i) {
+      all.push_back((exact++)->second);
       continue;
     }
-    positions.push_back({round_coordinate(p.x()), round_coordinate(p.y()), round_coordinate(p.z())});
-    form.exact_points.emplace_back(static_cast<Index>(i), p);
+    const Vec3& p = positions[i];
+    all.emplace_back(p.x, p.y, p.z);
   }
+  return all;
+}
+
+std::optional<DoubleForm> closed_double_form(ArrangementSolid& solid) {
   std::vector<uint32_t> offsets(1, 0), corners;
   offsets.reserve(solid.triangles.size() + 1);
   corners.reserve(3 * solid.triangles.size());
@@ -211,18 +213,18 @@ std::optional<DoubleForm> closed_double_form(const ArrangementSolid& solid) {
     for (size_t v : t) corners.push_back(static_cast<uint32_t>(v));
     offsets.push_back(static_cast<uint32_t>(corners.size()));
   }
-  std::optional<Mesh> mesh = Mesh::build_oriented_manifold(positions, offsets, corners, /*closed=*/true);
+  std::optional<Mesh> mesh = Mesh::build_oriented_manifold(solid.positions, offsets, corners, /*closed=*/true);
   if (!mesh) return std::nullopt;
-  form.mesh = std::move(*mesh);
-  return form;
+  return DoubleForm{std::move(*mesh), std::move(solid.exact_points)};
 }
 
 size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out) {
+  const std::vector<Point> points = solid.points();
   std::vector<std::vector<size_t>> faces;
   faces.reserve(solid.triangles.size());
   for (const auto& t : solid.triangles) faces.push_back({t[0], t[1], t[2]});
   SurfaceMesh direct;
-  if (build_manifold_mesh(solid.points, faces, direct)) {
+  if (build_manifold_mesh(points, faces, direct)) {
     bool closed = true;
     for (auto h : direct.halfedges()) closed &= !direct.is_border(h);
     if (closed) {
@@ -231,17 +233,17 @@ size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out) {
     }
   }
   // Where the result touches itself, the orienting builder makes the vertex copies.
-  build_from_soup(solid.points, faces, out);
+  build_from_soup(points, faces, out);
   bool closed = true;
   for (auto h : out.halfedges()) closed &= !out.is_border(h);
   // Orienting the soup pairs the faces at an edge of four arbitrarily and can leave it open;
   // pairing them radially keeps it closed.
-  if (!closed && !build_pinched_solid(solid.points, solid.triangles, out))
+  if (!closed && !build_pinched_solid(points, solid.triangles, out))
     throw PreconditionError(
         "the result is non-manifold along edges where more than two of its faces meet, and cannot be written as a "
         "closed mesh");
   // Where the result touches itself, a point has one copy per fan of faces.
-  return out.number_of_vertices() - solid.points.size();
+  return out.number_of_vertices() - points.size();
 }
 
 }  // namespace meshpro::exact

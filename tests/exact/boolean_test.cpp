@@ -15,6 +15,7 @@
 #include "approx/mesh/mesh_append.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
+#include "exact/crop.h"
 #include "exact/exact_mesh.h"
 #include "exact/exact_mesh_impl.h"
 #include "exact/self_intersections.h"
@@ -321,6 +322,54 @@ TEST(BooleanDoubleForm, TheUnionOfTwoSpheresKeepsTheirPointsAsDoublesAndMakesPoi
   for (const auto& [v, p] : form->exact_points) EXPECT_EQ(inputs.count(form->mesh.position(v)), 0u);
   EXPECT_TRUE(is_valid_solid(u));
   check_pair(a, b);  // the volume identities, exactly
+}
+
+// The mesh with each face fanned from its first corner.
+Mesh fanned(const Mesh& m) {
+  const PolygonSoup s = m.to_soup();
+  PolygonSoup t;
+  t.points = s.points;
+  t.face_offsets = {0};
+  for (size_t f = 0; f < s.num_faces(); ++f)
+    for (uint32_t k = s.face_offsets[f] + 1; k + 1 < s.face_offsets[f + 1]; ++k) {
+      for (uint32_t corner : {s.face_offsets[f], k, k + 1}) t.face_vertices.push_back(s.face_vertices[corner]);
+      t.face_offsets.push_back(static_cast<uint32_t>(t.face_vertices.size()));
+    }
+  return Mesh::from_soup(t);
+}
+
+// The arrangement reads a double form as it is; from the exact surface of the same operands it
+// must build the same solid: the same counts, the same exact volume.
+TEST(BooleanDoubleForm, ReadingTheDoubleFormGivesWhatTheExactSurfaceGives) {
+  ExactMesh cropped(geodesic_sphere(6));
+  crop(cropped, 0.3, 0.2, 1, 0.1, /*cap=*/true);
+  ASSERT_TRUE(cropped.impl().doubles.has_value());
+  ASSERT_GT(cropped.impl().doubles->exact_points.size(), 0u);  // its cap's rim was constructed
+  const std::pair<ExactMesh, ExactMesh> pairs[] = {
+      {solid(geodesic_sphere(6)), solid(geodesic_sphere(6, 1.0, {0.6, 0.2, 0.1}))},
+      {solid(fanned(unit_cube())), solid(fanned(box({1, 0, 0}, {2, 1, 1})))},              // a shared face
+      {solid(fanned(unit_cube())), solid(fanned(box({0.5, 0.5, 0.5}, {1.5, 1.5, 1.5})))},  // coplanar overlaps
+      {cropped, solid(geodesic_sphere(6, 0.8, {0.5, 0, 0}))},  // constructed points read exactly
+  };
+  for (const auto& [a, b] : pairs)
+    for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
+      ExactMesh from_doubles = a, from_surface = a;
+      ExactMesh b_surface = b;
+      ASSERT_TRUE(from_doubles.impl().doubles.has_value());
+      // The exact surfaces, fanned as the double form's reading fans (prepare_solid does the same).
+      fan_triangulate(from_surface.impl().surface());  // drops the double form
+      fan_triangulate(b_surface.impl().surface());
+      ASSERT_FALSE(from_surface.impl().doubles.has_value());
+      BooleanReport doubles_report, surface_report;
+      boolean(from_doubles, b, op, &doubles_report);
+      boolean(from_surface, b_surface, op, &surface_report);
+      EXPECT_EQ(doubles_report.arrangement.cut_faces, surface_report.arrangement.cut_faces);
+      EXPECT_EQ(doubles_report.arrangement.constructed_points, surface_report.arrangement.constructed_points);
+      EXPECT_EQ(doubles_report.arrangement.coplanar_groups, surface_report.arrangement.coplanar_groups);
+      EXPECT_EQ(from_doubles.num_faces(), from_surface.num_faces());
+      EXPECT_TRUE(exact_volume(from_doubles) == exact_volume(from_surface));
+      EXPECT_TRUE(is_valid_solid(from_doubles));
+    }
 }
 
 TEST(BooleanPreconditions, InsideOutOperandIsReoriented) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <initializer_list>
+#include <random>
 
 #include "approx/io/mesh_io.h"
 #include "approx/mesh/mesh_append.h"
@@ -12,6 +13,7 @@
 #include "approx/warps/translate_scale_rotate.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
+#include "exact/point_table.h"
 #include "exact/self_intersection_removal.h"
 #include "exact/self_intersections.h"
 #include "test_support.h"
@@ -64,6 +66,42 @@ ExactMesh boolean_of(ExactMesh a, const Mesh& b, BooleanOp op) {
   return a;
 }
 ExactMesh boolean_of(const Mesh& a, const Mesh& b, BooleanOp op) { return boolean_of(ExactMesh(a), b, op); }
+
+// The arrangement's point table keeps input points as doubles and gives exactly equal points one id,
+// however they were made.
+TEST(PointTable, ExactlyEqualPointsGetOneIdAndOthersTheirOwn) {
+  PointTable table;
+  const PointId one = table.index_of(Doubles{1.0, 0.0, -0.0});
+  EXPECT_EQ(table.index_of(Doubles{1.0, -0.0, 0.0}), one);  // -0.0 is 0.0
+  EXPECT_TRUE(table.is_double(one));
+  // (1/3) * 3 is exactly 1, but its interval is not a single double: told apart exactly.
+  const Kernel::FT third = Kernel::FT(1) / Kernel::FT(3);
+  const Point made(third * 3, Kernel::FT(0), Kernel::FT(0));
+  std::array<double, 3> d;
+  ASSERT_FALSE(known_doubles(made, d));
+  EXPECT_EQ(table.index_of(made), one);
+  // A point 2^-80 away has the same truncated doubles, and its own id; the double point keeps its id.
+  const Point near(Kernel::FT(1) + Kernel::FT(std::ldexp(1.0, -80)) * third, Kernel::FT(0), Kernel::FT(0));
+  const PointId other = table.index_of(near);
+  EXPECT_NE(other, one);
+  EXPECT_FALSE(table.is_double(other));
+  EXPECT_EQ(table.index_of(near), other);
+  EXPECT_EQ(table.index_of(Doubles{1.0, 0.0, 0.0}), one);
+  EXPECT_EQ(table.point(one), Point(1, 0, 0));
+  EXPECT_EQ(table.point(other), near);
+  // Many points: the table grows and keeps every id.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> coordinate(-1, 1);
+  std::vector<Doubles> points;
+  for (int i = 0; i < 20000; ++i) points.push_back({coordinate(random), coordinate(random), coordinate(random)});
+  std::vector<PointId> ids;
+  for (const Doubles& p : points) ids.push_back(table.index_of(p));
+  EXPECT_EQ(table.size(), points.size() + 2);
+  for (size_t i = 0; i < points.size(); ++i) {
+    EXPECT_EQ(table.index_of(points[i]), ids[i]);
+    EXPECT_EQ(table.doubles_of(ids[i]), points[i]);
+  }
+}
 
 constexpr double kHalf = 0.2;  // the bars' half width
 Mesh bar(int axis) {

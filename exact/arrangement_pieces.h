@@ -1,0 +1,85 @@
+#pragma once
+// The pieces of a mesh arrangement and the cells between them, for the translation units of
+// exact/ only: mesh_arrangement.cpp cuts the operands' faces into pieces, and label_cells gives
+// each piece the winding numbers of the cell in front of it.
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <utility>
+#include <vector>
+
+#include "exact/point_table.h"
+
+namespace meshpro::exact {
+
+using Id = PointId;
+using Corners = std::array<Id, 3>;
+using Winding = std::array<int, 2>;  // per operand; at most two
+
+inline Winding operator+(Winding a, const Winding& b) { return {a[0] + b[0], a[1] + b[1]}; }
+inline Winding operator-(Winding a, const Winding& b) { return {a[0] - b[0], a[1] - b[1]}; }
+inline Winding times(int s, const Winding& w) { return {s * w[0], s * w[1]}; }
+
+// A triangle of the arrangement, with how crossing it from front to back changes each operand's
+// winding number (+1 for one copy of the operand's face with this orientation, -1 reversed).
+struct Piece {
+  Corners v;
+  Winding delta;
+  Id plane;  // the input triangle whose plane holds it: pieces with the same one are coplanar
+};
+
+// The triangles around each point (compressed rows).
+struct Star {
+  std::vector<Id> offset, triangle;
+  Star(const std::vector<Corners>& triangles, size_t num_points) : offset(num_points + 1, 0) {
+    for (const Corners& t : triangles)
+      for (Id v : t) ++offset[v + 1];
+    for (size_t v = 0; v < num_points; ++v) offset[v + 1] += offset[v];
+    triangle.resize(offset.back());
+    std::vector<Id> fill(offset.begin(), offset.end() - 1);
+    for (size_t t = 0; t < triangles.size(); ++t)
+      for (Id v : triangles[t]) triangle[fill[v]++] = static_cast<Id>(t);
+  }
+};
+
+// The first edge whose uses, weighted by each triangle's winding change, do not cancel: a point
+// of a closed surface has its edges used as often one way as the other.
+template <class DeltaOf>
+bool find_unbalanced_edge(const std::vector<Corners>& triangles, size_t num_points, DeltaOf delta_of, Id& from, Id& to,
+                          size_t& operand, int& excess) {
+  const Star star(triangles, num_points);
+  std::vector<std::pair<Id, Winding>> uses;
+  for (Id a = 0; a < num_points; ++a) {
+    uses.clear();
+    for (Id k = star.offset[a]; k < star.offset[a + 1]; ++k) {
+      const Id t = star.triangle[k];
+      const Corners& c = triangles[t];
+      const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
+      const Id next = c[(at + 1) % 3], previous = c[(at + 2) % 3];
+      if (next > a) uses.push_back({next, delta_of(t)});
+      if (previous > a) uses.push_back({previous, times(-1, delta_of(t))});
+    }
+    std::sort(uses.begin(), uses.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (size_t i = 0; i < uses.size();) {
+      Winding sum{0, 0};
+      size_t j = i;
+      for (; j < uses.size() && uses[j].first == uses[i].first; ++j) sum = sum + uses[j].second;
+      for (size_t o = 0; o < 2; ++o)
+        if (sum[o] != 0) {
+          from = a, to = uses[i].first, operand = o, excess = sum[o];
+          return true;
+        }
+      i = j;
+    }
+  }
+  return false;
+}
+
+// The winding numbers in front of each piece: propagated across the pieces around each edge, sorted
+// exactly about it, and placed for each connected component by one exact ray. The pieces must
+// bound closed cells (find_unbalanced_edge finds no edge); throws std::logic_error when they do not
+// or when two pieces overlap at an edge, which would be a bug in the cutting. `components` gets
+// how many connected components there are.
+std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTable& table, size_t& components);
+
+}  // namespace meshpro::exact

@@ -1,0 +1,169 @@
+#include <cmath>
+#include <deque>
+#include <stdexcept>
+
+#include "exact/arrangement_pieces.h"
+
+namespace meshpro::exact {
+
+namespace {
+
+using Point2 = Kernel::Point_2;
+using Vector = Kernel::Vector_3;
+
+std::array<const Point*, 3> corners_of(const PointTable& table, const Corners& c) {
+  return {&table.point(c[0]), &table.point(c[1]), &table.point(c[2])};
+}
+CGAL::Bbox_3 box_of(const PointTable& table, const Corners& c) {
+  return table.box(c[0]) + table.box(c[1]) + table.box(c[2]);
+}
+
+// The winding numbers in front of a piece that nothing labelled yet reaches: counted exactly along
+// a ray from its centroid parallel to an axis, the ray's start perturbed symbolically (by e along
+// the next axis, e^2 along the one after) so that it meets no edge or corner.
+Winding seed_winding(const std::vector<Piece>& pieces, const PointTable& table, Id seed) {
+  const auto s = corners_of(table, pieces[seed].v);
+  const Vector n = CGAL::cross_product(*s[1] - *s[0], *s[2] - *s[0]);
+  int a = 0;  // the ray's axis: the one the normal is smallest on, so that it is not along the normal
+  for (int k = 1; k < 3; ++k)
+    if (std::fabs(CGAL::to_double(n[k])) < std::fabs(CGAL::to_double(n[a]))) a = k;
+  const int i = (a + 1) % 3, j = (a + 2) % 3;
+  const Point p = CGAL::centroid(*s[0], *s[1], *s[2]);
+  const CGAL::Bbox_3 pb = p.bbox();
+  const Point2 q(p[i], p[j]);
+  // Perturbed, the start is off every line through two projected corners.
+  auto turn = [&](const Point2& u, const Point2& v) {
+    const CGAL::Orientation o = CGAL::orientation(u, v, q);
+    if (o != CGAL::COLLINEAR) return static_cast<int>(o);
+    const CGAL::Comparison_result y = CGAL::compare_y(u, v);
+    return y != CGAL::EQUAL ? static_cast<int>(y) : static_cast<int>(CGAL::compare_x(v, u));
+  };
+  Winding w{0, 0};
+  for (Id t = 0; t < pieces.size(); ++t) {
+    if (t == seed) continue;
+    const CGAL::Bbox_3 b = box_of(table, pieces[t].v);
+    if (b.max(a) < pb.min(a) || b.max(i) < pb.min(i) || b.min(i) > pb.max(i) || b.max(j) < pb.min(j) ||
+        b.min(j) > pb.max(j))
+      continue;
+    const auto c = corners_of(table, pieces[t].v);
+    const Point2 u(c[0]->cartesian(i), c[0]->cartesian(j)), v(c[1]->cartesian(i), c[1]->cartesian(j)),
+        x(c[2]->cartesian(i), c[2]->cartesian(j));
+    const int facing = static_cast<int>(CGAL::orientation(u, v, x));  // the sign of the normal along the ray
+    if (facing == 0 || turn(u, v) != facing || turn(v, x) != facing || turn(x, u) != facing) continue;
+    const int side = static_cast<int>(
+        CGAL::sign((p - *c[0]) * CGAL::cross_product(*c[1] - *c[0], *c[2] - *c[0])));  // where p is from its plane
+    if (side == 0) throw std::logic_error("a piece's centroid lies on another piece (a bug in the arrangement)");
+    // The ray meets the plane ahead of p when p is behind it along the ray's direction.
+    if (side != facing) w = w + times(facing, pieces[t].delta);
+  }
+  const int along = static_cast<int>(CGAL::sign(n[a]));
+  const int offside =
+      CGAL::sign(n[i]) != CGAL::ZERO ? static_cast<int>(CGAL::sign(n[i])) : static_cast<int>(CGAL::sign(n[j]));
+  // The perturbed start is off the seed's plane, on the side `offside` says; the ray crosses the
+  // seed itself when it heads back through the plane.
+  if (along != 0 && offside != along) w = w + times(along, pieces[seed].delta);
+  return offside > 0 ? w : w - pieces[seed].delta;
+}
+
+}  // namespace
+
+std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTable& table, size_t& components) {
+  std::vector<Corners> corners;
+  corners.reserve(pieces.size());
+  for (const Piece& p : pieces) corners.push_back(p.v);
+  Id from, to;
+  size_t operand;
+  int excess;
+  if (find_unbalanced_edge(
+          corners, table.size(), [&](Id t) { return pieces[t].delta; }, from, to, operand, excess))
+    throw std::logic_error("the arrangement of closed surfaces is open at an edge (a bug in its cutting)");
+  std::vector<Winding> in_front(pieces.size(), {0, 0});
+  std::vector<char> known(pieces.size(), 0);
+  const Star star(corners, table.size());
+
+  std::deque<Id> queue;
+  std::vector<std::pair<Id, bool>> around;  // pieces at an edge, and whether they run along it
+  components = 0;
+  for (Id seed = 0; seed < pieces.size(); ++seed) {
+    if (known[seed]) continue;
+    ++components;
+    in_front[seed] = seed_winding(pieces, table, seed);
+    known[seed] = 1;
+    queue.push_back(seed);
+    while (!queue.empty()) {
+      const Id t = queue.front();
+      queue.pop_front();
+      for (int e = 0; e < 3; ++e) {
+        const Id a = pieces[t].v[e], b = pieces[t].v[(e + 1) % 3];
+        around.clear();
+        bool all_known = true;
+        for (Id k = star.offset[a]; k < star.offset[a + 1]; ++k) {
+          const Id q = star.triangle[k];
+          const Corners& c = pieces[q].v;
+          const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
+          if (c[(at + 1) % 3] == b)
+            around.push_back({q, true});
+          else if (c[(at + 2) % 3] == b)
+            around.push_back({q, false});
+          else
+            continue;
+          all_known = all_known && known[q];
+        }
+        if (all_known) continue;
+        if (around.size() > 2) {
+          // Sorted counter-clockwise about a -> b from t, which comes first.
+          const Point& pa = table.point(a);
+          auto third = [&](Id q) {
+            const Corners& c = pieces[q].v;
+            for (Id v : c)
+              if (v != a && v != b) return table.point(v) - pa;
+            return Vector();
+          };
+          const AboutAxis order{table.point(b) - pa, third(t)};
+          struct Keyed {
+            Vector direction;
+            int half;
+            std::pair<Id, bool> piece;
+          };
+          std::vector<Keyed> keyed;
+          for (const auto& x : around) {
+            // A piece in t's plane at the edge lies opposite t (testing that would need exact values).
+            const bool start = x.first == t, opposite = !start && pieces[x.first].plane == pieces[t].plane;
+            const Vector direction = start ? order.start : third(x.first);
+            keyed.push_back({direction, start ? 0 : opposite ? 2 : order.half(direction), x});
+          }
+          std::sort(keyed.begin(), keyed.end(), [&](const Keyed& x, const Keyed& y) {
+            if (x.piece.first == t) return y.piece.first != t;
+            if (y.piece.first == t) return false;
+            return order.compare(x.direction, x.half, y.direction, y.half) < 0;
+          });
+          for (size_t k = 0; k < keyed.size(); ++k) {
+            around[k] = keyed[k].piece;
+            if (k > 0 &&
+                order.compare(keyed[k - 1].direction, keyed[k - 1].half, keyed[k].direction, keyed[k].half) == 0)
+              throw std::logic_error("two pieces of the arrangement overlap at an edge (a bug in its cutting)");
+          }
+        } else if (around[0].first != t) {
+          std::swap(around[0], around[1]);
+        }
+        // Walking counter-clockwise: a piece running along the axis has its front ahead.
+        Winding wedge = in_front[t];
+        for (size_t k = 1; k < around.size(); ++k) {
+          const auto [q, forward] = around[k];
+          const Winding front = forward ? wedge - pieces[q].delta : wedge;
+          wedge = forward ? front : wedge + pieces[q].delta;
+          if (known[q]) {
+            if (in_front[q] != front) throw std::logic_error("the arrangement's winding numbers disagree (a bug)");
+            continue;
+          }
+          in_front[q] = front;
+          known[q] = 1;
+          queue.push_back(q);
+        }
+      }
+    }
+  }
+  return in_front;
+}
+
+}  // namespace meshpro::exact
