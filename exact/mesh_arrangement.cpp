@@ -70,8 +70,9 @@ void for_each_welded_triangle(const std::vector<ArrangementOperand>& operands, P
 // exact value, when a comparison needs it, costs a few rational operations).
 struct PlaneCut {
   Point ends[2];
-  int count = 0;          // 0: all corners on one side; 1 or 2: the cut, a point or a segment
-  bool in_plane = false;  // every corner on the plane: coplanar
+  int8_t edge[2] = {-1, -1};  // the edge k (corner k to k + 1) an end crosses at, or -1 at a corner
+  int count = 0;              // 0: all corners on one side; 1 or 2: the cut, a point or a segment
+  bool in_plane = false;      // every corner on the plane: coplanar
 };
 PlaneCut cut_by_plane(const std::array<const Point*, 3>& t, const std::array<const Point*, 3>& plane) {
   PlaneCut cut;
@@ -103,6 +104,7 @@ PlaneCut cut_by_plane(const std::array<const Point*, 3>& t, const std::array<con
     const int l = (k + 1) % 3;
     if (side[k] == 0) cut.ends[cut.count++] = *t[k];
     if (side[k] * side[l] < 0) {
+      cut.edge[cut.count] = static_cast<int8_t>(k);
       if (doubles) {
         cut.ends[cut.count++] = crossing_point(td[k], td[l], value_of_doubles(td[k]), value_of_doubles(td[l]));
         continue;
@@ -118,7 +120,11 @@ PlaneCut cut_by_plane(const std::array<const Point*, 3>& t, const std::array<con
 // corners.
 struct Constraint {
   Point from, to;
+  Id from_id, to_id;  // in the point table
   bool segment;
+  // The triangle's edge an end lies on, when its construction says so (-1: not known), so that it
+  // is put on that edge without locating it: locating a point on an edge needs its exact value.
+  int8_t from_edge = -1, to_edge = -1;
 };
 
 // The vertex info of the triangulations: the arrangement's point id, once known.
@@ -154,6 +160,13 @@ class Arrangement {
     return {&table_.point(c[0]), &table_.point(c[1]), &table_.point(c[2])};
   }
   CGAL::Bbox_3 box_of(const Corners& c) const { return table_.box(c[0]) + table_.box(c[1]) + table_.box(c[2]); }
+  Constraint point_constraint(const Point& p) {
+    const Id id = table_.index_of(p);
+    return {p, p, id, id, false};
+  }
+  Constraint segment_constraint(const Point& from, const Point& to) {
+    return {from, to, table_.index_of(from), table_.index_of(to), true};
+  }
 
   ArrangementReport& report_;
   PointTable table_;
@@ -283,31 +296,47 @@ void Arrangement::meet_triangles(Id a, Id b) {
     const Vector along = CGAL::cross_product(CGAL::cross_product(*pa[1] - *pa[0], *pa[2] - *pa[0]),
                                              CGAL::cross_product(*pb[1] - *pb[0], *pb[2] - *pb[0]));
     auto order = [&](const Point& p, const Point& q) { return CGAL::sign(along * (p - q)); };  // p after q: +1
+    struct End {
+      const Point* point;
+      int8_t edge;
+    };
     auto sorted = [&](const PlaneCut& c) {
-      std::pair<Point, Point> ends{c.ends[0], c.ends[c.count - 1]};
-      if (order(ends.first, ends.second) > 0) std::swap(ends.first, ends.second);
+      std::pair<End, End> ends{{&c.ends[0], c.edge[0]}, {&c.ends[c.count - 1], c.edge[c.count - 1]}};
+      if (order(*ends.first.point, *ends.second.point) > 0) std::swap(ends.first, ends.second);
       return ends;
     };
     const auto [a_first, a_last] = sorted(cut_a);
     const auto [b_first, b_last] = sorted(cut_b);
-    const Point& first = order(a_first, b_first) >= 0 ? a_first : b_first;
-    const Point& last = order(a_last, b_last) <= 0 ? a_last : b_last;
+    // Each end is the later start and the earlier finish; it lies on the edge it was cut at in
+    // its own triangle, and on both triangles' edges when the two coincide.
+    const int starts = order(*a_first.point, *b_first.point), finishes = order(*a_last.point, *b_last.point);
+    const Point& first = starts >= 0 ? *a_first.point : *b_first.point;
+    const Point& last = finishes <= 0 ? *a_last.point : *b_last.point;
     const int length = order(last, first);
     if (length < 0) return;
-    const Constraint c{first, last, length > 0};
-    constraints_[a].push_back(c);
-    constraints_[b].push_back(c);
+    const Id first_id = table_.index_of(first), last_id = length > 0 ? table_.index_of(last) : first_id;
+    auto edge_in = [](int comparison, int when_a, const End& end) { return comparison * when_a >= 0 ? end.edge : -1; };
+    Constraint in_a{first, last, first_id, last_id, length > 0, -1, -1};
+    in_a.from_edge = static_cast<int8_t>(edge_in(starts, 1, a_first));
+    in_a.to_edge = static_cast<int8_t>(edge_in(finishes, -1, a_last));
+    Constraint in_b = in_a;
+    in_b.from_edge = static_cast<int8_t>(edge_in(starts, -1, b_first));
+    in_b.to_edge = static_cast<int8_t>(edge_in(finishes, 1, b_last));
+    constraints_[a].push_back(in_a);
+    constraints_[b].push_back(in_b);
     return;
   }
   const Kernel::Triangle_3 ta(*pa[0], *pa[1], *pa[2]), tb(*pb[0], *pb[1], *pb[2]);
   const auto meet = CGAL::intersection(ta, tb);
   if (!meet) return;
   if (const Point* p = boost::get<Point>(&*meet)) {
-    constraints_[a].push_back({*p, *p, false});
-    constraints_[b].push_back({*p, *p, false});
+    const Constraint c = point_constraint(*p);
+    constraints_[a].push_back(c);
+    constraints_[b].push_back(c);
   } else if (const Kernel::Segment_3* s = boost::get<Kernel::Segment_3>(&*meet)) {
-    constraints_[a].push_back({s->source(), s->target(), true});
-    constraints_[b].push_back({s->source(), s->target(), true});
+    const Constraint c = segment_constraint(s->source(), s->target());
+    constraints_[a].push_back(c);
+    constraints_[b].push_back(c);
   } else {
     group();  // coplanar, overlapping with area
   }
@@ -325,12 +354,12 @@ void Arrangement::meet_degenerate(Id degenerate, Id t) {
   std::vector<Constraint>& c = constraints_[t];
   if (const auto meet = CGAL::intersection(hull, triangle)) {
     if (const Point* p = boost::get<Point>(&*meet))
-      c.push_back({*p, *p, false});
+      c.push_back(point_constraint(*p));
     else if (const Kernel::Segment_3* s = boost::get<Kernel::Segment_3>(&*meet))
-      c.push_back({s->source(), s->target(), true});
+      c.push_back(segment_constraint(s->source(), s->target()));
   }
   for (int k = 0; k < 3; ++k)
-    if (triangle.has_on(*pd[k])) c.push_back({*pd[k], *pd[k], false});
+    if (triangle.has_on(*pd[k])) c.push_back(point_constraint(*pd[k]));
   if (c.empty()) constraints_.erase(t);
 }
 
@@ -397,22 +426,92 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
     if (vertex->info().id == kNone) vertex->info().id = id;
     return vertex;
   };
+  // Points already in the triangulation, by id: found again without locating them.
+  std::vector<std::pair<Id, Triangulation::Vertex_handle>> placed;
+  std::unordered_map<Id, Triangulation::Vertex_handle> placed_by_id;
   std::vector<std::array<Point2, 3>> projected;
   for (Id t : members) {
     const Corners& c = triangles_[t];
     const auto q = corners_of(c);
     Triangulation::Vertex_handle v[3];
     for (int k = 0; k < 3; ++k) v[k] = insert(*q[k], c[k]);
+    for (int k = 0; k < 3; ++k) placed.push_back({c[k], v[k]});
+    if (members.size() > 1)
+      for (int k = 0; k < 3; ++k) placed_by_id.emplace(c[k], v[k]);
     for (int k = 0; k < 3; ++k) cdt.insert_constraint(v[k], v[(k + 1) % 3]);
     projected.push_back({v[0]->point(), v[1]->point(), v[2]->point()});
+  }
+  auto placed_vertex = [&](Id id) {
+    if (members.size() > 1) {  // a coplanar group can hold many points
+      const auto found = placed_by_id.find(id);
+      return found == placed_by_id.end() ? Triangulation::Vertex_handle() : found->second;
+    }
+    for (const auto& [placed_id, vertex] : placed)
+      if (placed_id == id) return vertex;
+    return Triangulation::Vertex_handle();
+  };
+  auto place = [&](const Point& q, Id id) {
+    Triangulation::Vertex_handle vertex = placed_vertex(id);
+    if (vertex == Triangulation::Vertex_handle()) {
+      vertex = insert(q, id);
+      placed.push_back({id, vertex});
+      if (members.size() > 1) placed_by_id.emplace(id, vertex);
+    }
+    return vertex;
+  };
+  if (members.size() == 1) {
+    // The points known to lie on the triangle's edges, in order along each edge, are put on the
+    // edge directly (each splits the piece of the edge it lies on).
+    const Id t = members.front();
+    const auto found = constraints_.find(t);
+    const Corners& c = triangles_[t];
+    std::vector<std::pair<Id, const Point*>> on_edge[3];
+    if (found != constraints_.end())
+      for (const Constraint& k : found->second) {
+        if (k.from_edge >= 0) on_edge[k.from_edge].push_back({k.from_id, &k.from});
+        if (k.segment && k.to_edge >= 0) on_edge[k.to_edge].push_back({k.to_id, &k.to});
+      }
+    for (int e = 0; e < 3; ++e) {
+      if (on_edge[e].empty()) continue;
+      const Triangulation::Vertex_handle end = placed_vertex(c[(e + 1) % 3]);
+      // Along the edge's largest coordinate, in its direction.
+      const Doubles from = table_.doubles_of(c[e]), to = table_.doubles_of(c[(e + 1) % 3]);
+      int along = 0;
+      for (int k = 1; k < 3; ++k)
+        if (std::fabs(to[k] - from[k]) > std::fabs(to[along] - from[along])) along = k;
+      const bool ascending = to[along] > from[along];
+      std::sort(on_edge[e].begin(), on_edge[e].end(), [&](const auto& x, const auto& y) {
+        const CGAL::Comparison_result r = CGAL::compare(x.second->cartesian(along), y.second->cartesian(along));
+        return ascending ? r == CGAL::SMALLER : r == CGAL::LARGER;
+      });
+      Triangulation::Vertex_handle previous = placed_vertex(c[e]);
+      for (const auto& [id, q] : on_edge[e]) {
+        if (Triangulation::Vertex_handle v = placed_vertex(id); v != Triangulation::Vertex_handle()) {
+          previous = v;
+          continue;
+        }
+        Triangulation::Face_handle face;
+        int index;
+        if (!cdt.is_edge(previous, end, face, index)) break;  // not as expected: the rest are located
+        if (cdt.is_infinite(face)) {
+          const Triangulation::Face_handle other = face->neighbor(index);
+          index = other->index(face);
+          face = other;
+        }
+        const Triangulation::Vertex_handle v = cdt.insert(project(*q), Triangulation::EDGE, face, index);
+        v->info().id = id;
+        placed.push_back({id, v});
+        previous = v;
+      }
+    }
   }
   for (Id t : members) {
     const auto found = constraints_.find(t);
     if (found == constraints_.end()) continue;
     for (const Constraint& c : found->second) {
-      const auto from = insert(c.from, table_.index_of(c.from));
+      const auto from = place(c.from, c.from_id);
       if (!c.segment) continue;
-      const auto to = insert(c.to, table_.index_of(c.to));
+      const auto to = place(c.to, c.to_id);
       if (from != to) cdt.insert_constraint(from, to);
     }
   }

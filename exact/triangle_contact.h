@@ -88,6 +88,11 @@ bool triangles_meet(const std::array<Id, 3>& a, const std::array<Id, 3>& b,
   const SharedCorners s = shared_corners(a, b);
   if (s.count == 0) return CGAL::do_intersect(Triangle(*pa[0], *pa[1], *pa[2]), Triangle(*pb[0], *pb[1], *pb[2]));
   if (s.count == 1) {
+    // When b's other corners lie strictly on one side of a's plane, b meets that plane (and a)
+    // only at the shared corner: two orientation tests settle what is usual on a smooth surface.
+    const CGAL::Orientation first = CGAL::orientation(*pa[0], *pa[1], *pa[2], *pb[(s.in_b + 1) % 3]);
+    if (first != CGAL::COPLANAR && first == CGAL::orientation(*pa[0], *pa[1], *pa[2], *pb[(s.in_b + 2) % 3]))
+      return false;
     const Segment opposite_a(*pa[(s.in_a + 1) % 3], *pa[(s.in_a + 2) % 3]);
     const Segment opposite_b(*pb[(s.in_b + 1) % 3], *pb[(s.in_b + 2) % 3]);
     return CGAL::do_intersect(opposite_a, Triangle(*pb[0], *pb[1], *pb[2])) ||
