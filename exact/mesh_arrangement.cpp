@@ -68,53 +68,19 @@ void for_each_welded_triangle(const std::vector<ArrangementOperand>& operands, P
 // Where a triangle meets the plane of another: its corners on the plane and the points where its
 // edges cross the plane, each crossing built from the corners by one short formula (so that its
 // exact value, when a comparison needs it, costs a few rational operations).
+// A crossing of an edge with a triangle's plane, made once for both faces of the edge.
+struct Crossing {
+  Point point;
+  Id id = kNoPoint;  // in the point table, once an end of a constraint
+};
 struct PlaneCut {
   Point ends[2];
+  Id ids[2] = {kNoPoint, kNoPoint};  // a corner's id; crossings get theirs when used
+  Crossing* crossing[2] = {nullptr, nullptr};
   int8_t edge[2] = {-1, -1};  // the edge k (corner k to k + 1) an end crosses at, or -1 at a corner
   int count = 0;              // 0: all corners on one side; 1 or 2: the cut, a point or a segment
   bool in_plane = false;      // every corner on the plane: coplanar
 };
-PlaneCut cut_by_plane(const std::array<const Point*, 3>& t, const std::array<const Point*, 3>& plane) {
-  PlaneCut cut;
-  int side[3];
-  for (int k = 0; k < 3; ++k) side[k] = static_cast<int>(CGAL::orientation(*plane[0], *plane[1], *plane[2], *t[k]));
-  if (side[0] == 0 && side[1] == 0 && side[2] == 0) {
-    cut.in_plane = true;
-    return cut;
-  }
-  if (side[0] == side[1] && side[1] == side[2]) return cut;
-  // On doubles (input points), the crossings are made in Mpzf with their exact values known.
-  std::array<double, 3> td[3], pd[3];
-  bool doubles = true;
-  for (int k = 0; k < 3 && doubles; ++k) doubles = known_doubles(*t[k], td[k]) && known_doubles(*plane[k], pd[k]);
-  CGAL::Mpzf normal_of_doubles[3];
-  if (doubles) {
-    CGAL::Mpzf u[3], w[3];
-    for (int i = 0; i < 3; ++i) u[i] = CGAL::Mpzf(pd[1][i]) - pd[0][i], w[i] = CGAL::Mpzf(pd[2][i]) - pd[0][i];
-    for (int i = 0; i < 3; ++i)
-      normal_of_doubles[i] = u[(i + 1) % 3] * w[(i + 2) % 3] - u[(i + 2) % 3] * w[(i + 1) % 3];
-  }
-  auto value_of_doubles = [&](const std::array<double, 3>& x) {
-    CGAL::Mpzf v = 0;
-    for (int i = 0; i < 3; ++i) v = v + normal_of_doubles[i] * (CGAL::Mpzf(x[i]) - pd[0][i]);
-    return v;
-  };
-  const Vector normal = doubles ? Vector() : CGAL::cross_product(*plane[1] - *plane[0], *plane[2] - *plane[0]);
-  for (int k = 0; k < 3; ++k) {
-    const int l = (k + 1) % 3;
-    if (side[k] == 0) cut.ends[cut.count++] = *t[k];
-    if (side[k] * side[l] < 0) {
-      cut.edge[cut.count] = static_cast<int8_t>(k);
-      if (doubles) {
-        cut.ends[cut.count++] = crossing_point(td[k], td[l], value_of_doubles(td[k]), value_of_doubles(td[l]));
-        continue;
-      }
-      const Kernel::FT dk = normal * (*t[k] - *plane[0]), dl = normal * (*t[l] - *plane[0]);
-      cut.ends[cut.count++] = *t[k] + (*t[l] - *t[k]) * (dk / (dk - dl));
-    }
-  }
-  return cut;
-}
 
 // A segment or a point where another face meets a triangle: the pieces must have it as edges or
 // corners.
@@ -151,6 +117,7 @@ class Arrangement {
   void weld(const std::vector<ArrangementOperand>& operands);
   void find_contacts();
   void meet_triangles(Id a, Id b);
+  PlaneCut cut_by_plane(Id triangle, Id plane_triangle);
   void meet_degenerate(Id degenerate, Id t);
   void cut();
   void triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident);
@@ -176,6 +143,8 @@ class Arrangement {
   std::vector<Corners> degenerate_;  // collinear input triangles: they add no area, only corners on edges
   std::vector<uint8_t> degenerate_operand_;
   std::unordered_map<Id, std::vector<Constraint>> constraints_;
+  // Edge crossings by the edge's corners (smaller first) and the triangle whose plane it crosses.
+  std::unordered_map<std::array<Id, 3>, Crossing, CornerKeyHash> crossings_;
   DisjointSets coplanar_{0};  // overlapping coplanar triangles, triangulated together
   std::vector<char> in_group_;
   std::vector<Piece> pieces_;
@@ -279,6 +248,68 @@ void Arrangement::find_contacts() {
   for (const auto& [a, b] : meeting) meet_triangles(static_cast<Id>(a), static_cast<Id>(b));
 }
 
+PlaneCut Arrangement::cut_by_plane(Id triangle, Id plane_triangle) {
+  const Corners& corners = triangles_[triangle];
+  const auto t = corners_of(corners);
+  const auto plane = corners_of(triangles_[plane_triangle]);
+  PlaneCut cut;
+  int side[3];
+  for (int k = 0; k < 3; ++k) side[k] = static_cast<int>(CGAL::orientation(*plane[0], *plane[1], *plane[2], *t[k]));
+  if (side[0] == 0 && side[1] == 0 && side[2] == 0) {
+    cut.in_plane = true;
+    return cut;
+  }
+  if (side[0] == side[1] && side[1] == side[2]) return cut;
+  // A crossing is made once, for the first of its edge's faces to ask. On doubles (input
+  // points) it is made in Mpzf with its exact value known; the plane is set up when first needed.
+  std::array<double, 3> td[3], pd[3];
+  bool doubles = true, plane_ready = false;
+  CGAL::Mpzf normal_of_doubles[3];
+  Vector normal;
+  auto make_plane = [&] {
+    plane_ready = true;
+    for (int k = 0; k < 3 && doubles; ++k) doubles = known_doubles(*t[k], td[k]) && known_doubles(*plane[k], pd[k]);
+    if (!doubles) {
+      normal = CGAL::cross_product(*plane[1] - *plane[0], *plane[2] - *plane[0]);
+      return;
+    }
+    CGAL::Mpzf u[3], w[3];
+    for (int i = 0; i < 3; ++i) u[i] = CGAL::Mpzf(pd[1][i]) - pd[0][i], w[i] = CGAL::Mpzf(pd[2][i]) - pd[0][i];
+    for (int i = 0; i < 3; ++i)
+      normal_of_doubles[i] = u[(i + 1) % 3] * w[(i + 2) % 3] - u[(i + 2) % 3] * w[(i + 1) % 3];
+  };
+  auto value_of_doubles = [&](const std::array<double, 3>& x) {
+    CGAL::Mpzf v = 0;
+    for (int i = 0; i < 3; ++i) v = v + normal_of_doubles[i] * (CGAL::Mpzf(x[i]) - pd[0][i]);
+    return v;
+  };
+  for (int k = 0; k < 3; ++k) {
+    const int l = (k + 1) % 3;
+    if (side[k] == 0) {
+      cut.ids[cut.count] = corners[k];
+      cut.ends[cut.count++] = *t[k];
+    }
+    if (side[k] * side[l] < 0) {
+      const auto [made, inserted] =
+          crossings_.try_emplace({std::min(corners[k], corners[l]), std::max(corners[k], corners[l]), plane_triangle});
+      Crossing& crossing = made->second;
+      if (inserted) {
+        if (!plane_ready) make_plane();
+        if (doubles) {
+          crossing.point = crossing_point(td[k], td[l], value_of_doubles(td[k]), value_of_doubles(td[l]));
+        } else {
+          const Kernel::FT dk = normal * (*t[k] - *plane[0]), dl = normal * (*t[l] - *plane[0]);
+          crossing.point = *t[k] + (*t[l] - *t[k]) * (dk / (dk - dl));
+        }
+      }
+      cut.edge[cut.count] = static_cast<int8_t>(k);
+      cut.crossing[cut.count] = &crossing;
+      cut.ends[cut.count++] = crossing.point;
+    }
+  }
+  return cut;
+}
+
 void Arrangement::meet_triangles(Id a, Id b) {
   auto group = [&] {
     coplanar_.unite(a, b);
@@ -287,11 +318,11 @@ void Arrangement::meet_triangles(Id a, Id b) {
   if (shared_corners(triangles_[a], triangles_[b]).count == 3) return group();
   const auto pa = corners_of(triangles_[a]);
   const auto pb = corners_of(triangles_[b]);
-  const PlaneCut cut_a = cut_by_plane(pa, pb);
+  const PlaneCut cut_a = cut_by_plane(a, b);
   if (!cut_a.in_plane) {
     // Not coplanar: both cuts lie on the line where the planes meet, and the triangles meet where
     // the cuts overlap along it.
-    const PlaneCut cut_b = cut_by_plane(pb, pa);
+    const PlaneCut cut_b = cut_by_plane(b, a);
     if (cut_a.count == 0 || cut_b.count == 0) return;
     const Vector along = CGAL::cross_product(CGAL::cross_product(*pa[1] - *pa[0], *pa[2] - *pa[0]),
                                              CGAL::cross_product(*pb[1] - *pb[0], *pb[2] - *pb[0]));
@@ -299,9 +330,12 @@ void Arrangement::meet_triangles(Id a, Id b) {
     struct End {
       const Point* point;
       int8_t edge;
+      Id id;
+      Crossing* crossing;
     };
+    auto end_of = [](const PlaneCut& c, int k) { return End{&c.ends[k], c.edge[k], c.ids[k], c.crossing[k]}; };
     auto sorted = [&](const PlaneCut& c) {
-      std::pair<End, End> ends{{&c.ends[0], c.edge[0]}, {&c.ends[c.count - 1], c.edge[c.count - 1]}};
+      std::pair<End, End> ends{end_of(c, 0), end_of(c, c.count - 1)};
       if (order(*ends.first.point, *ends.second.point) > 0) std::swap(ends.first, ends.second);
       return ends;
     };
@@ -310,11 +344,17 @@ void Arrangement::meet_triangles(Id a, Id b) {
     // Each end is the later start and the earlier finish; it lies on the edge it was cut at in
     // its own triangle, and on both triangles' edges when the two coincide.
     const int starts = order(*a_first.point, *b_first.point), finishes = order(*a_last.point, *b_last.point);
-    const Point& first = starts >= 0 ? *a_first.point : *b_first.point;
-    const Point& last = finishes <= 0 ? *a_last.point : *b_last.point;
+    const End& first_end = starts >= 0 ? a_first : b_first;
+    const End& last_end = finishes <= 0 ? a_last : b_last;
+    const Point &first = *first_end.point, &last = *last_end.point;
     const int length = order(last, first);
     if (length < 0) return;
-    const Id first_id = table_.index_of(first), last_id = length > 0 ? table_.index_of(last) : first_id;
+    auto id_of = [&](const End& end) {
+      if (end.id != kNone) return end.id;
+      if (end.crossing->id == kNone) end.crossing->id = table_.index_of(end.crossing->point);
+      return end.crossing->id;
+    };
+    const Id first_id = id_of(first_end), last_id = length > 0 ? id_of(last_end) : first_id;
     auto edge_in = [](int comparison, int when_a, const End& end) { return comparison * when_a >= 0 ? end.edge : -1; };
     Constraint in_a{first, last, first_id, last_id, length > 0, -1, -1};
     in_a.from_edge = static_cast<int8_t>(edge_in(starts, 1, a_first));
