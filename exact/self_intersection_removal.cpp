@@ -27,6 +27,7 @@
 #include "approx/common/progress.h"
 #include "exact/exact_mesh_impl.h"
 #include "exact/mesh_arrangement.h"
+#include "exact/self_intersections.h"
 
 namespace meshpro::exact {
 
@@ -287,8 +288,34 @@ bool crosses_at_coincident_vertices(const SurfaceMesh& mesh) {
 }
 }  // namespace
 
+namespace {
+// The self-union of a mesh closed in the winding sense and facing out: where its winding number
+// is positive, exact everywhere, triple points and coplanar overlaps included.
+void take_self_union(ExactMesh& mesh, ArrangementOperand operand, SelfIntersectionReport& report) {
+  ArrangementSolid solid = select_cells({operand}, CellSelection::Inside, &report.arrangement);
+  if (std::optional<DoubleForm> form = closed_double_form(solid)) {
+    mesh.impl().set_doubles(std::move(*form));
+  } else {
+    SurfaceMesh result;
+    report.split_elements = build_solid_mesh(solid, result);
+    mesh.impl().set_surface(std::move(result));
+  }
+  report.self_union = true;
+  mesh.free_of_self_intersections = true;
+}
+}  // namespace
+
 SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   SelfIntersectionReport report;
+  // A closed double triangle mesh facing out is read as it is: its crossings are found on its
+  // doubles, and its self-union is cut from them, making exact points only where faces cross.
+  if (const auto& form = mesh.impl().doubles; form && form->exact_points.empty() && form->mesh.is_closed() &&
+                                              mesh.is_triangle_mesh() && volume_sign(form->mesh) > 0) {
+    if (!mesh.free_of_self_intersections && count_self_intersections(form->mesh) > 0)
+      take_self_union(mesh, &*form, report);
+    mesh.free_of_self_intersections = true;
+    return report;
+  }
   SurfaceMesh& surface = mesh.impl().surface();
   const SurfaceMesh input = surface;
   fan_triangulate(surface);
@@ -302,21 +329,12 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
     // Closed in the winding sense: the self-union of its arrangement (where the winding number is
     // positive), exact everywhere, triple points and coplanar overlaps included.
     if (volume_sign(surface) < 0) PMP::reverse_face_orientations(surface);
-    SurfaceMesh result;
     try {
-      ArrangementSolid solid = select_cells({&surface}, CellSelection::Inside, &report.arrangement);
-      if (std::optional<DoubleForm> form = closed_double_form(solid)) {
-        mesh.impl().set_doubles(std::move(*form));
-      } else {
-        report.split_elements = build_solid_mesh(solid, result);
-        surface = std::move(result);
-      }
+      take_self_union(mesh, &surface, report);
     } catch (...) {
-      surface = input;
+      mesh.impl().set_surface(input);
       throw;
     }
-    report.self_union = true;
-    mesh.free_of_self_intersections = true;
     return report;
   }
   std::string refusal;
