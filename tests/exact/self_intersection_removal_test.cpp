@@ -4,12 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <unordered_set>
+
 #include "approx/analysis/mesh_report.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
 #include "approx/mesh/mesh_append.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "exact/boolean.h"
+#include "exact/exact_mesh_impl.h"
 #include "exact/self_intersections.h"
 #include "test_support.h"
 
@@ -34,6 +37,36 @@ TEST(FixIntersections, TwoOverlappingSpheresBecomeTheirUnion) {
   prepare_solid(other, "-union", "b");
   boolean(u, other, BooleanOp::Union);
   EXPECT_TRUE(exact_volume(fixed) == exact_volume(u));  // the same solid, exactly
+}
+
+// A closed, outward double triangle mesh is read as its doubles: its self-union keeps them where
+// no face crosses, makes exact points only where faces cross, and a mesh free of crossings passes
+// through as it is.
+TEST(FixIntersections, ADoubleMeshKeepsItsDoublesAndGainsExactPointsOnlyWhereItCrosses) {
+  const Mesh a = geodesic_sphere(6, 1.0, {0, 0, 0}), b = geodesic_sphere(6, 1.0, {0.7, 0.2, 0.1});
+  Mesh merged = a;
+  append_mesh(merged, b);
+  ExactMesh fixed(merged);
+  const SelfIntersectionReport report = fix_self_intersections(fixed);
+  EXPECT_TRUE(report.self_union);
+  EXPECT_GT(report.arrangement.cut_faces, 0u);
+  ASSERT_TRUE(fixed.impl().doubles.has_value()) << "the closed manifold self-union left the double form";
+  const DoubleForm& form = *fixed.impl().doubles;
+  EXPECT_GT(form.exact_points.size(), 0u);
+  EXPECT_LE(form.exact_points.size(), report.arrangement.constructed_points);
+  std::unordered_set<Vec3, Vec3Hash> inputs(merged.positions().begin(), merged.positions().end());
+  size_t from_inputs = 0;
+  for (Index v = 0; v < form.mesh.num_vertices(); ++v) from_inputs += inputs.count(form.mesh.position(v));
+  EXPECT_EQ(from_inputs + form.exact_points.size(), form.mesh.num_vertices());
+  for (const auto& [v, p] : form.exact_points) EXPECT_EQ(inputs.count(form.mesh.position(v)), 0u);
+
+  ExactMesh clean(a);
+  const SelfIntersectionReport untouched = fix_self_intersections(clean);
+  EXPECT_FALSE(untouched.self_union);
+  ASSERT_TRUE(clean.impl().doubles.has_value());
+  EXPECT_EQ(clean.impl().doubles->mesh.positions(), a.positions());
+  EXPECT_EQ(clean.num_faces(), a.num_faces());
+  EXPECT_TRUE(clean.free_of_self_intersections);
 }
 
 TEST(FixIntersections, ShippedSelfIntersectingSolid) {
