@@ -65,66 +65,24 @@ Winding seed_winding(const std::vector<Piece>& pieces, const PointTable& table, 
   return offside > 0 ? w : w - pieces[seed].delta;
 }
 
-// The pieces around each edge, found once: group g holds the pieces at one edge lo -> hi (lo < hi),
-// each with whether it runs lo -> hi, and each piece's edge e (v[e] -> v[e + 1]) knows its group.
-struct EdgeGroups {
-  std::vector<uint32_t> offset{0};
-  std::vector<std::pair<Id, bool>> entry;
-  std::vector<uint32_t> group_of;  // by 3 * piece + e
-  EdgeGroups(const std::vector<Piece>& pieces, size_t num_points) : group_of(3 * pieces.size()) {
-    std::vector<Corners> corners;
-    corners.reserve(pieces.size());
-    for (const Piece& p : pieces) corners.push_back(p.v);
-    const Star star(corners, num_points);
-    std::vector<Corners>().swap(corners);
-    offset.reserve(3 * pieces.size() / 2 + 1);
-    entry.reserve(3 * pieces.size());
-    struct Use {
-      Id other, piece;
-      int edge;
-      bool forward;
-    };
-    std::vector<Use> uses;
-    for (Id a = 0; a < num_points; ++a) {
-      uses.clear();
-      for (Id k = star.offset[a]; k < star.offset[a + 1]; ++k) {
-        const Id t = star.triangle[k];
-        const Corners& c = pieces[t].v;
-        const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
-        const Id next = c[(at + 1) % 3], previous = c[(at + 2) % 3];
-        if (next > a) uses.push_back({next, t, at, true});
-        if (previous > a) uses.push_back({previous, t, (at + 2) % 3, false});
-      }
-      std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) { return x.other < y.other; });
-      for (size_t i = 0; i < uses.size();) {
-        // A closed arrangement uses each edge as often each way, counted by winding change.
-        Winding balance{0, 0};
-        const auto group = static_cast<uint32_t>(offset.size() - 1);
-        size_t j = i;
-        for (; j < uses.size() && uses[j].other == uses[i].other; ++j) {
-          const Use& u = uses[j];
-          balance = balance + times(u.forward ? 1 : -1, pieces[u.piece].delta);
-          entry.push_back({u.piece, u.forward});
-          group_of[3 * u.piece + u.edge] = group;
-        }
-        if (balance[0] != 0 || balance[1] != 0)
-          throw std::logic_error("the arrangement of closed surfaces is open at an edge (a bug in its cutting)");
-        offset.push_back(static_cast<uint32_t>(entry.size()));
-        i = j;
-      }
-    }
-  }
-};
-
 }  // namespace
 
 std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTable& table, size_t& components) {
-  const EdgeGroups groups(pieces, table.size());
+  std::vector<Corners> corners;
+  corners.reserve(pieces.size());
+  for (const Piece& p : pieces) corners.push_back(p.v);
+  Id from, to;
+  size_t operand;
+  int excess;
+  if (find_unbalanced_edge(
+          corners, table.size(), [&](Id t) { return pieces[t].delta; }, from, to, operand, excess))
+    throw std::logic_error("the arrangement of closed surfaces is open at an edge (a bug in its cutting)");
   std::vector<Winding> in_front(pieces.size(), {0, 0});
-  std::vector<char> known(pieces.size(), 0), done(groups.offset.size() - 1, 0);
+  std::vector<char> known(pieces.size(), 0);
+  const Star star(corners, table.size());
 
   std::deque<Id> queue;
-  std::vector<std::pair<Id, bool>> around;  // pieces at an edge, and whether they run along it as t does
+  std::vector<std::pair<Id, bool>> around;  // pieces at an edge, and whether they run along it
   components = 0;
   for (Id seed = 0; seed < pieces.size(); ++seed) {
     if (known[seed]) continue;
@@ -136,16 +94,22 @@ std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTa
       const Id t = queue.front();
       queue.pop_front();
       for (int e = 0; e < 3; ++e) {
-        const uint32_t group = groups.group_of[3 * t + e];
-        if (done[group]) continue;
-        done[group] = 1;  // walked from t, every piece there becomes known
         const Id a = pieces[t].v[e], b = pieces[t].v[(e + 1) % 3];
-        const bool t_runs_up = a < b;
         around.clear();
-        for (uint32_t k = groups.offset[group]; k < groups.offset[group + 1]; ++k) {
-          const auto& [q, runs_up] = groups.entry[k];
-          around.push_back({q, runs_up == t_runs_up});
+        bool all_known = true;
+        for (Id k = star.offset[a]; k < star.offset[a + 1]; ++k) {
+          const Id q = star.triangle[k];
+          const Corners& c = pieces[q].v;
+          const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
+          if (c[(at + 1) % 3] == b)
+            around.push_back({q, true});
+          else if (c[(at + 2) % 3] == b)
+            around.push_back({q, false});
+          else
+            continue;
+          all_known = all_known && known[q];
         }
+        if (all_known) continue;
         if (around.size() > 2) {
           // Sorted counter-clockwise about a -> b from t, which comes first.
           const Point& pa = table.point(a);
