@@ -19,7 +19,7 @@ using ContactBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
 
 // Below this many boxes CGAL's segment tree stops splitting and scans. Mesh faces are small boxes
 // that meet few others, so scanning much sooner than CGAL's default of 10 pays.
-constexpr std::ptrdiff_t kBoxScanCutoff = 3000;
+constexpr std::ptrdiff_t kBoxScanCutoff = 1000;
 // From this many boxes the search runs on two threads (below it, starting a thread costs more
 // than it saves).
 constexpr size_t kSplitSearchBoxes = 50000;
