@@ -44,16 +44,11 @@ void copy_connectivity(const Mesh& mesh, const std::vector<std::pair<Index, Poin
   using HalfedgeIndex = SurfaceMesh::Halfedge_index;
   out.reserve(mesh.num_vertices(), mesh.num_edges(), mesh.num_faces());
   std::vector<SurfaceMesh::Vertex_index> vertex(mesh.num_vertices());
-  auto exact = exact_points.begin();
-  for (Index v = 0; v < mesh.num_vertices(); ++v) {
-    const bool constructed = exact != exact_points.end() && exact->first == v;
-    if (mesh.is_isolated(v)) {
-      exact += constructed;
-      continue;  // nothing exact operations could use
-    }
+  for_each_vertex_point(mesh.num_vertices(), exact_points, [&](Index v, const Point* exact) {
+    if (mesh.is_isolated(v)) return;  // nothing exact operations could use
     const Vec3& p = mesh.position(v);
-    vertex[v] = out.add_vertex(constructed ? (exact++)->second : Point(p.x, p.y, p.z));
-  }
+    vertex[v] = out.add_vertex(exact ? *exact : Point(p.x, p.y, p.z));
+  });
   for (size_t e = 0; e < mesh.num_edges(); ++e) out.add_edge();
   for (size_t f = 0; f < mesh.num_faces(); ++f) out.add_face();
   for (Index h = 0; h < mesh.num_halfedges(); ++h) {

@@ -39,6 +39,17 @@ struct DoubleForm {
   std::vector<std::pair<Index, Point>> exact_points;  // by vertex, ascending
 };
 
+// Calls fn(v, exact) for each vertex v < num_vertices, `exact` its point from the ascending
+// `exact_points`, or nullptr when its doubles are its point.
+template <class Fn>
+void for_each_vertex_point(size_t num_vertices, const std::vector<std::pair<Index, Point>>& exact_points, Fn fn) {
+  auto exact = exact_points.begin();
+  for (Index v = 0; v < num_vertices; ++v) {
+    const bool constructed = exact != exact_points.end() && exact->first == v;
+    fn(v, constructed ? &(exact++)->second : nullptr);
+  }
+}
+
 struct ExactMesh::Impl {
   // The surface with exact points, which every operation but those that read the double form
   // takes: made from the double form when first asked for. The non-const access drops the double

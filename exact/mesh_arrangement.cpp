@@ -41,15 +41,10 @@ void for_each_welded_triangle(const std::vector<ArrangementOperand>& operands, P
     if (const DoubleForm* form = operands[o].doubles) {
       const Mesh& mesh = form->mesh;
       std::vector<Id> id(mesh.num_vertices(), kNone);
-      auto exact = form->exact_points.begin();
-      for (Index v = 0; v < mesh.num_vertices(); ++v) {
-        if (exact != form->exact_points.end() && exact->first == v) {
-          id[v] = table.index_of((exact++)->second);
-          continue;
-        }
+      for_each_vertex_point(mesh.num_vertices(), form->exact_points, [&](Index v, const Point* exact) {
         const Vec3& p = mesh.position(v);
-        id[v] = table.index_of(Doubles{p.x, p.y, p.z});
-      }
+        id[v] = exact ? table.index_of(*exact) : table.index_of(Doubles{p.x, p.y, p.z});
+      });
       for (Index f = 0; f < mesh.num_faces(); ++f)
         if (!mesh.is_deleted_face(f))
           mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) { visit_proper({id[a], id[b], id[c]}, o); });
@@ -65,14 +60,13 @@ void for_each_welded_triangle(const std::vector<ArrangementOperand>& operands, P
   }
 }
 
-// Where a triangle meets the plane of another: its corners on the plane and the points where its
-// edges cross the plane, each crossing built from the corners by one short formula (so that its
-// exact value, when a comparison needs it, costs a few rational operations).
 // A crossing of an edge with a triangle's plane, made once for both faces of the edge.
 struct Crossing {
   Point point;
   Id id = kNoPoint;  // in the point table, once an end of a constraint
 };
+// Where a triangle meets the plane of another: its corners on the plane and the crossings of its
+// edges with the plane.
 struct PlaneCut {
   Point ends[2];
   Id ids[2] = {kNoPoint, kNoPoint};  // a corner's id; crossings get theirs when used
@@ -196,12 +190,10 @@ void Arrangement::find_contacts() {
   boxes.reserve(proper + degenerate_.size());
   for (size_t t = 0; t < proper; ++t) boxes.emplace_back(box_of(triangles_[t]), t);
   for (size_t d = 0; d < degenerate_.size(); ++d) boxes.emplace_back(box_of(degenerate_[d]), proper + d);
-  // Input points that are doubles, for the fast filtered tests on doubles.
+  // The input points as Epick points, for the fast filtered tests on those that are doubles.
   std::vector<Epick::Point_3> doubles(input_points_);
-  std::vector<char> exact_double(input_points_);
   for (Id i = 0; i < input_points_; ++i) {
     const Doubles& d = table_.doubles_of(i);
-    exact_double[i] = table_.is_double(i);
     doubles[i] = Epick::Point_3(d[0], d[1], d[2]);
   }
   // Pairs that meet (decided on doubles) or may (points not doubles, or a degenerate triangle),
@@ -220,8 +212,8 @@ void Arrangement::find_contacts() {
       if (b >= proper) return out->undecided.push_back({a, b});
       const Corners& ca = triangles_[a];
       const Corners& cb = triangles_[b];
-      const bool all_doubles = exact_double[ca[0]] && exact_double[ca[1]] && exact_double[ca[2]] &&
-                               exact_double[cb[0]] && exact_double[cb[1]] && exact_double[cb[2]];
+      const bool all_doubles = table_.is_double(ca[0]) && table_.is_double(ca[1]) && table_.is_double(ca[2]) &&
+                               table_.is_double(cb[0]) && table_.is_double(cb[1]) && table_.is_double(cb[2]);
       if (!all_doubles) return out->undecided.push_back({a, b});
       if (triangles_meet<Epick>(ca, cb, {&doubles[ca[0]], &doubles[ca[1]], &doubles[ca[2]]},
                                 {&doubles[cb[0]], &doubles[cb[1]], &doubles[cb[2]]}))
@@ -251,7 +243,8 @@ void Arrangement::find_contacts() {
 PlaneCut Arrangement::cut_by_plane(Id triangle, Id plane_triangle) {
   const Corners& corners = triangles_[triangle];
   const auto t = corners_of(corners);
-  const auto plane = corners_of(triangles_[plane_triangle]);
+  const Corners& plane_corners = triangles_[plane_triangle];
+  const auto plane = corners_of(plane_corners);
   PlaneCut cut;
   int side[3];
   for (int k = 0; k < 3; ++k) side[k] = static_cast<int>(CGAL::orientation(*plane[0], *plane[1], *plane[2], *t[k]));
@@ -268,7 +261,10 @@ PlaneCut Arrangement::cut_by_plane(Id triangle, Id plane_triangle) {
   Vector normal;
   auto make_plane = [&] {
     plane_ready = true;
-    for (int k = 0; k < 3 && doubles; ++k) doubles = known_doubles(*t[k], td[k]) && known_doubles(*plane[k], pd[k]);
+    for (int k = 0; k < 3 && doubles; ++k) {
+      doubles = table_.is_double(corners[k]) && table_.is_double(plane_corners[k]);
+      td[k] = table_.doubles_of(corners[k]), pd[k] = table_.doubles_of(plane_corners[k]);
+    }
     if (!doubles) {
       normal = CGAL::cross_product(*plane[1] - *plane[0], *plane[2] - *plane[0]);
       return;
@@ -466,23 +462,27 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
     if (vertex->info().id == kNone) vertex->info().id = id;
     return vertex;
   };
-  // Points already in the triangulation, by id: found again without locating them.
+  // Points already in the triangulation, by id: found again without locating them. One face
+  // holds a few, scanned; a coplanar group can hold many, hashed.
   std::vector<std::pair<Id, Triangulation::Vertex_handle>> placed;
   std::unordered_map<Id, Triangulation::Vertex_handle> placed_by_id;
+  auto remember = [&](Id id, Triangulation::Vertex_handle vertex) {
+    if (members.size() > 1)
+      placed_by_id.emplace(id, vertex);
+    else
+      placed.push_back({id, vertex});
+  };
   std::vector<std::array<Point2, 3>> projected;
   for (Id t : members) {
     const Corners& c = triangles_[t];
     const auto q = corners_of(c);
     Triangulation::Vertex_handle v[3];
-    for (int k = 0; k < 3; ++k) v[k] = insert(*q[k], c[k]);
-    for (int k = 0; k < 3; ++k) placed.push_back({c[k], v[k]});
-    if (members.size() > 1)
-      for (int k = 0; k < 3; ++k) placed_by_id.emplace(c[k], v[k]);
+    for (int k = 0; k < 3; ++k) remember(c[k], v[k] = insert(*q[k], c[k]));
     for (int k = 0; k < 3; ++k) cdt.insert_constraint(v[k], v[(k + 1) % 3]);
     projected.push_back({v[0]->point(), v[1]->point(), v[2]->point()});
   }
   auto placed_vertex = [&](Id id) {
-    if (members.size() > 1) {  // a coplanar group can hold many points
+    if (members.size() > 1) {
       const auto found = placed_by_id.find(id);
       return found == placed_by_id.end() ? Triangulation::Vertex_handle() : found->second;
     }
@@ -494,8 +494,7 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
     Triangulation::Vertex_handle vertex = placed_vertex(id);
     if (vertex == Triangulation::Vertex_handle()) {
       vertex = insert(q, id);
-      placed.push_back({id, vertex});
-      if (members.size() > 1) placed_by_id.emplace(id, vertex);
+      remember(id, vertex);
     }
     return vertex;
   };
@@ -540,7 +539,7 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
         }
         const Triangulation::Vertex_handle v = cdt.insert(project(*q), Triangulation::EDGE, face, index);
         v->info().id = id;
-        placed.push_back({id, v});
+        remember(id, v);
         previous = v;
       }
     }

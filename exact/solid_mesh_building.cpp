@@ -193,15 +193,10 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std
 std::vector<Point> ArrangementSolid::points() const {
   std::vector<Point> all;
   all.reserve(positions.size());
-  auto exact = exact_points.begin();
-  for (size_t i = 0; i < positions.size(); ++i) {
-    if (exact != exact_points.end() && exact->first == i) {
-      all.push_back((exact++)->second);
-      continue;
-    }
-    const Vec3& p = positions[i];
-    all.emplace_back(p.x, p.y, p.z);
-  }
+  for_each_vertex_point(positions.size(), exact_points, [&](Index v, const Point* exact) {
+    const Vec3& p = positions[v];
+    all.push_back(exact ? *exact : Point(p.x, p.y, p.z));
+  });
   return all;
 }
 
