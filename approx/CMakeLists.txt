@@ -20,6 +20,7 @@ add_library(meshpro_approx STATIC
   mesh/mesh_append.cpp
   mesh/mesh_editing.cpp
   mesh/mesh_from_soup.cpp
+  mesh/overlapping_boxes.cpp
   remeshing/edge_split_collapse.cpp
   remeshing/face_split_star.cpp
   remeshing/quadric_simplification.cpp

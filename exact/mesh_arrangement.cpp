@@ -16,6 +16,7 @@
 
 #include "approx/common/errors.h"
 #include "approx/mesh/disjoint_sets.h"
+#include "approx/mesh/overlapping_boxes.h"
 #include "exact/arrangement_pieces.h"
 #include "exact/point_table.h"
 #include "exact/triangle_contact.h"
@@ -120,7 +121,10 @@ class Arrangement {
   const std::array<const Point*, 3> corners_of(const Corners& c) const {
     return {&table_.point(c[0]), &table_.point(c[1]), &table_.point(c[2])};
   }
-  CGAL::Bbox_3 box_of(const Corners& c) const { return table_.box(c[0]) + table_.box(c[1]) + table_.box(c[2]); }
+  FloatBox box_of(const Corners& c, const Vec3& origin) const {
+    const CGAL::Bbox_3 b = table_.box(c[0]) + table_.box(c[1]) + table_.box(c[2]);
+    return float_box({b.xmin(), b.ymin(), b.zmin()}, {b.xmax(), b.ymax(), b.zmax()}, origin);
+  }
   Constraint point_constraint(const Point& p) {
     const Id id = table_.index_of(p);
     return {p, p, id, id, false};
@@ -186,10 +190,13 @@ void Arrangement::weld(const std::vector<ArrangementOperand>& operands) {
 
 void Arrangement::find_contacts() {
   const size_t proper = triangles_.size();
-  std::vector<ContactBox> boxes;
+  if (table_.size() == 0) return;
+  // Float boxes about one input point: precise to a float's step over the inputs' extent.
+  const Vec3 origin{table_.doubles_of(0)[0], table_.doubles_of(0)[1], table_.doubles_of(0)[2]};
+  std::vector<FloatBox> boxes;
   boxes.reserve(proper + degenerate_.size());
-  for (size_t t = 0; t < proper; ++t) boxes.emplace_back(box_of(triangles_[t]), t);
-  for (size_t d = 0; d < degenerate_.size(); ++d) boxes.emplace_back(box_of(degenerate_[d]), proper + d);
+  for (const Corners& c : triangles_) boxes.push_back(box_of(c, origin));
+  for (const Corners& c : degenerate_) boxes.push_back(box_of(c, origin));
   // The input points as Epick points, for the fast filtered tests on those that are doubles.
   std::vector<Epick::Point_3> doubles(input_points_);
   for (Id i = 0; i < input_points_; ++i) {
@@ -203,10 +210,9 @@ void Arrangement::find_contacts() {
   };
   std::vector<Found> found;
   found.reserve(2);
-  for_each_overlapping_box_pair(boxes, [&] {
+  for_each_overlapping_box_pair(std::move(boxes), [&] {
     Found* out = &found.emplace_back();
-    return [&, out](const ContactBox& x, const ContactBox& y) {
-      size_t a = x.info(), b = y.info();
+    return [&, out](size_t a, size_t b) {
       if (a > b) std::swap(a, b);
       if (a >= proper) return;  // two degenerate triangles: neither has area to cut
       if (b >= proper) return out->undecided.push_back({a, b});
@@ -225,10 +231,8 @@ void Arrangement::find_contacts() {
     meeting.insert(meeting.end(), f.meeting.begin(), f.meeting.end());
     undecided.insert(undecided.end(), f.undecided.begin(), f.undecided.end());
   }
-  for (auto* list : {&meeting, &undecided}) {
-    std::sort(list->begin(), list->end());  // the two-thread search meets a few pairs twice
-    list->erase(std::unique(list->begin(), list->end()), list->end());
-  }
+  // Each pair is met once, by either thread: sorted, they are handled in the same order every run.
+  for (auto* list : {&meeting, &undecided}) std::sort(list->begin(), list->end());
   for (const auto& [a, b] : undecided) {
     if (b >= proper) {
       meet_degenerate(static_cast<Id>(b - proper), static_cast<Id>(a));

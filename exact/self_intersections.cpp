@@ -10,13 +10,13 @@
 #include <cstdint>
 #include <limits>
 #include <string>
-#include <thread>
 #include <unordered_map>
 #include <unordered_set>
 #include <utility>
 #include <vector>
 
 #include "approx/mesh/grid_cells.h"
+#include "approx/mesh/overlapping_boxes.h"
 #include "exact/triangle_contact.h"
 
 namespace meshpro::exact {
@@ -236,33 +236,43 @@ std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const 
       if (!CGAL::collinear(points[t.v[0]], points[t.v[1]], points[t.v[2]])) triangles.push_back(t);
     });
   }
-  std::vector<Box> boxes;
-  boxes.reserve(triangles.size());
-  for (size_t i = 0; i < triangles.size(); ++i) {
-    const auto& t = triangles[i];
-    boxes.emplace_back(points[t.v[0]].bbox() + points[t.v[1]].bbox() + points[t.v[2]].bbox(), i);
-  }
   std::vector<std::pair<Index, Index>> face_pairs;
-  auto collect_into = [&](std::vector<std::pair<Index, Index>>& out) {
-    return [&triangles, &points, &out](const Box& x, const Box& y) {
-      const SoupTriangle& a = triangles[x.info()];
-      const SoupTriangle& b = triangles[y.info()];
-      if (a.face == b.face) return;  // the fan of one polygon, or a suspect face met as itself
-      if (triangles_intersect(points, a, b)) out.emplace_back(std::min(a.face, b.face), std::max(a.face, b.face));
-    };
+  auto record_if_meeting = [&triangles, &points](size_t i, size_t j, std::vector<std::pair<Index, Index>>& out) {
+    const SoupTriangle& a = triangles[i];
+    const SoupTriangle& b = triangles[j];
+    if (a.face == b.face) return;  // the fan of one polygon, or a suspect face met as itself
+    if (triangles_intersect(points, a, b)) out.emplace_back(std::min(a.face, b.face), std::max(a.face, b.face));
+  };
+  auto box_of = [&](const SoupTriangle& t) {
+    return points[t.v[0]].bbox() + points[t.v[1]].bbox() + points[t.v[2]].bbox();
   };
   if (suspect.empty()) {
+    if (triangles.empty()) return face_pairs;
+    const Vec3 origin{points[0].x(), points[0].y(), points[0].z()};
+    std::vector<FloatBox> boxes;
+    boxes.reserve(triangles.size());
+    for (const SoupTriangle& t : triangles) {
+      const CGAL::Bbox_3 b = box_of(t);
+      boxes.push_back(float_box({b.xmin(), b.ymin(), b.zmin()}, {b.xmax(), b.ymax(), b.zmax()}, origin));
+    }
     std::vector<std::vector<std::pair<Index, Index>>> found;
     found.reserve(2);  // one per thread; the references handed out must stay valid
-    for_each_overlapping_box_pair(boxes, [&] { return collect_into(found.emplace_back()); });
+    for_each_overlapping_box_pair(std::move(boxes), [&] {
+      auto* out = &found.emplace_back();
+      return [&, out](size_t i, size_t j) { record_if_meeting(i, j, *out); };
+    });
     for (const auto& pairs : found) face_pairs.insert(face_pairs.end(), pairs.begin(), pairs.end());
   } else {
-    std::vector<Box> suspect_boxes;
-    for (const Box& box : boxes)
-      if (suspect[triangles[box.info()].face]) suspect_boxes.push_back(box);
+    std::vector<Box> boxes, suspect_boxes;
+    boxes.reserve(triangles.size());
+    for (size_t i = 0; i < triangles.size(); ++i) {
+      boxes.emplace_back(box_of(triangles[i]), i);
+      if (suspect[triangles[i].face]) suspect_boxes.push_back(boxes.back());
+    }
     // A pair of two suspect faces is met twice, once from each side; the unique below keeps one.
-    CGAL::box_intersection_d<CGAL::Sequential_tag>(suspect_boxes.begin(), suspect_boxes.end(), boxes.begin(),
-                                                   boxes.end(), collect_into(face_pairs), kBoxScanCutoff);
+    CGAL::box_intersection_d<CGAL::Sequential_tag>(
+        suspect_boxes.begin(), suspect_boxes.end(), boxes.begin(), boxes.end(),
+        [&](const Box& x, const Box& y) { record_if_meeting(x.info(), y.info(), face_pairs); }, kBoxScanCutoff);
   }
   std::sort(face_pairs.begin(), face_pairs.end());
   face_pairs.erase(std::unique(face_pairs.begin(), face_pairs.end()), face_pairs.end());

@@ -1,7 +1,7 @@
 #pragma once
-// Two questions every exact search over a triangle soup asks, for the translation units of exact/
-// only: which triangles' boxes overlap (on two threads when there are many), and whether two
-// triangles meet other than through the points they share. The contact test is written once for
+// What every exact search over a triangle soup asks of a pair of triangles whose boxes overlap
+// (approx/mesh/overlapping_boxes.h finds those), for the translation units of exact/ only: whether
+// they meet other than through the points they share. The contact test is written once for
 // any CGAL kernel: the filtered doubles of Epick on input coordinates, the exact kernel on
 // constructed ones.
 #include <CGAL/box_intersection_d.h>
@@ -10,56 +10,16 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
-#include <thread>
 #include <vector>
 
 namespace meshpro::exact {
 
+// A box for CGAL's search between two sets of boxes (the faces near a few suspect ones).
 using ContactBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
 
 // Below this many boxes CGAL's segment tree stops splitting and scans. Mesh faces are small boxes
 // that meet few others, so scanning much sooner than CGAL's default of 10 pays.
 constexpr std::ptrdiff_t kBoxScanCutoff = 1000;
-// From this many boxes the search runs on two threads (below it, starting a thread costs more
-// than it saves).
-constexpr size_t kSplitSearchBoxes = 50000;
-
-// Calls on_overlap(a, b) for each pair of overlapping boxes, at least once (pairs straddling the
-// split of a two-thread search are met twice: callers collect and deduplicate). `make_callback()`
-// makes one callback per thread, so that each thread collects into its own storage. `boxes` is
-// consumed (reordered, or emptied).
-template <class MakeCallback>
-void for_each_overlapping_box_pair(std::vector<ContactBox>& boxes, MakeCallback make_callback) {
-  using Traits = CGAL::Box_intersection_d::Box_traits_d<ContactBox>;
-  if (boxes.size() < kSplitSearchBoxes || std::thread::hardware_concurrency() < 2) {
-    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(boxes.begin(), boxes.end(), make_callback(), Traits(),
-                                                        kBoxScanCutoff);
-    return;
-  }
-  // Two halves on two threads, split at the median x: boxes starting at or left of it, and boxes
-  // ending right of it. Two overlapping boxes overlap on an interval that starts left of the split
-  // (then both start there) or right of it (then both end there), so every pair is met in one
-  // half. (CGAL's own parallel search was slower than its sequential one on two cores.)
-  std::vector<double> starts(boxes.size());
-  for (size_t i = 0; i < boxes.size(); ++i) starts[i] = boxes[i].min_coord(0);
-  std::nth_element(starts.begin(), starts.begin() + starts.size() / 2, starts.end());
-  const double split = starts[starts.size() / 2];
-  std::vector<ContactBox> left, right;
-  for (const ContactBox& box : boxes) {
-    if (box.min_coord(0) <= split) left.push_back(box);
-    if (box.max_coord(0) > split) right.push_back(box);
-  }
-  std::vector<ContactBox>().swap(boxes);  // the halves hold them now
-  auto left_callback = make_callback();
-  auto right_callback = make_callback();
-  std::thread other([&] {
-    CGAL::box_self_intersection_d<CGAL::Sequential_tag>(right.begin(), right.end(), right_callback, Traits(),
-                                                        kBoxScanCutoff);
-  });
-  CGAL::box_self_intersection_d<CGAL::Sequential_tag>(left.begin(), left.end(), left_callback, Traits(),
-                                                      kBoxScanCutoff);
-  other.join();
-}
 
 // How many corners two triangles share (by point id), and where: a[i] == b[j] for the last pair.
 struct SharedCorners {

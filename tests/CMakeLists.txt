@@ -23,6 +23,7 @@ meshpro_test(approx_tests
           approx/io/mesh_io_test.cpp
           approx/mesh/mesh_editing_test.cpp
           approx/mesh/mesh_test.cpp
+          approx/mesh/overlapping_boxes_test.cpp
           approx/remeshing/edge_split_collapse_test.cpp
           approx/remeshing/face_split_star_test.cpp
           approx/remeshing/quadric_simplification_test.cpp
