@@ -1,13 +1,15 @@
 #pragma once
 // The pieces of a mesh arrangement and the cells between them, for the translation units of
-// exact/ only: mesh_arrangement.cpp cuts the operands' faces into pieces, and label_cells gives
-// each piece the winding numbers of the cell in front of it.
+// exact/ only: mesh_arrangement.cpp cuts the operands' faces into pieces, label_cells gives each
+// piece the winding numbers of the cell in front of it, and selected_surface keeps the pieces
+// between the cells a selection keeps and the others.
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <utility>
 #include <vector>
 
+#include "exact/mesh_arrangement.h"
 #include "exact/point_table.h"
 
 namespace meshpro::exact {
@@ -28,32 +30,33 @@ struct Piece {
   Id plane;  // the input triangle whose plane holds it: pieces with the same one are coplanar
 };
 
-// The triangles around each point (compressed rows).
+// The triangles around each point (compressed rows), of triangles given by corners_of(t).
 struct Star {
   std::vector<Id> offset, triangle;
-  Star(const std::vector<Corners>& triangles, size_t num_points) : offset(num_points + 1, 0) {
-    for (const Corners& t : triangles)
-      for (Id v : t) ++offset[v + 1];
+  template <class CornersOf>
+  Star(size_t num_triangles, size_t num_points, CornersOf corners_of) : offset(num_points + 1, 0) {
+    for (size_t t = 0; t < num_triangles; ++t)
+      for (Id v : corners_of(t)) ++offset[v + 1];
     for (size_t v = 0; v < num_points; ++v) offset[v + 1] += offset[v];
     triangle.resize(offset.back());
     std::vector<Id> fill(offset.begin(), offset.end() - 1);
-    for (size_t t = 0; t < triangles.size(); ++t)
-      for (Id v : triangles[t]) triangle[fill[v]++] = static_cast<Id>(t);
+    for (size_t t = 0; t < num_triangles; ++t)
+      for (Id v : corners_of(t)) triangle[fill[v]++] = static_cast<Id>(t);
   }
 };
 
 // The first edge whose uses, weighted by each triangle's winding change, do not cancel: a point
 // of a closed surface has its edges used as often one way as the other.
-template <class DeltaOf>
-bool find_unbalanced_edge(const std::vector<Corners>& triangles, size_t num_points, DeltaOf delta_of, Id& from, Id& to,
-                          size_t& operand, int& excess) {
-  const Star star(triangles, num_points);
+template <class CornersOf, class DeltaOf>
+bool find_unbalanced_edge(const Star& star, CornersOf corners_of, DeltaOf delta_of, Id& from, Id& to, size_t& operand,
+                          int& excess) {
+  const size_t num_points = star.offset.size() - 1;
   std::vector<std::pair<Id, Winding>> uses;
   for (Id a = 0; a < num_points; ++a) {
     uses.clear();
     for (Id k = star.offset[a]; k < star.offset[a + 1]; ++k) {
       const Id t = star.triangle[k];
-      const Corners& c = triangles[t];
+      const Corners& c = corners_of(t);
       const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
       const Id next = c[(at + 1) % 3], previous = c[(at + 2) % 3];
       if (next > a) uses.push_back({next, delta_of(t)});
@@ -81,5 +84,10 @@ bool find_unbalanced_edge(const std::vector<Corners>& triangles, size_t num_poin
 // or when two pieces overlap at an edge, which would be a bug in the cutting. `components` gets
 // how many connected components there are.
 std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTable& table, size_t& components);
+
+// The surface between the cells `keep` selects and the others: the pieces with a kept cell on one
+// side only, facing out of it, given the winding numbers in front of each piece.
+ArrangementSolid selected_surface(const std::vector<Piece>& pieces, const std::vector<Winding>& front,
+                                  const PointTable& table, CellSelection keep);
 
 }  // namespace meshpro::exact

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <stdexcept>
@@ -68,18 +69,16 @@ Winding seed_winding(const std::vector<Piece>& pieces, const PointTable& table, 
 }  // namespace
 
 std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTable& table, size_t& components) {
-  std::vector<Corners> corners;
-  corners.reserve(pieces.size());
-  for (const Piece& p : pieces) corners.push_back(p.v);
+  auto corners_of_piece = [&](size_t t) -> const Corners& { return pieces[t].v; };
+  const Star star(pieces.size(), table.size(), corners_of_piece);
   Id from, to;
   size_t operand;
   int excess;
   if (find_unbalanced_edge(
-          corners, table.size(), [&](Id t) { return pieces[t].delta; }, from, to, operand, excess))
+          star, corners_of_piece, [&](Id t) { return pieces[t].delta; }, from, to, operand, excess))
     throw std::logic_error("the arrangement of closed surfaces is open at an edge (a bug in its cutting)");
   std::vector<Winding> in_front(pieces.size(), {0, 0});
   std::vector<char> known(pieces.size(), 0);
-  const Star star(corners, table.size());
 
   std::deque<Id> queue;
   std::vector<std::pair<Id, bool>> around;  // pieces at an edge, and whether they run along it
@@ -164,6 +163,57 @@ std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTa
     }
   }
   return in_front;
+}
+
+ArrangementSolid selected_surface(const std::vector<Piece>& pieces, const std::vector<Winding>& front,
+                                  const PointTable& table, CellSelection keep) {
+  auto inside = [keep](const Winding& w) {
+    switch (keep) {
+      case CellSelection::Union:
+        return w[0] > 0 || w[1] > 0;
+      case CellSelection::Intersection:
+        return w[0] > 0 && w[1] > 0;
+      case CellSelection::Difference:
+        return w[0] > 0 && w[1] <= 0;
+      case CellSelection::Inside:
+        return w[0] > 0;
+    }
+    return false;
+  };
+  // The kept pieces and their points first, so that the solid's arrays are made at their size.
+  std::vector<int8_t> facing(pieces.size(), 0);  // +1 kept as it faces, -1 kept reversed, 0 dropped
+  std::vector<Index> index(table.size(), kInvalid);
+  size_t kept = 0, points = 0;
+  for (size_t t = 0; t < pieces.size(); ++t) {
+    const bool in_front = inside(front[t]), behind = inside(front[t] + pieces[t].delta);
+    if (in_front == behind) continue;
+    facing[t] = behind ? 1 : -1;  // facing out: the kept side behind
+    ++kept;
+    for (Id v : pieces[t].v)
+      if (index[v] == kInvalid) index[v] = static_cast<Index>(points++);
+  }
+  ArrangementSolid solid;
+  solid.positions.resize(points);
+  solid.triangles.reserve(kept);
+  for (Id v = 0; v < table.size(); ++v) {
+    if (index[v] == kInvalid) continue;
+    if (table.is_double(v)) {
+      const Doubles& d = table.doubles_of(v);
+      solid.positions[index[v]] = {d[0], d[1], d[2]};
+    } else {
+      const Point& p = table.point(v);
+      solid.positions[index[v]] = {round_coordinate(p.x()), round_coordinate(p.y()), round_coordinate(p.z())};
+      solid.exact_points.emplace_back(index[v], p);
+    }
+  }
+  std::sort(solid.exact_points.begin(), solid.exact_points.end(),
+            [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (size_t t = 0; t < pieces.size(); ++t) {
+    const Corners& v = pieces[t].v;
+    if (facing[t] > 0) solid.triangles.push_back({index[v[0]], index[v[1]], index[v[2]]});
+    if (facing[t] < 0) solid.triangles.push_back({index[v[0]], index[v[2]], index[v[1]]});
+  }
+  return solid;
 }
 
 }  // namespace meshpro::exact

@@ -30,6 +30,12 @@ using Point2 = Kernel::Point_2;
 using Vector = Kernel::Vector_3;
 constexpr Id kNone = kNoPoint;
 
+// Gives back the containers' memory (clear() would keep it).
+template <class... Containers>
+void release(Containers&... containers) {
+  ((containers = Containers()), ...);
+}
+
 // Calls visit(corners, operand) for each triangle of the operands with three distinct corners,
 // its points welded into `table` (a triangle with two equal corners has no area, and its uses of
 // an edge cancel). A double form's polygons are fanned from their first corner, as everywhere.
@@ -153,6 +159,9 @@ Arrangement::Arrangement(const std::vector<ArrangementOperand>& operands, Arrang
   weld(operands);
   find_contacts();
   cut();
+  // Only the pieces and their points are needed from here on.
+  release(triangles_, operand_, degenerate_, degenerate_operand_, constraints_, crossings_, in_group_);
+  coplanar_ = DisjointSets(0);
   label();
 }
 
@@ -193,10 +202,6 @@ void Arrangement::find_contacts() {
   if (table_.size() == 0) return;
   // Float boxes about one input point: precise to a float's step over the inputs' extent.
   const Vec3 origin{table_.doubles_of(0)[0], table_.doubles_of(0)[1], table_.doubles_of(0)[2]};
-  std::vector<FloatBox> boxes;
-  boxes.reserve(proper + degenerate_.size());
-  for (const Corners& c : triangles_) boxes.push_back(box_of(c, origin));
-  for (const Corners& c : degenerate_) boxes.push_back(box_of(c, origin));
   // The input points as Epick points, for the fast filtered tests on those that are doubles.
   std::vector<Epick::Point_3> doubles(input_points_);
   for (Id i = 0; i < input_points_; ++i) {
@@ -210,7 +215,8 @@ void Arrangement::find_contacts() {
   };
   std::vector<Found> found;
   found.reserve(2);
-  for_each_overlapping_box_pair(std::move(boxes), [&] {
+  auto box = [&](size_t t) { return box_of(t < proper ? triangles_[t] : degenerate_[t - proper], origin); };
+  for_each_overlapping_box_pair(proper + degenerate_.size(), box, [&] {
     Found* out = &found.emplace_back();
     return [&, out](size_t a, size_t b) {
       if (a > b) std::swap(a, b);
@@ -605,45 +611,7 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
 void Arrangement::label() { front_ = label_cells(pieces_, table_, report_.components); }
 
 ArrangementSolid Arrangement::select(CellSelection keep) const {
-  auto inside = [keep](const Winding& w) {
-    switch (keep) {
-      case CellSelection::Union:
-        return w[0] > 0 || w[1] > 0;
-      case CellSelection::Intersection:
-        return w[0] > 0 && w[1] > 0;
-      case CellSelection::Difference:
-        return w[0] > 0 && w[1] <= 0;
-      case CellSelection::Inside:
-        return w[0] > 0;
-    }
-    return false;
-  };
-  ArrangementSolid solid;
-  std::vector<size_t> index(table_.size(), SIZE_MAX);
-  auto point = [&](Id v) {
-    if (index[v] != SIZE_MAX) return index[v];
-    index[v] = solid.positions.size();
-    if (table_.is_double(v)) {
-      const Doubles& d = table_.doubles_of(v);
-      solid.positions.push_back({d[0], d[1], d[2]});
-    } else {
-      const Point& p = table_.point(v);
-      solid.positions.push_back({round_coordinate(p.x()), round_coordinate(p.y()), round_coordinate(p.z())});
-      solid.exact_points.emplace_back(static_cast<Index>(index[v]), p);
-    }
-    return index[v];
-  };
-  for (size_t t = 0; t < pieces_.size(); ++t) {
-    const bool in_front = inside(front_[t]), behind = inside(front_[t] + pieces_[t].delta);
-    if (in_front == behind) continue;
-    const Corners& v = pieces_[t].v;
-    // Facing out: the kept side behind.
-    if (behind)
-      solid.triangles.push_back({point(v[0]), point(v[1]), point(v[2])});
-    else
-      solid.triangles.push_back({point(v[0]), point(v[2]), point(v[1])});
-  }
-  return solid;
+  return selected_surface(pieces_, front_, table_, keep);
 }
 
 }  // namespace
@@ -681,7 +649,10 @@ bool find_open_edge(const std::vector<ArrangementOperand>& operands, OpenEdge& o
     w[operand[t]] = 1;
     return w;
   };
-  if (!find_unbalanced_edge(triangles, table.size(), unit, from, to, open.operand, open.excess)) return false;
+  auto corners_of = [&](size_t t) -> const Corners& { return triangles[t]; };
+  if (!find_unbalanced_edge(Star(triangles.size(), table.size(), corners_of), corners_of, unit, from, to, open.operand,
+                            open.excess))
+    return false;
   open.from = table.point(from);
   open.to = table.point(to);
   return true;

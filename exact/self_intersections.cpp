@@ -249,15 +249,13 @@ std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const 
   if (suspect.empty()) {
     if (triangles.empty()) return face_pairs;
     const Vec3 origin{points[0].x(), points[0].y(), points[0].z()};
-    std::vector<FloatBox> boxes;
-    boxes.reserve(triangles.size());
-    for (const SoupTriangle& t : triangles) {
-      const CGAL::Bbox_3 b = box_of(t);
-      boxes.push_back(float_box({b.xmin(), b.ymin(), b.zmin()}, {b.xmax(), b.ymax(), b.zmax()}, origin));
-    }
+    auto float_box_of = [&](size_t t) {
+      const CGAL::Bbox_3 b = box_of(triangles[t]);
+      return float_box({b.xmin(), b.ymin(), b.zmin()}, {b.xmax(), b.ymax(), b.zmax()}, origin);
+    };
     std::vector<std::vector<std::pair<Index, Index>>> found;
     found.reserve(2);  // one per thread; the references handed out must stay valid
-    for_each_overlapping_box_pair(std::move(boxes), [&] {
+    for_each_overlapping_box_pair(triangles.size(), float_box_of, [&] {
       auto* out = &found.emplace_back();
       return [&, out](size_t i, size_t j) { record_if_meeting(i, j, *out); };
     });

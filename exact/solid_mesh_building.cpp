@@ -126,7 +126,7 @@ using Vector = Kernel::Vector_3;
 // edge the faces are paired radially, each face with its neighbour across the solid's inside,
 // and every vertex gets one copy per fan of faces joined through edges. Returns false when the
 // soup is not of that kind (an odd or unbalanced edge, faces at one angle), leaving `out` alone.
-bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std::array<size_t, 3>>& faces,
+bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std::array<Index, 3>>& faces,
                          SurfaceMesh& out) {
   // Each face's directed edges, grouped by undirected edge.
   std::map<std::pair<size_t, size_t>, std::vector<std::pair<size_t, int>>> edge_faces;  // -> (face, corner)
@@ -205,7 +205,7 @@ std::optional<DoubleForm> closed_double_form(ArrangementSolid& solid) {
   offsets.reserve(solid.triangles.size() + 1);
   corners.reserve(3 * solid.triangles.size());
   for (const auto& t : solid.triangles) {
-    for (size_t v : t) corners.push_back(static_cast<uint32_t>(v));
+    corners.insert(corners.end(), t.begin(), t.end());
     offsets.push_back(static_cast<uint32_t>(corners.size()));
   }
   std::optional<Mesh> mesh = Mesh::build_oriented_manifold(solid.positions, offsets, corners, /*closed=*/true);

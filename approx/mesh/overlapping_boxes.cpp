@@ -32,10 +32,7 @@ FloatBox float_box(const Vec3& lo, const Vec3& hi, const Vec3& origin) {
           {float_of(hi.x - origin.x), float_of(hi.y - origin.y), float_of(hi.z - origin.z)}};
 }
 
-BoxTree::BoxTree(std::vector<FloatBox> boxes) {
-  entries_.reserve(boxes.size());
-  for (const FloatBox& box : boxes) entries_.push_back({box, static_cast<uint32_t>(entries_.size())});
-  std::vector<FloatBox>().swap(boxes);
+void BoxTree::build_tree() {
   const uint32_t n = static_cast<uint32_t>(entries_.size());
   if (n == 0) return;
   nodes_.reserve(n / 3 + 1);

@@ -37,7 +37,13 @@ constexpr size_t kTwoThreadBoxes = 50000;
 // boxes, stored in the order of the leaves.
 class BoxTree {
  public:
-  explicit BoxTree(std::vector<FloatBox> boxes);
+  // The tree of boxes box_of(0) ... box_of(n - 1).
+  template <class BoxOf>
+  BoxTree(size_t n, BoxOf box_of) {
+    entries_.reserve(n);
+    for (size_t i = 0; i < n; ++i) entries_.push_back({box_of(i), static_cast<uint32_t>(i)});
+    build_tree();
+  }
 
   struct Node {
     FloatBox box;
@@ -53,6 +59,7 @@ class BoxTree {
     FloatBox box;
     uint32_t id;
   };
+  void build_tree();
   void split(uint32_t first, uint32_t count, uint32_t& half);
   uint32_t build(uint32_t first, uint32_t count, std::vector<Node>& nodes);
   std::vector<Entry> entries_;
@@ -113,14 +120,15 @@ std::vector<Task> tasks(const BoxTree& tree, int depth);
 
 }  // namespace overlapping_boxes_detail
 
-// Calls visit(i, j) once for each pair i != j (indices into `boxes`, in either order) whose boxes
-// overlap or touch. `make_visitor()` makes one visitor per thread, so that each collects into its
-// own storage; which pairs a thread meets, and in what order, varies from run to run.
-template <class MakeVisitor>
-void for_each_overlapping_box_pair(std::vector<FloatBox> boxes, MakeVisitor make_visitor) {
-  if (boxes.size() < 2) return;
-  const bool two_threads = boxes.size() >= kTwoThreadBoxes && std::thread::hardware_concurrency() >= 2;
-  const BoxTree tree(std::move(boxes));
+// Calls visit(i, j) once for each pair i != j (in either order) whose boxes box_of(i), box_of(j)
+// overlap or touch, among the first n. `make_visitor()` makes one visitor per thread, so that each
+// collects into its own storage; which pairs a thread meets, and in what order, varies from run to
+// run.
+template <class BoxOf, class MakeVisitor>
+void for_each_overlapping_box_pair(size_t n, BoxOf box_of, MakeVisitor make_visitor) {
+  if (n < 2) return;
+  const bool two_threads = n >= kTwoThreadBoxes && std::thread::hardware_concurrency() >= 2;
+  const BoxTree tree(n, box_of);
   if (!two_threads) {
     auto visit = make_visitor();
     overlapping_boxes_detail::within(tree, 0, visit);

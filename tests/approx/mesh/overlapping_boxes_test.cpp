@@ -39,11 +39,10 @@ Pairs overlapping_by_sweep(const std::vector<DoubleBox>& boxes) {
 
 // The pairs the search reports, each as (smaller, larger), sorted; fails on a pair reported twice.
 Pairs overlapping_by_search(const std::vector<DoubleBox>& boxes, const Vec3& origin) {
-  std::vector<FloatBox> floats;
-  for (const DoubleBox& b : boxes) floats.push_back(float_box(b.lo, b.hi, origin));
+  auto box_of = [&](size_t i) { return float_box(boxes[i].lo, boxes[i].hi, origin); };
   std::vector<Pairs> found;
   found.reserve(2);
-  for_each_overlapping_box_pair(floats, [&] {
+  for_each_overlapping_box_pair(boxes.size(), box_of, [&] {
     Pairs* out = &found.emplace_back();
     return [out](size_t i, size_t j) { out->push_back({std::min(i, j), std::max(i, j)}); };
   });
