@@ -26,6 +26,7 @@
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "exact/self_intersection_removal.h"
+#include "exact/self_intersections.h"
 #include "harness.h"
 #include "peers.h"
 
@@ -40,10 +41,14 @@ using CgalExactMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
 // meshpro's boolean as the pipeline runs it: operands made exact and checked (closed in the
 // winding sense, oriented), the exact boolean, and the checked rounding back to doubles.
 Mesh meshpro_boolean(const Mesh& a, const Mesh& b, BooleanOp op) {
+  // As the pipeline runs -union and the others: solids of doubles read where they are, any other
+  // operands copied and prepared; the result rounded as it moves out.
+  if (exact::is_closed_outward_triangle_mesh(a) && exact::is_closed_outward_triangle_mesh(b))
+    return exact::round_to_mesh(exact::boolean_of_doubles(a, b, op), "boolean");
   exact::ExactMesh x(a), y(b);
   exact::SolidOperand first{&x, "a"}, second{&y, "b"};
   exact::checked_boolean(first, second, op);
-  return exact::round_to_mesh(x, "boolean");
+  return exact::round_to_mesh(std::move(x), "boolean");
 }
 
 // CGAL's union called from doubles to doubles: Epeck meshes made from the operands, the union,
@@ -176,9 +181,11 @@ void bench_self_union(const Options& options, const std::string& name, const Mes
   const std::string operation = "fix intersections of two spheres in one mesh";
   measure(options, operation, name, both.num_faces(), "meshpro", [&] {
     const double t0 = now();
-    exact::ExactMesh m(both);
-    exact::fix_self_intersections(m);
-    const Mesh out = exact::round_to_mesh(std::move(m), "fixintersections");
+    // As the pipeline runs -fixintersections: crossings counted on the doubles, then a solid of
+    // doubles cut where it is.
+    if (exact::count_self_intersections(both) == 0 || !exact::is_closed_outward_triangle_mesh(both))
+      throw std::runtime_error("the two spheres in one mesh must cross and bound a volume");
+    const Mesh out = exact::round_to_mesh(exact::self_union_of_doubles(both), "fixintersections");
     Sample sample{seconds_since(t0), out.num_faces()};
     sample.held_bytes = double_mesh_bytes(both);
     sample.double_mesh_bytes = sample.held_bytes + double_mesh_bytes(out);

@@ -35,13 +35,19 @@ std::string point_text(const Point& p) {
 
 }  // namespace
 
+bool is_closed_outward_triangle_mesh(const Mesh& mesh) {
+  if (!mesh.is_closed()) return false;
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    if (!mesh.is_deleted_face(f) && mesh.face_degree(f) != 3) return false;
+  return mesh.num_faces() == 0 || volume_sign(mesh) > 0;
+}
+
 void prepare_solid(ExactMesh& exact_mesh, const std::string& op, const std::string& operand, bool* reoriented) {
   if (reoriented) *reoriented = false;
   // A closed double mesh of triangles is closed in the winding sense (each edge once each way), and
   // its doubles tell the sign of its volume: nothing to make exact yet, unless it faces in.
-  if (const auto& form = exact_mesh.impl().doubles; form && form->exact_points.empty() && form->mesh.is_closed() &&
-                                                    exact_mesh.is_triangle_mesh() &&
-                                                    (form->mesh.num_faces() == 0 || volume_sign(form->mesh) > 0))
+  if (const auto& form = exact_mesh.impl().doubles;
+      form && form->exact_points.empty() && is_closed_outward_triangle_mesh(form->mesh))
     return;
   const std::string what = op + ": " + operand;
   SurfaceMesh& mesh = exact_mesh.impl().surface();
@@ -80,27 +86,34 @@ void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, Bo
   if (report) *report = r;
 }
 
-void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report) {
+namespace {
+// The arrangement's surface of a OP b into `out`.
+void set_boolean_result(ExactMesh& out, const std::vector<ArrangementOperand>& operands, BooleanOp op,
+                        BooleanReport* report) {
   BooleanReport r;
   const CellSelection keep = op == BooleanOp::Union          ? CellSelection::Union
                              : op == BooleanOp::Intersection ? CellSelection::Intersection
                                                              : CellSelection::Difference;
-  // Double forms are read as they are: their input points never become exact kernel points.
-  ArrangementSolid solid = select_cells({operand_of(a), operand_of(b)}, keep, &r.arrangement);
-  if (std::optional<DoubleForm> form = closed_double_form(solid)) {
-    a.impl().set_doubles(std::move(*form));
-  } else {
-    SurfaceMesh result;
-    try {
-      r.split_elements = build_solid_mesh(solid, result);
-    } catch (const PreconditionError& e) {
-      throw PreconditionError(std::string(op_name(op)) + ": " + e.what() + " (the operands touch along an edge)");
-    }
-    a.impl().set_surface(std::move(result));
+  ArrangementSolid solid = select_cells(operands, keep, &r.arrangement);
+  try {
+    r.split_elements = set_selected_surface(out, solid);
+  } catch (const PreconditionError& e) {
+    throw PreconditionError(std::string(op_name(op)) + ": " + e.what() + " (the operands touch along an edge)");
   }
   r.non_manifold_result = r.split_elements > 0;
-  a.free_of_self_intersections = true;
   if (report) *report = r;
+}
+}  // namespace
+
+void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report) {
+  // Double forms are read as they are: their input points never become exact kernel points.
+  set_boolean_result(a, {operand_of(a), operand_of(b)}, op, report);
+}
+
+ExactMesh boolean_of_doubles(const Mesh& a, const Mesh& b, BooleanOp op, BooleanReport* report) {
+  ExactMesh result;
+  set_boolean_result(result, {&a, &b}, op, report);
+  return result;
 }
 
 }  // namespace meshpro::exact

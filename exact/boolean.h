@@ -31,6 +31,11 @@ void prepare_solid(ExactMesh& mesh, const std::string& op, const std::string& op
 // what prepare_solid requires.
 bool closed_in_winding_sense(const ExactMesh& mesh);
 
+// Whether a double mesh is a solid the booleans and -fixintersections read as it is, with nothing
+// to prepare: a closed mesh of triangles (each edge used once each way) facing out (its volume's
+// sign decided exactly), or empty.
+bool is_closed_outward_triangle_mesh(const Mesh& mesh);
+
 // One operand of checked_boolean: prepare_solid's arguments.
 struct SolidOperand {
   ExactMesh* mesh;
@@ -51,5 +56,9 @@ void checked_boolean(SolidOperand& first, SolidOperand& second, BooleanOp op, Bo
 // across the inside. A result whose faces at an edge cannot be paired so is refused with
 // PreconditionError.
 void boolean(ExactMesh& a, const ExactMesh& b, BooleanOp op, BooleanReport* report = nullptr);
+
+// a OP b as `boolean` gives it, for two double meshes that is_closed_outward_triangle_mesh accepts,
+// read in place: neither is copied, and no point of theirs is made exact.
+ExactMesh boolean_of_doubles(const Mesh& a, const Mesh& b, BooleanOp op, BooleanReport* report = nullptr);
 
 }  // namespace meshpro::exact

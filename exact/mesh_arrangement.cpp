@@ -45,10 +45,12 @@ void for_each_welded_triangle(const std::vector<ArrangementOperand>& operands, P
     if (c[0] != c[1] && c[1] != c[2] && c[2] != c[0]) visit(c, static_cast<uint8_t>(o));
   };
   for (size_t o = 0; o < operands.size(); ++o) {
-    if (const DoubleForm* form = operands[o].doubles) {
-      const Mesh& mesh = form->mesh;
+    if (operands[o].mesh) {
+      const Mesh& mesh = *operands[o].mesh;
+      static const std::vector<std::pair<Index, Point>> none;
+      const auto& exact_points = operands[o].exact_points ? *operands[o].exact_points : none;
       std::vector<Id> id(mesh.num_vertices(), kNone);
-      for_each_vertex_point(mesh.num_vertices(), form->exact_points, [&](Index v, const Point* exact) {
+      for_each_vertex_point(mesh.num_vertices(), exact_points, [&](Index v, const Point* exact) {
         const Vec3& p = mesh.position(v);
         id[v] = exact ? table.index_of(*exact) : table.index_of(Doubles{p.x, p.y, p.z});
       });
@@ -168,8 +170,8 @@ Arrangement::Arrangement(const std::vector<ArrangementOperand>& operands, Arrang
 void Arrangement::weld(const std::vector<ArrangementOperand>& operands) {
   size_t points = 0, faces = 0;
   for (const ArrangementOperand& operand : operands) {
-    points += operand.doubles ? operand.doubles->mesh.num_vertices() : operand.surface->number_of_vertices();
-    faces += operand.doubles ? operand.doubles->mesh.num_faces() : operand.surface->number_of_faces();
+    points += operand.mesh ? operand.mesh->num_vertices() : operand.surface->number_of_vertices();
+    faces += operand.mesh ? operand.mesh->num_faces() : operand.surface->number_of_faces();
   }
   table_.reserve(points + points / 8);  // and room for the constructed points
   triangles_.reserve(faces);
@@ -625,8 +627,8 @@ bool find_open_edge(const std::vector<ArrangementOperand>& operands, OpenEdge& o
   // A halfedge mesh without border edges uses each edge once each way: closed already.
   bool any_border = false;
   for (const ArrangementOperand& operand : operands) {
-    if (operand.doubles) {
-      any_border = any_border || !operand.doubles->mesh.is_closed();
+    if (operand.mesh) {
+      any_border = any_border || !operand.mesh->is_closed();
       continue;
     }
     for (auto h : operand.surface->halfedges())

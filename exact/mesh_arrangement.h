@@ -38,13 +38,16 @@ struct ArrangementSolid {
   std::vector<Point> points() const;                  // every point, exact
 };
 
-// An operand of the arrangement: an exact mesh's double form, read as it is (its input points
-// stay doubles), or an exact surface.
+// An operand of the arrangement: a double mesh with the exact points of its constructed vertices
+// (an exact mesh's double form, or a double mesh alone), read as it is (its input points stay
+// doubles), or an exact surface.
 struct ArrangementOperand {
   ArrangementOperand(const SurfaceMesh* surface_) : surface(surface_) {}
-  ArrangementOperand(const DoubleForm* doubles_) : doubles(doubles_) {}
+  ArrangementOperand(const DoubleForm* form) : mesh(&form->mesh), exact_points(&form->exact_points) {}
+  ArrangementOperand(const Mesh* mesh_) : mesh(mesh_) {}
   const SurfaceMesh* surface = nullptr;
-  const DoubleForm* doubles = nullptr;
+  const Mesh* mesh = nullptr;
+  const std::vector<std::pair<Index, Point>>* exact_points = nullptr;  // none when null
 };
 // The form the exact mesh holds.
 ArrangementOperand operand_of(const ExactMesh& mesh);
@@ -80,5 +83,10 @@ size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out);
 // around the constructed points. The solid's points move into the result. nullopt for any other
 // surface, which build_solid_mesh builds, leaving the solid as it was.
 std::optional<DoubleForm> closed_double_form(ArrangementSolid& solid);
+
+// Makes `out` the selected surface: its double form when closed_double_form gives one, else the
+// exact surface build_solid_mesh builds (whose PreconditionError passes through, `out` unchanged),
+// and marks it free of self-intersections. Returns build_solid_mesh's point copies, or 0.
+size_t set_selected_surface(ExactMesh& out, ArrangementSolid& solid);
 
 }  // namespace meshpro::exact

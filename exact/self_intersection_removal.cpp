@@ -293,15 +293,8 @@ namespace {
 // is positive, exact everywhere, triple points and coplanar overlaps included.
 void take_self_union(ExactMesh& mesh, ArrangementOperand operand, SelfIntersectionReport& report) {
   ArrangementSolid solid = select_cells({operand}, CellSelection::Inside, &report.arrangement);
-  if (std::optional<DoubleForm> form = closed_double_form(solid)) {
-    mesh.impl().set_doubles(std::move(*form));
-  } else {
-    SurfaceMesh result;
-    report.split_elements = build_solid_mesh(solid, result);
-    mesh.impl().set_surface(std::move(result));
-  }
+  report.split_elements = set_selected_surface(mesh, solid);
   report.self_union = true;
-  mesh.free_of_self_intersections = true;
 }
 }  // namespace
 
@@ -309,8 +302,8 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   SelfIntersectionReport report;
   // A closed double triangle mesh facing out is read as it is: its crossings are found on its
   // doubles, and its self-union is cut from them, making exact points only where faces cross.
-  if (const auto& form = mesh.impl().doubles; form && form->exact_points.empty() && form->mesh.is_closed() &&
-                                              mesh.is_triangle_mesh() && volume_sign(form->mesh) > 0) {
+  if (const auto& form = mesh.impl().doubles;
+      form && form->exact_points.empty() && is_closed_outward_triangle_mesh(form->mesh)) {
     if (!mesh.free_of_self_intersections && count_self_intersections(form->mesh) > 0)
       take_self_union(mesh, &*form, report);
     mesh.free_of_self_intersections = true;
@@ -390,6 +383,14 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   report.why_refilled = refusal;
   mesh.free_of_self_intersections = true;
   return report;
+}
+
+ExactMesh self_union_of_doubles(const Mesh& mesh, SelfIntersectionReport* report) {
+  SelfIntersectionReport r;
+  ExactMesh result;
+  take_self_union(result, &mesh, r);
+  if (report) *report = r;
+  return result;
 }
 
 }  // namespace meshpro::exact

@@ -30,4 +30,9 @@ struct SelfIntersectionReport {
 // refilled instead, and the report says so. On success the mesh is marked free of
 // self-intersections; otherwise PreconditionError, with the mesh unchanged.
 SelfIntersectionReport fix_self_intersections(ExactMesh& mesh);
+
+// The self-union that fix_self_intersections gives a double mesh is_closed_outward_triangle_mesh
+// accepts, for one known to cross itself, read in place: the mesh is not copied, and no point of
+// its is made exact.
+ExactMesh self_union_of_doubles(const Mesh& mesh, SelfIntersectionReport* report = nullptr);
 }  // namespace meshpro::exact

@@ -241,4 +241,17 @@ size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out) {
   return out.number_of_vertices() - points.size();
 }
 
+size_t set_selected_surface(ExactMesh& out, ArrangementSolid& solid) {
+  size_t copies = 0;
+  if (std::optional<DoubleForm> form = closed_double_form(solid)) {
+    out.impl().set_doubles(std::move(*form));
+  } else {
+    SurfaceMesh result;
+    copies = build_solid_mesh(solid, result);
+    out.impl().set_surface(std::move(result));
+  }
+  out.free_of_self_intersections = true;
+  return copies;
+}
+
 }  // namespace meshpro::exact

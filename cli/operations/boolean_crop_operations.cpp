@@ -31,12 +31,20 @@ void run_voxel_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
 }
 
 void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
-  exact::ExactMesh& mesh = exact_working_solid(c);
-  exact::ExactMesh other = exact_solid(*a[0].mesh, a[0].soup.get());
-  exact::SolidOperand first{&mesh, "the working mesh"};
-  exact::SolidOperand second{&other, a[0].text};
   exact::BooleanReport r;
-  exact::checked_boolean(first, second, kind, &r);
+  exact::SolidOperand first{nullptr, "the working mesh"};
+  exact::SolidOperand second{nullptr, a[0].text};
+  if (!c.exact_mesh && exact::is_closed_outward_triangle_mesh(c.mesh) &&
+      exact::is_closed_outward_triangle_mesh(*a[0].mesh)) {
+    // Two solids of doubles with nothing to prepare, read where they are: no copy of either.
+    c.exact_mesh = std::make_shared<exact::ExactMesh>(exact::boolean_of_doubles(c.mesh, *a[0].mesh, kind, &r));
+  } else {
+    exact::ExactMesh& mesh = exact_working_solid(c);
+    exact::ExactMesh other = exact_solid(*a[0].mesh, a[0].soup.get());
+    first.mesh = &mesh;
+    second.mesh = &other;
+    exact::checked_boolean(first, second, kind, &r);
+  }
   log_line(c, op,
            "exact arrangement: " + std::to_string(r.arrangement.cut_faces) + " faces cut, " +
                std::to_string(r.arrangement.constructed_points) + " points constructed, " +

@@ -54,8 +54,12 @@ std::vector<Operation> repair_operations() {
            }
            c.exact_mesh = std::make_shared<exact::ExactMesh>(std::move(given));
          }
-         exact::ExactMesh& mesh = exact_working_solid(c);
-         const exact::SelfIntersectionReport r = exact::fix_self_intersections(mesh);
+         exact::SelfIntersectionReport r;
+         if (!c.exact_mesh && exact::is_closed_outward_triangle_mesh(c.mesh))
+           // Crossing (counted above) and nothing to prepare: cut from the doubles where they are.
+           c.exact_mesh = std::make_shared<exact::ExactMesh>(exact::self_union_of_doubles(c.mesh, &r));
+         else
+           r = exact::fix_self_intersections(exact_working_solid(c));
          if (r.self_union)
            log_line(c, "fixintersections",
                     "the self-union of the exact arrangement: " + std::to_string(r.arrangement.cut_faces) +

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <unordered_set>
@@ -370,6 +371,51 @@ TEST(BooleanDoubleForm, ReadingTheDoubleFormGivesWhatTheExactSurfaceGives) {
       EXPECT_TRUE(exact_volume(from_doubles) == exact_volume(from_surface));
       EXPECT_TRUE(is_valid_solid(from_doubles));
     }
+}
+
+// Solids of doubles are read where they are: the result equals the boolean of prepared copies,
+// exactly, and the inputs are left as they were.
+TEST(BooleanDoubleForm, BooleanOfDoublesReadInPlaceGivesWhatTheCopiesGive) {
+  const std::pair<Mesh, Mesh> pairs[] = {
+      {geodesic_sphere(6), geodesic_sphere(6, 1.0, {0.6, 0.2, 0.1})},
+      {fanned(unit_cube()), fanned(box({0.5, 0.5, 0.5}, {1.5, 1.5, 1.5}))},  // coplanar overlaps
+  };
+  for (const auto& [a, b] : pairs) {
+    ASSERT_TRUE(is_closed_outward_triangle_mesh(a));
+    ASSERT_TRUE(is_closed_outward_triangle_mesh(b));
+    const std::vector<Vec3> a_before = a.positions(), b_before = b.positions();
+    for (BooleanOp op : {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference}) {
+      BooleanReport in_place_report, copied_report;
+      const ExactMesh in_place = boolean_of_doubles(a, b, op, &in_place_report);
+      ExactMesh copied(a), other(b);
+      SolidOperand first{&copied, "a"}, second{&other, "b"};
+      checked_boolean(first, second, op, &copied_report);
+      EXPECT_TRUE(in_place.impl().doubles.has_value());
+      EXPECT_EQ(in_place_report.arrangement.cut_faces, copied_report.arrangement.cut_faces);
+      EXPECT_EQ(in_place_report.arrangement.constructed_points, copied_report.arrangement.constructed_points);
+      EXPECT_EQ(in_place.num_faces(), copied.num_faces());
+      EXPECT_TRUE(exact_volume(in_place) == exact_volume(copied));
+      EXPECT_TRUE(in_place.free_of_self_intersections);
+      EXPECT_TRUE(is_valid_solid(in_place));
+    }
+    EXPECT_EQ(a.positions(), a_before);
+    EXPECT_EQ(b.positions(), b_before);
+  }
+}
+
+TEST(BooleanDoubleForm, OnlyClosedOutwardTriangleMeshesAreReadAsTheyAre) {
+  EXPECT_TRUE(is_closed_outward_triangle_mesh(geodesic_sphere(4)));
+  EXPECT_TRUE(is_closed_outward_triangle_mesh(Mesh()));
+  EXPECT_FALSE(is_closed_outward_triangle_mesh(unit_cube()));  // quads
+  PolygonSoup inside_out = geodesic_sphere(4).to_soup();
+  for (size_t f = 0; f < inside_out.num_faces(); ++f)
+    std::reverse(inside_out.face_vertices.begin() + inside_out.face_offsets[f],
+                 inside_out.face_vertices.begin() + inside_out.face_offsets[f + 1]);
+  EXPECT_FALSE(is_closed_outward_triangle_mesh(Mesh::from_soup(inside_out)));
+  PolygonSoup open = geodesic_sphere(4).to_soup();
+  open.face_vertices.resize(open.face_offsets[open.num_faces() - 1]);
+  open.face_offsets.pop_back();
+  EXPECT_FALSE(is_closed_outward_triangle_mesh(Mesh::from_soup(open)));
 }
 
 TEST(BooleanPreconditions, InsideOutOperandIsReoriented) {

@@ -36,7 +36,9 @@ void expect_same_counts_and_valid(const Mesh& mesh) {
     EXPECT_EQ(m.target(h), v);  // incoming
     bool on_border = false;
     for (auto g : CGAL::halfedges_around_target(h, m)) on_border |= m.is_border(g);
-    if (on_border) EXPECT_TRUE(m.is_border(h)) << "a border vertex's halfedge must be a border one";
+    if (on_border) {
+      EXPECT_TRUE(m.is_border(h)) << "a border vertex's halfedge must be a border one";
+    }
   }
   EXPECT_TRUE(exact_volume(exact) == exact_volume(ExactMesh(mesh, true)) || !mesh.is_closed());
 }

@@ -14,6 +14,7 @@
 #include "exact/boolean.h"
 #include "exact/exact_mesh_impl.h"
 #include "exact/self_intersections.h"
+#include "exact/volume.h"
 #include "test_support.h"
 
 namespace meshpro::exact {
@@ -67,6 +68,26 @@ TEST(FixIntersections, ADoubleMeshKeepsItsDoublesAndGainsExactPointsOnlyWhereItC
   EXPECT_EQ(clean.impl().doubles->mesh.positions(), a.positions());
   EXPECT_EQ(clean.num_faces(), a.num_faces());
   EXPECT_TRUE(clean.free_of_self_intersections);
+}
+
+// A crossing solid of doubles is cut where it is: the same self-union as fix_self_intersections
+// on a copy, exactly, with the mesh left as it was.
+TEST(FixIntersections, TheSelfUnionOfDoublesReadInPlaceGivesWhatACopyGives) {
+  Mesh merged = geodesic_sphere(6, 1.0, {0, 0, 0});
+  append_mesh(merged, geodesic_sphere(6, 1.0, {0.7, 0.2, 0.1}));
+  ASSERT_TRUE(is_closed_outward_triangle_mesh(merged));
+  const std::vector<Vec3> before = merged.positions();
+  SelfIntersectionReport in_place_report;
+  const ExactMesh in_place = self_union_of_doubles(merged, &in_place_report);
+  ExactMesh copy(merged);
+  const SelfIntersectionReport copy_report = fix_self_intersections(copy);
+  EXPECT_TRUE(in_place_report.self_union);
+  EXPECT_EQ(in_place_report.arrangement.cut_faces, copy_report.arrangement.cut_faces);
+  EXPECT_EQ(in_place.num_faces(), copy.num_faces());
+  EXPECT_TRUE(exact_volume(in_place) == exact_volume(copy));
+  EXPECT_TRUE(in_place.impl().doubles.has_value());
+  EXPECT_TRUE(in_place.free_of_self_intersections);
+  EXPECT_EQ(merged.positions(), before);
 }
 
 TEST(FixIntersections, ShippedSelfIntersectingSolid) {
