@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cfloat>
 #include <cmath>
-#include <thread>
+#include <vector>
 
 namespace meshpro {
 
@@ -18,6 +18,14 @@ constexpr uint32_t kLeafBoxes = 8;
 // clamping keep order (x <= y gives float_of(x) <= float_of(y)), so boxes that overlap or touch as
 // doubles still do as floats, and no rounding outward is needed.
 float float_of(double x) { return static_cast<float>(std::clamp(x, double(-FLT_MAX), double(FLT_MAX))); }
+
+// The bits of x < 1024 spread to every third bit of the result, for Morton codes.
+uint32_t spread_bits(uint32_t x) {
+  x = (x | x << 16) & 0x30000ffu;
+  x = (x | x << 8) & 0x300f00fu;
+  x = (x | x << 4) & 0x30c30c3u;
+  return (x | x << 2) & 0x9249249u;
+}
 
 FloatBox merged(const FloatBox& a, const FloatBox& b) {
   FloatBox m;
@@ -35,61 +43,71 @@ FloatBox float_box(const Vec3& lo, const Vec3& hi, const Vec3& origin) {
 void BoxTree::build_tree() {
   const uint32_t n = static_cast<uint32_t>(entries_.size());
   if (n == 0) return;
-  nodes_.reserve(n / 3 + 1);
-  if (n < kTwoThreadBoxes || n <= kLeafBoxes || std::thread::hardware_concurrency() < 2) {
-    build(0, n, nodes_);
-    return;
-  }
-  // The root split here, its two subtrees built at once, the second's node links moved past the first's.
-  uint32_t half;
-  split(0, n, half);
-  nodes_.push_back({});
-  std::vector<Node> second;
-  second.reserve(n / 6 + 1);
-  std::thread other([&] { build(half, n - half, second); });
-  build(0, half, nodes_);
-  other.join();
-  const uint32_t offset = static_cast<uint32_t>(nodes_.size());
-  for (Node& node : second)
-    if (node.count == 0) node.first += offset;
-  nodes_.insert(nodes_.end(), second.begin(), second.end());
-  nodes_[0] = {merged(nodes_[1].box, nodes_[offset].box), offset, 0};
-}
-
-void BoxTree::split(uint32_t first, uint32_t count, uint32_t& half) {
-  // At the median centre along the axis the centres spread most on.
-  float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-  for (uint32_t k = first; k < first + count; ++k) {
-    const FloatBox& b = entries_[k].box;
+  // The boxes in the order of their centres' Morton codes (a grid of 1024 cells a side over the
+  // centres), sorted by two radix passes: boxes near in that order are near in space.
+  // Centres (doubled) in doubles, which neither overflow nor lose order.
+  auto centre = [&](uint32_t i, int a) { return double(entries_[i].box.lo[a]) + double(entries_[i].box.hi[a]); };
+  double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
+  for (uint32_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], centre(i, a)), hi[a] = std::max(hi[a], centre(i, a));
+  double scale[3];
+  for (int a = 0; a < 3; ++a) scale[a] = hi[a] > lo[a] ? 1023.0 / (hi[a] - lo[a]) : 0.0;
+  std::vector<uint64_t> keys(n), sorted_keys(n);  // code << 32 | box
+  for (uint32_t i = 0; i < n; ++i) {
+    uint32_t code = 0;
     for (int a = 0; a < 3; ++a) {
-      const float centre = b.lo[a] + b.hi[a];
-      lo[a] = std::min(lo[a], centre), hi[a] = std::max(hi[a], centre);
+      const double cell = (centre(i, a) - lo[a]) * scale[a];  // not > 0 when NaN
+      code |= spread_bits(cell > 0 ? std::min(static_cast<uint32_t>(cell), 1023u) : 0u) << a;
     }
+    keys[i] = uint64_t(code) << 32 | i;
   }
-  int axis = 0;
-  for (int a = 1; a < 3; ++a)
-    if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
-  half = first + count / 2;
-  std::nth_element(entries_.begin() + first, entries_.begin() + half, entries_.begin() + first + count,
-                   [axis](const Entry& x, const Entry& y) {
-                     return x.box.lo[axis] + x.box.hi[axis] < y.box.lo[axis] + y.box.hi[axis];
-                   });
+  constexpr int kDigitBits = 15;
+  for (int shift = 32; shift < 62; shift += kDigitBits) {
+    std::vector<uint32_t> start(1 + (1u << kDigitBits), 0);
+    auto digit = [shift](uint64_t key) { return (key >> shift) & ((1u << kDigitBits) - 1); };
+    for (uint64_t key : keys) ++start[digit(key) + 1];
+    for (size_t d = 1; d < start.size(); ++d) start[d] += start[d - 1];
+    for (uint64_t key : keys) sorted_keys[start[digit(key)]++] = key;
+    keys.swap(sorted_keys);
+  }
+  std::vector<uint32_t>().swap(codes_);
+  codes_.reserve(n);
+  {
+    std::vector<Entry> sorted;
+    sorted.reserve(n);
+    for (uint64_t key : keys) {
+      sorted.push_back(entries_[static_cast<uint32_t>(key)]);
+      codes_.push_back(static_cast<uint32_t>(key >> 32));
+    }
+    entries_.swap(sorted);
+  }
+  nodes_.reserve(n / 3 + 1);
+  build(0, n);
+  std::vector<uint32_t>().swap(codes_);
 }
 
-uint32_t BoxTree::build(uint32_t first, uint32_t count, std::vector<Node>& nodes) {
-  const uint32_t node = static_cast<uint32_t>(nodes.size());
-  nodes.push_back({});
+uint32_t BoxTree::build(uint32_t first, uint32_t count) {
+  const uint32_t node = static_cast<uint32_t>(nodes_.size());
+  nodes_.push_back({});
   if (count <= kLeafBoxes) {
     FloatBox box = entries_[first].box;
     for (uint32_t k = first + 1; k < first + count; ++k) box = merged(box, entries_[k].box);
-    nodes[node] = {box, first, count};
+    nodes_[node] = {box, first, count};
     return node;
   }
-  uint32_t half;
-  split(first, count, half);
-  build(first, half - first, nodes);  // node + 1
-  const uint32_t second = build(half, first + count - half, nodes);
-  nodes[node] = {merged(nodes[node + 1].box, nodes[second].box), second, 0};
+  // Split where the highest bit in which the range's codes differ turns on: a plane of the grid,
+  // so that the two halves' boxes overlap little. Boxes of one cell split in the middle.
+  uint32_t half = first + count / 2;
+  const uint32_t low = codes_[first], high = codes_[first + count - 1];
+  if (low != high) {
+    const uint32_t bit = 1u << (31 - __builtin_clz(low ^ high));
+    half = static_cast<uint32_t>(std::partition_point(codes_.begin() + first, codes_.begin() + first + count,
+                                                      [bit](uint32_t code) { return (code & bit) == 0; }) -
+                                 codes_.begin());
+  }
+  build(first, half - first);  // node + 1
+  const uint32_t second = build(half, first + count - half);
+  nodes_[node] = {merged(nodes_[node + 1].box, nodes_[second].box), second, 0};
   return node;
 }
 

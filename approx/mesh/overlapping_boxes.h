@@ -33,8 +33,9 @@ inline bool overlap(const FloatBox& a, const FloatBox& b) {
 // than it saves).
 constexpr size_t kTwoThreadBoxes = 50000;
 
-// A bounding volume hierarchy over boxes: each node's box holds its children's, each leaf a few
-// boxes, stored in the order of the leaves.
+// A bounding volume hierarchy over boxes (a linear one: the boxes sorted by the Morton codes of
+// their centres, split where the codes' highest differing bit turns on): each node's box holds its
+// children's, each leaf a few boxes, stored in the order of the leaves.
 class BoxTree {
  public:
   // The tree of boxes box_of(0) ... box_of(n - 1).
@@ -60,10 +61,10 @@ class BoxTree {
     uint32_t id;
   };
   void build_tree();
-  void split(uint32_t first, uint32_t count, uint32_t& half);
-  uint32_t build(uint32_t first, uint32_t count, std::vector<Node>& nodes);
+  uint32_t build(uint32_t first, uint32_t count);
   std::vector<Entry> entries_;
   std::vector<Node> nodes_;
+  std::vector<uint32_t> codes_;  // while building: the entries' Morton codes, ascending
 };
 
 namespace overlapping_boxes_detail {

@@ -110,5 +110,16 @@ TEST(OverlappingBoxes, FewBoxes) {
   EXPECT_TRUE(overlapping_by_search({{{0, 0, 0}, {1, 1, 1}}, {{1, 1, 1.5}, {2, 2, 2}}}, {0, 0, 0}).empty());
 }
 
+TEST(OverlappingBoxes, IdenticalBoxesAndBoxesBeyondAFloatsRange) {
+  // One cell of the tree's grid, split in the middle: every pair.
+  const std::vector<DoubleBox> same(40, DoubleBox{{1, 2, 3}, {1.5, 2.5, 3.5}});
+  EXPECT_EQ(overlapping_by_search(same, {0, 0, 0}).size(), 40u * 39u / 2u);
+  // Clamped to the largest floats, in order: far points stay apart, a box across them meets both.
+  const std::vector<DoubleBox> huge = {{{1e300, 1e300, 1e300}, {1e300, 1e300, 1e300}},
+                                       {{-1e300, -1e300, -1e300}, {-1e300, -1e300, -1e300}},
+                                       {{-1e300, -1e300, -1e300}, {1e300, 1e300, 1e300}}};
+  EXPECT_EQ(overlapping_by_search(huge, {0, 0, 0}), (Pairs{{0, 2}, {1, 2}}));
+}
+
 }  // namespace
 }  // namespace meshpro
