@@ -226,19 +226,21 @@ int main(int argc, char** argv) {
   struct SpherePair {
     std::string name;
     int frequency;
+    bool every_boolean = true;  // else the union alone: each boolean takes seconds, on every tool
+    bool voxel = true;
   };
   std::remove((options.work_dir + "/peer-pairs.txt").c_str());
   const std::vector<BooleanOp> all = {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::Difference};
   std::vector<SpherePair> pairs = {{"20k", 32}};
-  if (!options.quick) pairs.push_back({"200k", 100}), pairs.push_back({"1.3M", 256});
+  // 328k: the size #19 states the union's and the hole fill's targets at.
+  if (!options.quick) pairs.insert(pairs.end(), {{"200k", 100}, {"328k", 128, false, false}, {"1.3M", 256, false}});
   for (const SpherePair& pair : pairs) {
     // Two unit spheres, the second moved by 0.6 along a skew direction: a generic overlap.
     const Mesh a = geodesic_sphere(pair.frequency), b = geodesic_sphere(pair.frequency, 1.0, {0.6, 0.2, 0.1});
     const std::string name = "sphere pair 2x" + pair.name;
-    // At 1.3M faces a side, the union alone: each boolean takes seconds, on every tool.
-    bench_pair(options, name, pair.name, a, b, pair.frequency > 100 ? std::vector<BooleanOp>{BooleanOp::Union} : all,
+    bench_pair(options, name, pair.name, a, b, pair.every_boolean ? all : std::vector<BooleanOp>{BooleanOp::Union},
                pair.frequency <= 32);
-    bench_voxel_union(options, name, a, b);
+    if (pair.voxel) bench_voxel_union(options, name, a, b);
     bench_repairs(options, "sphere-" + pair.name, a);
   }
   {
