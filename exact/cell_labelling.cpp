@@ -194,7 +194,7 @@ ArrangementSolid selected_surface(const std::vector<Piece>& pieces, const std::v
   }
   ArrangementSolid solid;
   solid.positions.resize(points);
-  solid.triangles.reserve(kept);
+  solid.corners.reserve(3 * kept);
   for (Id v = 0; v < table.size(); ++v) {
     if (index[v] == kInvalid) continue;
     if (table.is_double(v)) {
@@ -210,8 +210,10 @@ ArrangementSolid selected_surface(const std::vector<Piece>& pieces, const std::v
             [](const auto& x, const auto& y) { return x.first < y.first; });
   for (size_t t = 0; t < pieces.size(); ++t) {
     const Corners& v = pieces[t].v;
-    if (facing[t] > 0) solid.triangles.push_back({index[v[0]], index[v[1]], index[v[2]]});
-    if (facing[t] < 0) solid.triangles.push_back({index[v[0]], index[v[2]], index[v[1]]});
+    if (facing[t] == 0) continue;
+    solid.corners.push_back(index[v[0]]);
+    solid.corners.push_back(index[facing[t] > 0 ? v[1] : v[2]]);
+    solid.corners.push_back(index[facing[t] > 0 ? v[2] : v[1]]);
   }
   return solid;
 }

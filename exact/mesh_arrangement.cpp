@@ -133,6 +133,11 @@ class Arrangement {
     const CGAL::Bbox_3 b = table_.box(c[0]) + table_.box(c[1]) + table_.box(c[2]);
     return float_box({b.xmin(), b.ymin(), b.zmin()}, {b.xmax(), b.ymax(), b.zmax()}, origin);
   }
+  // A point that is its doubles, for Epick's filtered predicates on input points.
+  Epick::Point_3 epick_point(Id i) const {
+    const Doubles& d = table_.doubles_of(i);
+    return Epick::Point_3(d[0], d[1], d[2]);
+  }
   Constraint point_constraint(const Point& p) {
     const Id id = table_.index_of(p);
     return {p, p, id, id, false};
@@ -177,11 +182,8 @@ void Arrangement::weld(const std::vector<ArrangementOperand>& operands) {
   triangles_.reserve(faces);
   operand_.reserve(faces);
   auto collinear = [&](const Corners& c) {
-    if (table_.is_double(c[0]) && table_.is_double(c[1]) && table_.is_double(c[2])) {
-      const Doubles &p = table_.doubles_of(c[0]), &q = table_.doubles_of(c[1]), &r = table_.doubles_of(c[2]);
-      return CGAL::collinear(Epick::Point_3(p[0], p[1], p[2]), Epick::Point_3(q[0], q[1], q[2]),
-                             Epick::Point_3(r[0], r[1], r[2]));
-    }
+    if (table_.is_double(c[0]) && table_.is_double(c[1]) && table_.is_double(c[2]))
+      return CGAL::collinear(epick_point(c[0]), epick_point(c[1]), epick_point(c[2]));
     const auto p = corners_of(c);
     return CGAL::collinear(*p[0], *p[1], *p[2]);
   };
@@ -204,12 +206,6 @@ void Arrangement::find_contacts() {
   if (table_.size() == 0) return;
   // Float boxes about one input point: precise to a float's step over the inputs' extent.
   const Vec3 origin{table_.doubles_of(0)[0], table_.doubles_of(0)[1], table_.doubles_of(0)[2]};
-  // The input points as Epick points, for the fast filtered tests on those that are doubles.
-  std::vector<Epick::Point_3> doubles(input_points_);
-  for (Id i = 0; i < input_points_; ++i) {
-    const Doubles& d = table_.doubles_of(i);
-    doubles[i] = Epick::Point_3(d[0], d[1], d[2]);
-  }
   // Pairs that meet (decided on doubles) or may (points not doubles, or a degenerate triangle),
   // one list per thread of the box search.
   struct Found {
@@ -229,8 +225,9 @@ void Arrangement::find_contacts() {
       const bool all_doubles = table_.is_double(ca[0]) && table_.is_double(ca[1]) && table_.is_double(ca[2]) &&
                                table_.is_double(cb[0]) && table_.is_double(cb[1]) && table_.is_double(cb[2]);
       if (!all_doubles) return out->undecided.push_back({a, b});
-      if (triangles_meet<Epick>(ca, cb, {&doubles[ca[0]], &doubles[ca[1]], &doubles[ca[2]]},
-                                {&doubles[cb[0]], &doubles[cb[1]], &doubles[cb[2]]}))
+      const Epick::Point_3 pa[3] = {epick_point(ca[0]), epick_point(ca[1]), epick_point(ca[2])};
+      const Epick::Point_3 pb[3] = {epick_point(cb[0]), epick_point(cb[1]), epick_point(cb[2])};
+      if (triangles_meet<Epick>(ca, cb, {&pa[0], &pa[1], &pa[2]}, {&pb[0], &pb[1], &pb[2]}))
         out->meeting.push_back({a, b});
     };
   });

@@ -34,7 +34,7 @@ using ArrangementReport = BooleanReport::Arrangement;
 struct ArrangementSolid {
   std::vector<Vec3> positions;  // every point's doubles: exact for input points, the nearest for the others
   std::vector<std::pair<Index, Point>> exact_points;  // the points that are not doubles, ascending
-  std::vector<std::array<Index, 3>> triangles;        // outward-oriented
+  std::vector<Index> corners;                         // three a triangle, outward-oriented
   std::vector<Point> points() const;                  // every point, exact
 };
 

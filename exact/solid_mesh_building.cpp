@@ -126,17 +126,19 @@ using Vector = Kernel::Vector_3;
 // edge the faces are paired radially, each face with its neighbour across the solid's inside,
 // and every vertex gets one copy per fan of faces joined through edges. Returns false when the
 // soup is not of that kind (an odd or unbalanced edge, faces at one angle), leaving `out` alone.
-bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std::array<Index, 3>>& faces,
+bool build_pinched_solid(const std::vector<Point>& points, const std::vector<Index>& triangle_corners,
                          SurfaceMesh& out) {
+  const size_t num_faces = triangle_corners.size() / 3;
+  auto corner = [&](size_t f, int k) -> size_t { return triangle_corners[3 * f + k]; };
   // Each face's directed edges, grouped by undirected edge.
   std::map<std::pair<size_t, size_t>, std::vector<std::pair<size_t, int>>> edge_faces;  // -> (face, corner)
-  for (size_t f = 0; f < faces.size(); ++f) {
+  for (size_t f = 0; f < num_faces; ++f) {
     for (int k = 0; k < 3; ++k) {
-      const size_t u = faces[f][k], v = faces[f][(k + 1) % 3];
+      const size_t u = corner(f, k), v = corner(f, (k + 1) % 3);
       edge_faces[{std::min(u, v), std::max(u, v)}].push_back({f, k});
     }
   }
-  DisjointSets corners(3 * faces.size());  // corner 3f + k is vertex faces[f][k] in face f
+  DisjointSets corners(3 * num_faces);  // corner 3f + k is vertex corner(f, k) in face f
   auto join = [&](size_t f, int k, size_t g, int l) {
     // Directed edges (k -> k+1) in f and (l -> l+1) in g run opposite ways: f's corner k meets
     // g's corner l + 1, and f's k + 1 meets g's l.
@@ -145,7 +147,7 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std
   };
   for (const auto& [edge, incident] : edge_faces) {
     const size_t u = edge.first, v = edge.second;  // not a structured binding: lambdas capture u
-    auto runs_forward = [&](const std::pair<size_t, int>& c) { return faces[c.first][c.second] == u; };
+    auto runs_forward = [&](const std::pair<size_t, int>& c) { return corner(c.first, c.second) == u; };
     size_t forward = 0;
     for (const auto& c : incident) forward += runs_forward(c);
     if (2 * forward != incident.size()) return false;
@@ -157,7 +159,7 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std
     // the next face, which must run u -> v.
     const Vector axis = points[v] - points[u];
     auto third = [&](const std::pair<size_t, int>& c) {
-      return points[faces[c.first][(c.second + 2) % 3]] - points[u];
+      return points[corner(c.first, (c.second + 2) % 3)] - points[u];
     };
     const AboutAxis order{axis, third(incident[0])};
     std::vector<std::pair<size_t, int>> sorted = incident;
@@ -174,11 +176,11 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<std
   // One point copy per fan.
   std::map<Index, size_t> copy_of_fan;
   std::vector<Point> copies;
-  std::vector<std::vector<size_t>> manifold_faces(faces.size(), std::vector<size_t>(3));
-  for (size_t f = 0; f < faces.size(); ++f)
+  std::vector<std::vector<size_t>> manifold_faces(num_faces, std::vector<size_t>(3));
+  for (size_t f = 0; f < num_faces; ++f)
     for (int k = 0; k < 3; ++k) {
       const auto [it, inserted] = copy_of_fan.emplace(corners.find(static_cast<Index>(3 * f + k)), copies.size());
-      if (inserted) copies.push_back(points[faces[f][k]]);
+      if (inserted) copies.push_back(points[corner(f, k)]);
       manifold_faces[f][k] = it->second;
     }
   SurfaceMesh built;
@@ -201,14 +203,9 @@ std::vector<Point> ArrangementSolid::points() const {
 }
 
 std::optional<DoubleForm> closed_double_form(ArrangementSolid& solid) {
-  std::vector<uint32_t> offsets(1, 0), corners;
-  offsets.reserve(solid.triangles.size() + 1);
-  corners.reserve(3 * solid.triangles.size());
-  for (const auto& t : solid.triangles) {
-    corners.insert(corners.end(), t.begin(), t.end());
-    offsets.push_back(static_cast<uint32_t>(corners.size()));
-  }
-  std::optional<Mesh> mesh = Mesh::build_oriented_manifold(solid.positions, offsets, corners, /*closed=*/true);
+  std::vector<uint32_t> offsets(solid.corners.size() / 3 + 1);
+  for (size_t f = 0; f < offsets.size(); ++f) offsets[f] = static_cast<uint32_t>(3 * f);
+  std::optional<Mesh> mesh = Mesh::build_oriented_manifold(solid.positions, offsets, solid.corners, /*closed=*/true);
   if (!mesh) return std::nullopt;
   return DoubleForm{std::move(*mesh), std::move(solid.exact_points)};
 }
@@ -216,8 +213,9 @@ std::optional<DoubleForm> closed_double_form(ArrangementSolid& solid) {
 size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out) {
   const std::vector<Point> points = solid.points();
   std::vector<std::vector<size_t>> faces;
-  faces.reserve(solid.triangles.size());
-  for (const auto& t : solid.triangles) faces.push_back({t[0], t[1], t[2]});
+  faces.reserve(solid.corners.size() / 3);
+  for (size_t c = 0; c < solid.corners.size(); c += 3)
+    faces.push_back({solid.corners[c], solid.corners[c + 1], solid.corners[c + 2]});
   SurfaceMesh direct;
   if (build_manifold_mesh(points, faces, direct)) {
     bool closed = true;
@@ -233,7 +231,7 @@ size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out) {
   for (auto h : out.halfedges()) closed &= !out.is_border(h);
   // Orienting the soup pairs the faces at an edge of four arbitrarily and can leave it open;
   // pairing them radially keeps it closed.
-  if (!closed && !build_pinched_solid(points, solid.triangles, out))
+  if (!closed && !build_pinched_solid(points, solid.corners, out))
     throw PreconditionError(
         "the result is non-manifold along edges where more than two of its faces meet, and cannot be written as a "
         "closed mesh");

@@ -41,18 +41,20 @@ FloatBox float_box(const Vec3& lo, const Vec3& hi, const Vec3& origin) {
 }
 
 void BoxTree::build_tree() {
-  const uint32_t n = static_cast<uint32_t>(entries_.size());
+  const uint32_t n = static_cast<uint32_t>(boxes_.size());
   if (n == 0) return;
   // The boxes in the order of their centres' Morton codes (a grid of 1024 cells a side over the
   // centres), sorted by two radix passes: boxes near in that order are near in space.
   // Centres (doubled) in doubles, which neither overflow nor lose order.
-  auto centre = [&](uint32_t i, int a) { return double(entries_[i].box.lo[a]) + double(entries_[i].box.hi[a]); };
+  auto centre = [&](uint32_t i, int a) { return double(boxes_[i].lo[a]) + double(boxes_[i].hi[a]); };
   double lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
   for (uint32_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a) lo[a] = std::min(lo[a], centre(i, a)), hi[a] = std::max(hi[a], centre(i, a));
   double scale[3];
   for (int a = 0; a < 3; ++a) scale[a] = hi[a] > lo[a] ? 1023.0 / (hi[a] - lo[a]) : 0.0;
-  std::vector<uint64_t> keys(n), sorted_keys(n);  // code << 32 | box
+  std::vector<uint64_t>& keys = keys_;
+  keys.resize(n);
+  std::vector<uint64_t> sorted_keys(n);
   for (uint32_t i = 0; i < n; ++i) {
     uint32_t code = 0;
     for (int a = 0; a < 3; ++a) {
@@ -70,40 +72,48 @@ void BoxTree::build_tree() {
     for (uint64_t key : keys) sorted_keys[start[digit(key)]++] = key;
     keys.swap(sorted_keys);
   }
-  std::vector<uint32_t>().swap(codes_);
-  codes_.reserve(n);
-  {
-    std::vector<Entry> sorted;
-    sorted.reserve(n);
-    for (uint64_t key : keys) {
-      sorted.push_back(entries_[static_cast<uint32_t>(key)]);
-      codes_.push_back(static_cast<uint32_t>(key >> 32));
+  std::vector<uint64_t>().swap(sorted_keys);
+  // The boxes moved into that order in place, cycle by cycle: position k takes the box ids_[k].
+  ids_.resize(n);
+  for (uint32_t k = 0; k < n; ++k) ids_[k] = static_cast<uint32_t>(keys[k]);
+  std::vector<bool> placed(n, false);
+  for (uint32_t start = 0; start < n; ++start) {
+    if (placed[start]) continue;
+    const FloatBox first = boxes_[start];
+    for (uint32_t k = start;;) {
+      placed[k] = true;
+      const uint32_t from = ids_[k];
+      if (from == start) {
+        boxes_[k] = first;
+        break;
+      }
+      boxes_[k] = boxes_[from];
+      k = from;
     }
-    entries_.swap(sorted);
   }
   nodes_.reserve(n / 3 + 1);
   build(0, n);
-  std::vector<uint32_t>().swap(codes_);
+  std::vector<uint64_t>().swap(keys_);
 }
 
 uint32_t BoxTree::build(uint32_t first, uint32_t count) {
   const uint32_t node = static_cast<uint32_t>(nodes_.size());
   nodes_.push_back({});
   if (count <= kLeafBoxes) {
-    FloatBox box = entries_[first].box;
-    for (uint32_t k = first + 1; k < first + count; ++k) box = merged(box, entries_[k].box);
+    FloatBox box = boxes_[first];
+    for (uint32_t k = first + 1; k < first + count; ++k) box = merged(box, boxes_[k]);
     nodes_[node] = {box, first, count};
     return node;
   }
   // Split where the highest bit in which the range's codes differ turns on: a plane of the grid,
   // so that the two halves' boxes overlap little. Boxes of one cell split in the middle.
   uint32_t half = first + count / 2;
-  const uint32_t low = codes_[first], high = codes_[first + count - 1];
+  const uint32_t low = keys_[first] >> 32, high = keys_[first + count - 1] >> 32;
   if (low != high) {
-    const uint32_t bit = 1u << (31 - __builtin_clz(low ^ high));
-    half = static_cast<uint32_t>(std::partition_point(codes_.begin() + first, codes_.begin() + first + count,
-                                                      [bit](uint32_t code) { return (code & bit) == 0; }) -
-                                 codes_.begin());
+    const uint64_t bit = uint64_t(1) << (32 + 31 - __builtin_clz(low ^ high));
+    half = static_cast<uint32_t>(std::partition_point(keys_.begin() + first, keys_.begin() + first + count,
+                                                      [bit](uint64_t key) { return (key & bit) == 0; }) -
+                                 keys_.begin());
   }
   build(first, half - first);  // node + 1
   const uint32_t second = build(half, first + count - half);

@@ -41,8 +41,8 @@ class BoxTree {
   // The tree of boxes box_of(0) ... box_of(n - 1).
   template <class BoxOf>
   BoxTree(size_t n, BoxOf box_of) {
-    entries_.reserve(n);
-    for (size_t i = 0; i < n; ++i) entries_.push_back({box_of(i), static_cast<uint32_t>(i)});
+    boxes_.reserve(n);
+    for (size_t i = 0; i < n; ++i) boxes_.push_back(box_of(i));
     build_tree();
   }
 
@@ -52,19 +52,16 @@ class BoxTree {
     uint32_t count;  // leaf: how many boxes; inner node: 0
   };
   const std::vector<Node>& nodes() const { return nodes_; }
-  const FloatBox& box(size_t k) const { return entries_[k].box; }  // in leaf order
-  uint32_t id(size_t k) const { return entries_[k].id; }           // the index given to the constructor
+  const FloatBox& box(size_t k) const { return boxes_[k]; }  // in leaf order
+  uint32_t id(size_t k) const { return ids_[k]; }            // the index given to the constructor
 
  private:
-  struct Entry {
-    FloatBox box;
-    uint32_t id;
-  };
   void build_tree();
   uint32_t build(uint32_t first, uint32_t count);
-  std::vector<Entry> entries_;
+  std::vector<FloatBox> boxes_;
+  std::vector<uint32_t> ids_;
   std::vector<Node> nodes_;
-  std::vector<uint32_t> codes_;  // while building: the entries' Morton codes, ascending
+  std::vector<uint64_t> keys_;  // while building: Morton code << 32 | id, ascending
 };
 
 namespace overlapping_boxes_detail {
