@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -26,7 +27,6 @@
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "exact/self_intersection_removal.h"
-#include "exact/self_intersections.h"
 #include "harness.h"
 #include "peers.h"
 
@@ -181,11 +181,11 @@ void bench_self_union(const Options& options, const std::string& name, const Mes
   const std::string operation = "fix intersections of two spheres in one mesh";
   measure(options, operation, name, both.num_faces(), "meshpro", [&] {
     const double t0 = now();
-    // As the pipeline runs -fixintersections: crossings counted on the doubles, then a solid of
-    // doubles cut where it is.
-    if (exact::count_self_intersections(both) == 0 || !exact::is_closed_outward_triangle_mesh(both))
-      throw std::runtime_error("the two spheres in one mesh must cross and bound a volume");
-    const Mesh out = exact::round_to_mesh(exact::self_union_of_doubles(both), "fixintersections");
+    // As the pipeline runs -fixintersections on a solid of doubles: cut where it is.
+    std::optional<exact::ExactMesh> cut;
+    if (exact::is_closed_outward_triangle_mesh(both)) cut = exact::self_union_of_doubles(both);
+    if (!cut) throw std::runtime_error("the two spheres in one mesh must cross and bound a volume");
+    const Mesh out = exact::round_to_mesh(std::move(*cut), "fixintersections");
     Sample sample{seconds_since(t0), out.num_faces()};
     sample.held_bytes = double_mesh_bytes(both);
     sample.double_mesh_bytes = sample.held_bytes + double_mesh_bytes(out);

@@ -17,7 +17,8 @@ struct BooleanReport {
   size_t split_elements = 0;         // then: vertex copies made so the mesh stays valid
   struct Arrangement {
     size_t cut_faces = 0, constructed_points = 0, coplanar_groups = 0, components = 0;
-  } arrangement;  // what the exact work cost: see exact/mesh_arrangement.h
+    size_t meeting_pairs = 0;  // pairs of faces of area that cross, touch or overlap
+  } arrangement;               // what the exact work cost: see exact/mesh_arrangement.h
 };
 
 // The precondition of the exact path, checked on one operand: fanned into triangles, and closed

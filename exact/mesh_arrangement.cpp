@@ -113,7 +113,7 @@ using CoincidentPieces = std::unordered_map<std::array<Id, 3>, Id, CornerKeyHash
 
 class Arrangement {
  public:
-  Arrangement(const std::vector<ArrangementOperand>& operands, ArrangementReport& report);
+  Arrangement(const std::vector<ArrangementOperand>& operands, ArrangementReport& report, bool stop_when_nothing_meets);
   ArrangementSolid select(CellSelection keep) const;
 
  private:
@@ -162,9 +162,12 @@ class Arrangement {
   std::vector<Winding> front_;  // winding numbers in front of each piece
 };
 
-Arrangement::Arrangement(const std::vector<ArrangementOperand>& operands, ArrangementReport& report) : report_(report) {
+Arrangement::Arrangement(const std::vector<ArrangementOperand>& operands, ArrangementReport& report,
+                         bool stop_when_nothing_meets)
+    : report_(report) {
   weld(operands);
   find_contacts();
+  if (stop_when_nothing_meets && report_.meeting_pairs == 0) return;  // no pieces: selects nothing
   cut();
   // Only the pieces and their points are needed from here on.
   release(triangles_, operand_, degenerate_, degenerate_operand_, constraints_, crossings_, in_group_);
@@ -246,6 +249,7 @@ void Arrangement::find_contacts() {
     if (triangles_meet<Kernel>(triangles_[a], triangles_[b], corners_of(triangles_[a]), corners_of(triangles_[b])))
       meeting.push_back({a, b});
   }
+  report_.meeting_pairs = meeting.size();
   for (const auto& [a, b] : meeting) meet_triangles(static_cast<Id>(a), static_cast<Id>(b));
 }
 
@@ -658,10 +662,10 @@ bool find_open_edge(const std::vector<ArrangementOperand>& operands, OpenEdge& o
 }
 
 ArrangementSolid select_cells(const std::vector<ArrangementOperand>& operands, CellSelection keep,
-                              ArrangementReport* report) {
+                              ArrangementReport* report, bool stop_when_nothing_meets) {
   if (operands.empty() || operands.size() > 2) throw std::invalid_argument("select_cells takes one or two operands");
   ArrangementReport r;
-  const Arrangement arrangement(operands, r);
+  const Arrangement arrangement(operands, r, stop_when_nothing_meets);
   ArrangementSolid solid = arrangement.select(keep);
   if (report) *report = r;
   return solid;

@@ -67,9 +67,11 @@ bool find_open_edge(const std::vector<ArrangementOperand>& operands, OpenEdge& o
 // The surface of the cells `keep` selects, from one operand (Inside) or two (the others), each a
 // triangle mesh closed in the winding sense (find_open_edge finds none). The result's triangles
 // meet only along shared edges and corners, each edge used once in each direction; it may touch
-// itself along edges and at points, which the caller resolves when building a mesh.
+// itself along edges and at points, which the caller resolves when building a mesh. With
+// `stop_when_nothing_meets`, an arrangement in which no two faces of area meet
+// (report->meeting_pairs == 0) stops there and gives an empty surface.
 ArrangementSolid select_cells(const std::vector<ArrangementOperand>& operands, CellSelection keep,
-                              ArrangementReport* report = nullptr);
+                              ArrangementReport* report = nullptr, bool stop_when_nothing_meets = false);
 
 // The selected surface as a closed mesh: where it touches itself along an edge (four or more faces
 // there) the faces are paired radially, each with its neighbour across the inside, and every point

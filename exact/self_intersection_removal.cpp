@@ -27,7 +27,6 @@
 #include "approx/common/progress.h"
 #include "exact/exact_mesh_impl.h"
 #include "exact/mesh_arrangement.h"
-#include "exact/self_intersections.h"
 
 namespace meshpro::exact {
 
@@ -290,22 +289,26 @@ bool crosses_at_coincident_vertices(const SurfaceMesh& mesh) {
 
 namespace {
 // The self-union of a mesh closed in the winding sense and facing out: where its winding number
-// is positive, exact everywhere, triple points and coplanar overlaps included.
-void take_self_union(ExactMesh& mesh, ArrangementOperand operand, SelfIntersectionReport& report) {
-  ArrangementSolid solid = select_cells({operand}, CellSelection::Inside, &report.arrangement);
+// is positive, exact everywhere, triple points and coplanar overlaps included. With
+// `unless_nothing_meets`, a mesh no two faces of which meet is left as it is, and false returned.
+bool take_self_union(ExactMesh& mesh, ArrangementOperand operand, SelfIntersectionReport& report,
+                     bool unless_nothing_meets = false) {
+  ArrangementSolid solid = select_cells({operand}, CellSelection::Inside, &report.arrangement, unless_nothing_meets);
+  if (unless_nothing_meets && report.arrangement.meeting_pairs == 0) return false;
   report.split_elements = set_selected_surface(mesh, solid);
   report.self_union = true;
+  return true;
 }
 }  // namespace
 
 SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   SelfIntersectionReport report;
-  // A closed double triangle mesh facing out is read as it is: its crossings are found on its
-  // doubles, and its self-union is cut from them, making exact points only where faces cross.
+  // A closed double triangle mesh facing out is read as it is: its self-union is cut from its
+  // doubles, making exact points only where faces cross, and when no two faces meet (found on the
+  // doubles too) the mesh is left as it is.
   if (const auto& form = mesh.impl().doubles;
       form && form->exact_points.empty() && is_closed_outward_triangle_mesh(form->mesh)) {
-    if (!mesh.free_of_self_intersections && count_self_intersections(form->mesh) > 0)
-      take_self_union(mesh, &*form, report);
+    if (!mesh.free_of_self_intersections) take_self_union(mesh, &*form, report, /*unless_nothing_meets=*/true);
     mesh.free_of_self_intersections = true;
     return report;
   }
@@ -385,11 +388,12 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   return report;
 }
 
-ExactMesh self_union_of_doubles(const Mesh& mesh, SelfIntersectionReport* report) {
+std::optional<ExactMesh> self_union_of_doubles(const Mesh& mesh, SelfIntersectionReport* report) {
   SelfIntersectionReport r;
   ExactMesh result;
-  take_self_union(result, &mesh, r);
+  const bool cut = take_self_union(result, &mesh, r, /*unless_nothing_meets=*/true);
   if (report) *report = r;
+  if (!cut) return std::nullopt;
   return result;
 }
 

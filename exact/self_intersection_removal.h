@@ -2,6 +2,7 @@
 // Self-intersection removal with exact constructions: the faces are cut along their mutual
 // intersections and the parts the new edge loops pinch off inside the solid are discarded.
 #include <cstddef>
+#include <optional>
 #include <string>
 
 #include "exact/boolean.h"
@@ -32,7 +33,8 @@ struct SelfIntersectionReport {
 SelfIntersectionReport fix_self_intersections(ExactMesh& mesh);
 
 // The self-union that fix_self_intersections gives a double mesh is_closed_outward_triangle_mesh
-// accepts, for one known to cross itself, read in place: the mesh is not copied, and no point of
-// its is made exact.
-ExactMesh self_union_of_doubles(const Mesh& mesh, SelfIntersectionReport* report = nullptr);
+// accepts, read in place: the mesh is not copied, and no point of its is made exact. nullopt when
+// no two of its faces of area meet (report->arrangement.meeting_pairs == 0, as many as
+// count_self_intersections counts): the mesh is then its own self-union.
+std::optional<ExactMesh> self_union_of_doubles(const Mesh& mesh, SelfIntersectionReport* report = nullptr);
 }  // namespace meshpro::exact

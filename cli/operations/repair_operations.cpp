@@ -40,6 +40,29 @@ std::vector<Operation> repair_operations() {
        "winding number is positive); an open one is cut exactly along its crossings (CGAL 5.5), its crossing "
        "regions removed and refilled where three faces cross at one point",
        [](Context& c, const Arguments&) {
+         auto log_cut = [&c](const exact::SelfIntersectionReport& r) {
+           if (r.self_union)
+             log_line(c, "fixintersections",
+                      "the self-union of the exact arrangement: " + std::to_string(r.arrangement.cut_faces) +
+                          " faces cut, " + std::to_string(r.arrangement.constructed_points) + " points constructed" +
+                          (r.split_elements ? ", " + std::to_string(r.split_elements) +
+                                                  " vertex copies where the result touches itself"
+                                            : ""));
+           if (r.refilled)
+             log_line(c, "fixintersections",
+                      r.why_refilled + "; removed and refilled the crossing regions instead (" +
+                          std::to_string(r.refilled_faces) + " fewer faces; the shape changes there)");
+         };
+         const std::string unchanged = "no face crosses another; the mesh is unchanged";
+         // A closed double triangle mesh facing out is cut where it is, its crossings found by the
+         // cutting itself (as count_self_intersections counts them); with none it passes untouched.
+         if (!c.exact_mesh && exact::is_closed_outward_triangle_mesh(c.mesh)) {
+           exact::SelfIntersectionReport r;
+           std::optional<exact::ExactMesh> cut = exact::self_union_of_doubles(c.mesh, &r);
+           if (!cut) return log_line(c, "fixintersections", unchanged);
+           c.exact_mesh = std::make_shared<exact::ExactMesh>(std::move(*cut));
+           return log_cut(r);
+         }
          // Faces that meet only at distinct vertices on one point (a seam) do not cross; CGAL's
          // own test calls them crossing. A mesh of doubles with no crossings passes untouched.
          if (!c.exact_mesh && exact::count_self_intersections(c.mesh) == 0) {
@@ -48,29 +71,10 @@ std::vector<Operation> repair_operations() {
            bool as_given = false;
            exact::ExactMesh given;
            if (c.mesh_is_input && c.input_soup) given = exact_solid(c.mesh, c.input_soup.get(), &as_given);
-           if (!as_given) {
-             log_line(c, "fixintersections", "no face crosses another; the mesh is unchanged");
-             return;
-           }
+           if (!as_given) return log_line(c, "fixintersections", unchanged);
            c.exact_mesh = std::make_shared<exact::ExactMesh>(std::move(given));
          }
-         exact::SelfIntersectionReport r;
-         if (!c.exact_mesh && exact::is_closed_outward_triangle_mesh(c.mesh))
-           // Crossing (counted above) and nothing to prepare: cut from the doubles where they are.
-           c.exact_mesh = std::make_shared<exact::ExactMesh>(exact::self_union_of_doubles(c.mesh, &r));
-         else
-           r = exact::fix_self_intersections(exact_working_solid(c));
-         if (r.self_union)
-           log_line(c, "fixintersections",
-                    "the self-union of the exact arrangement: " + std::to_string(r.arrangement.cut_faces) +
-                        " faces cut, " + std::to_string(r.arrangement.constructed_points) + " points constructed" +
-                        (r.split_elements ? ", " + std::to_string(r.split_elements) +
-                                                " vertex copies where the result touches itself"
-                                          : ""));
-         if (r.refilled)
-           log_line(c, "fixintersections",
-                    r.why_refilled + "; removed and refilled the crossing regions instead (" +
-                        std::to_string(r.refilled_faces) + " fewer faces; the shape changes there)");
+         log_cut(exact::fix_self_intersections(exact_working_solid(c)));
        },
        true,
        Operation::Uses::Exact},

@@ -78,7 +78,11 @@ TEST(FixIntersections, TheSelfUnionOfDoublesReadInPlaceGivesWhatACopyGives) {
   ASSERT_TRUE(is_closed_outward_triangle_mesh(merged));
   const std::vector<Vec3> before = merged.positions();
   SelfIntersectionReport in_place_report;
-  const ExactMesh in_place = self_union_of_doubles(merged, &in_place_report);
+  const std::optional<ExactMesh> cut = self_union_of_doubles(merged, &in_place_report);
+  ASSERT_TRUE(cut.has_value());
+  const ExactMesh& in_place = *cut;
+  // The cutting finds the crossings the count finds, pair for pair.
+  EXPECT_EQ(in_place_report.arrangement.meeting_pairs, count_self_intersections(merged));
   ExactMesh copy(merged);
   const SelfIntersectionReport copy_report = fix_self_intersections(copy);
   EXPECT_TRUE(in_place_report.self_union);
@@ -88,6 +92,10 @@ TEST(FixIntersections, TheSelfUnionOfDoublesReadInPlaceGivesWhatACopyGives) {
   EXPECT_TRUE(in_place.impl().doubles.has_value());
   EXPECT_TRUE(in_place.free_of_self_intersections);
   EXPECT_EQ(merged.positions(), before);
+  // A solid no two faces of which meet is its own self-union: nothing is made.
+  SelfIntersectionReport clean_report;
+  EXPECT_FALSE(self_union_of_doubles(geodesic_sphere(6), &clean_report).has_value());
+  EXPECT_EQ(clean_report.arrangement.meeting_pairs, 0u);
 }
 
 TEST(FixIntersections, ShippedSelfIntersectingSolid) {
