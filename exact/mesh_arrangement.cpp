@@ -16,7 +16,6 @@
 
 #include "approx/common/errors.h"
 #include "approx/mesh/disjoint_sets.h"
-#include "approx/mesh/overlapping_boxes.h"
 #include "exact/arrangement_pieces.h"
 #include "exact/point_table.h"
 #include "exact/triangle_contact.h"
@@ -130,8 +129,7 @@ class Arrangement {
     return {&table_.point(c[0]), &table_.point(c[1]), &table_.point(c[2])};
   }
   FloatBox box_of(const Corners& c, const Vec3& origin) const {
-    const CGAL::Bbox_3 b = table_.box(c[0]) + table_.box(c[1]) + table_.box(c[2]);
-    return float_box({b.xmin(), b.ymin(), b.zmin()}, {b.xmax(), b.ymax(), b.zmax()}, origin);
+    return float_box_of(table_.box(c[0]) + table_.box(c[1]) + table_.box(c[2]), origin);
   }
   // A point that is its doubles, for Epick's filtered predicates on input points.
   Epick::Point_3 epick_point(Id i) const {

@@ -16,7 +16,6 @@
 #include <vector>
 
 #include "approx/mesh/grid_cells.h"
-#include "approx/mesh/overlapping_boxes.h"
 #include "exact/triangle_contact.h"
 
 namespace meshpro::exact {
@@ -249,13 +248,10 @@ std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const 
   if (suspect.empty()) {
     if (triangles.empty()) return face_pairs;
     const Vec3 origin{points[0].x(), points[0].y(), points[0].z()};
-    auto float_box_of = [&](size_t t) {
-      const CGAL::Bbox_3 b = box_of(triangles[t]);
-      return float_box({b.xmin(), b.ymin(), b.zmin()}, {b.xmax(), b.ymax(), b.zmax()}, origin);
-    };
+    auto float_box_of_triangle = [&](size_t t) { return float_box_of(box_of(triangles[t]), origin); };
     std::vector<std::vector<std::pair<Index, Index>>> found;
     found.reserve(2);  // one per thread; the references handed out must stay valid
-    for_each_overlapping_box_pair(triangles.size(), float_box_of, [&] {
+    for_each_overlapping_box_pair(triangles.size(), float_box_of_triangle, [&] {
       auto* out = &found.emplace_back();
       return [&, out](size_t i, size_t j) { record_if_meeting(i, j, *out); };
     });

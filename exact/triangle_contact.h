@@ -12,7 +12,14 @@
 #include <cstddef>
 #include <vector>
 
+#include "approx/mesh/overlapping_boxes.h"
+
 namespace meshpro::exact {
+
+// A CGAL box as a float box about `origin`, for the search of approx/mesh/overlapping_boxes.
+inline FloatBox float_box_of(const CGAL::Bbox_3& b, const Vec3& origin) {
+  return float_box({b.xmin(), b.ymin(), b.zmin()}, {b.xmax(), b.ymax(), b.zmax()}, origin);
+}
 
 // A box for CGAL's search between two sets of boxes (the faces near a few suspect ones).
 using ContactBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
