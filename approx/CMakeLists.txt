@@ -19,6 +19,7 @@ add_library(meshpro_approx STATIC
   mesh/mesh.cpp
   mesh/mesh_append.cpp
   mesh/mesh_editing.cpp
+  mesh/manifold_build.cpp
   mesh/mesh_from_soup.cpp
   mesh/overlapping_boxes.cpp
   remeshing/edge_split_collapse.cpp

@@ -82,8 +82,8 @@ size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out);
 // The selected surface as an exact mesh's double form (input points as their doubles, constructed
 // ones exact) when it is a closed manifold: every edge used once each way, one fan per point. So
 // the result keeps doubles wherever the operands had them, and its rounding is checked only
-// around the constructed points. The solid's points move into the result. nullopt for any other
-// surface, which build_solid_mesh builds, leaving the solid as it was.
+// around the constructed points. The solid's points move into the result and its corners are
+// freed. nullopt for any other surface, which build_solid_mesh builds, leaving the solid as it was.
 std::optional<DoubleForm> closed_double_form(ArrangementSolid& solid);
 
 // Makes `out` the selected surface: its double form when closed_double_form gives one, else the

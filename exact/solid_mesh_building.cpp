@@ -203,9 +203,8 @@ std::vector<Point> ArrangementSolid::points() const {
 }
 
 std::optional<DoubleForm> closed_double_form(ArrangementSolid& solid) {
-  std::vector<uint32_t> offsets(solid.corners.size() / 3 + 1);
-  for (size_t f = 0; f < offsets.size(); ++f) offsets[f] = static_cast<uint32_t>(3 * f);
-  std::optional<Mesh> mesh = Mesh::build_oriented_manifold(solid.positions, offsets, solid.corners, /*closed=*/true);
+  std::optional<Mesh> mesh =
+      Mesh::build_oriented_manifold(solid.positions, {}, std::move(solid.corners), /*closed=*/true);
   if (!mesh) return std::nullopt;
   return DoubleForm{std::move(*mesh), std::move(solid.exact_points)};
 }

@@ -58,9 +58,14 @@ class Mesh {
   static std::optional<Mesh> from_closed_manifold_soup(const PolygonSoup& soup);
   // The same on faces given as offsets into a corner list, with borders allowed unless `closed`:
   // consistently oriented faces, each edge in at most two, one fan of faces per vertex, no face
-  // repeated. The points are moved into the mesh when it is built, and left as they are when not.
+  // repeated. Empty offsets: every face a triangle, three corners each. The points are moved into
+  // the mesh when it is built, and left as they are when not.
   static std::optional<Mesh> build_oriented_manifold(std::vector<Vec3>& points, const std::vector<uint32_t>& offsets,
                                                      const std::vector<uint32_t>& corners, bool closed);
+  // The same, freeing the corners as soon as the mesh is sure to be built (before most of its
+  // links are made), and leaving them as they are when not.
+  static std::optional<Mesh> build_oriented_manifold(std::vector<Vec3>& points, const std::vector<uint32_t>& offsets,
+                                                     std::vector<uint32_t>&& corners, bool closed);
   // The faces and points of the mesh, in mesh order.
   PolygonSoup to_soup() const;
 
@@ -203,6 +208,10 @@ class Mesh {
 
  private:
   friend class MeshFromSoup;  // the repairing build (mesh_from_soup.cpp)
+  // The builds above; release_corners, when given, is freed once the mesh is sure to be built.
+  static std::optional<Mesh> build_oriented_manifold(std::vector<Vec3>& points, const std::vector<uint32_t>& offsets,
+                                                     const std::vector<uint32_t>& corners, bool closed,
+                                                     std::vector<uint32_t>* release_corners);
   std::vector<Vec3> positions_;
   std::vector<Index> vertex_halfedge_;
   std::vector<Index> to_vertex_, next_, prev_, face_;

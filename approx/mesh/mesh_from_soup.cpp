@@ -1,5 +1,5 @@
-// Mesh::from_soup, the repairing build (MeshFromSoup, one named step per repair), and
-// Mesh::from_closed_manifold_soup, the fast build of soups that need none.
+// Mesh::from_soup, the repairing build (MeshFromSoup, one named step per repair). The fast build
+// of soups that need no repair is in manifold_build.cpp.
 #include <algorithm>
 #include <exception>
 #include <optional>
@@ -551,118 +551,6 @@ class MeshFromSoup {
 
 Mesh Mesh::from_soup(const PolygonSoup& soup, BuildReport* report, bool points_distinct) {
   return MeshFromSoup(soup, points_distinct).build(report);
-}
-
-std::optional<Mesh> Mesh::from_closed_manifold_soup(const PolygonSoup& soup) {
-  for (const Vec3& p : soup.points)
-    if (!is_finite(p)) return std::nullopt;
-  std::vector<Vec3> points = soup.points;
-  return build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, /*closed=*/true);
-}
-
-std::optional<Mesh> Mesh::build_oriented_manifold(std::vector<Vec3>& points, const std::vector<uint32_t>& offsets,
-                                                  const std::vector<uint32_t>& corners, bool closed) {
-  const size_t nv = points.size(), nf = offsets.size() - 1, nc = corners.size();
-  if (nf == 0 || nc >= kInvalid / 2) return std::nullopt;
-  // The corner following each corner in its face (its edge runs from corners[c] to corners[next]).
-  std::vector<Index> next_corner(nc);
-  for (size_t f = 0; f < nf; ++f) {
-    const uint32_t b = offsets[f], e = offsets[f + 1];
-    if (e - b < 3) return std::nullopt;
-    for (uint32_t c = b; c < e; ++c) {
-      if (corners[c] >= nv) return std::nullopt;
-      for (uint32_t d = b; d < c; ++d)
-        if (corners[d] == corners[c]) return std::nullopt;  // degenerate or pinched face
-      next_corner[c] = c + 1 == e ? b : c + 1;
-    }
-  }
-  // Corners grouped by the vertex they leave (counting sort).
-  std::vector<Index> first_out(nv + 1, 0);
-  for (size_t c = 0; c < nc; ++c) ++first_out[corners[c] + 1];
-  for (size_t v = 0; v < nv; ++v) first_out[v + 1] += first_out[v];
-  std::vector<Index> outgoing(nc);
-  {
-    std::vector<Index> fill(first_out.begin(), first_out.end() - 1);
-    for (size_t c = 0; c < nc; ++c) outgoing[fill[corners[c]]++] = static_cast<Index>(c);
-  }
-  // Each corner u -> v meets at most one corner v -> u (exactly one when closed); a second corner
-  // u -> v finds its mate taken, or, on a border, shares the edge's direction.
-  std::vector<Index> mate(nc, kInvalid);
-  size_t border = 0;
-  for (size_t c = 0; c < nc; ++c) {
-    if (mate[c] != kInvalid) continue;
-    const Index u = corners[c], v = corners[next_corner[c]];
-    Index found = kInvalid;
-    for (Index k = first_out[v]; k < first_out[v + 1]; ++k) {
-      const Index d = outgoing[k];
-      if (corners[next_corner[d]] != u) continue;
-      if (found != kInvalid) return std::nullopt;  // an edge of more than two faces
-      found = d;
-    }
-    if (found == kInvalid) {
-      if (closed) return std::nullopt;
-      for (Index k = first_out[u]; k < first_out[u + 1]; ++k)
-        if (outgoing[k] != c && corners[next_corner[outgoing[k]]] == v) return std::nullopt;  // one way twice
-      ++border;
-      continue;
-    }
-    if (mate[found] != kInvalid) return std::nullopt;  // inconsistently oriented
-    // A triangle and its reversed copy close each other up: the repairing build drops the copy as
-    // a duplicate face, so such a soup is not one this build makes. (Both faces are in the cache.)
-    const Index c2 = next_corner[next_corner[c]], d1 = next_corner[found];
-    if (next_corner[c2] == c && next_corner[next_corner[d1]] == found && corners[next_corner[d1]] == corners[c2])
-      return std::nullopt;
-    mate[c] = found;
-    mate[found] = static_cast<Index>(c);
-  }
-  // Halfedges in opposite pairs h, h^1, numbered in corner order; a corner on the border gets the
-  // even one, and its twin is the border's.
-  std::vector<Index> halfedge_of(nc, kInvalid);
-  Index pairs = 0;
-  for (size_t c = 0; c < nc; ++c)
-    if (halfedge_of[c] == kInvalid) {
-      halfedge_of[c] = 2 * pairs;
-      if (mate[c] != kInvalid) halfedge_of[mate[c]] = 2 * pairs + 1;
-      ++pairs;
-    }
-  const size_t nh = 2 * size_t{pairs};
-  std::vector<Index> to_vertex(nh), next(nh), face(nh, kInvalid);
-  std::vector<Index> border_out;  // per vertex: the border halfedge leaving it
-  if (border > 0) border_out.assign(nv, kInvalid);
-  for (size_t f = 0; f < nf; ++f)
-    for (uint32_t c = offsets[f]; c < offsets[f + 1]; ++c) {
-      const Index h = halfedge_of[c];
-      to_vertex[h] = corners[next_corner[c]];
-      next[h] = halfedge_of[next_corner[c]];
-      face[h] = static_cast<Index>(f);
-      if (mate[c] != kInvalid) continue;
-      to_vertex[h ^ 1u] = corners[c];
-      Index& out = border_out[corners[next_corner[c]]];
-      if (out != kInvalid) return std::nullopt;  // two borders through one vertex: several fans
-      out = h ^ 1u;
-    }
-  if (border > 0)
-    for (size_t h = 1; h < nh; h += 2)
-      if (face[h] == kInvalid) next[h] = border_out[to_vertex[h]];
-  // One fan per vertex: turning around v from one outgoing halfedge (the border's, if any) must meet
-  // all of them.
-  for (size_t v = 0; v < nv; ++v) {
-    const Index count = first_out[v + 1] - first_out[v];
-    if (count == 0) continue;
-    const bool on_border = border > 0 && border_out[v] != kInvalid;
-    const Index start = on_border ? border_out[v] : halfedge_of[outgoing[first_out[v]]];
-    const Index total = count + (on_border ? 1 : 0);
-    Index h = start, steps = 0;
-    do {
-      h = next[h ^ 1u];  // the next outgoing halfedge of v around its fan
-      if (++steps > total) return std::nullopt;
-    } while (h != start);
-    if (steps != total) return std::nullopt;  // a pinched vertex: several fans
-  }
-  // Faces start at the halfedge ending in their first listed vertex, as from_soup does.
-  Mesh mesh = from_halfedges(std::move(points), std::move(to_vertex), std::move(next), std::move(face), nf);
-  for (size_t f = 0; f < nf; ++f) mesh.face_halfedge_[f] = halfedge_of[offsets[f + 1] - 1];
-  return mesh;
 }
 
 }  // namespace meshpro

@@ -98,6 +98,49 @@ TEST(ClosedManifoldBuild, FromSoupsDirectBuildEqualsItsRepairingSteps) {
   }
 }
 
+// Triangles may come without offsets, and their corners may be given up to the build: the same
+// halfedges either way; given-up corners are freed only when the mesh is built.
+TEST(ClosedManifoldBuild, TrianglesWithoutOffsetsAndGivenUpCornersBuildTheSameMesh) {
+  const PolygonSoup closed = geodesic_sphere(12).to_soup();
+  PolygonSoup open;
+  open.points = closed.points;
+  for (size_t c = 9; c < closed.face_vertices.size(); c += 3) {  // three faces fewer: a hole
+    open.face_vertices.insert(open.face_vertices.end(), closed.face_vertices.begin() + c,
+                              closed.face_vertices.begin() + c + 3);
+    open.close_face();
+  }
+  for (const auto& [soup, is_closed] : {std::pair{closed, true}, std::pair{open, false}}) {
+    std::vector<Vec3> points = soup.points;
+    const std::optional<Mesh> reference =
+        Mesh::build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, is_closed);
+    ASSERT_TRUE(reference.has_value());
+    points = soup.points;
+    std::vector<uint32_t> corners = soup.face_vertices;
+    const std::optional<Mesh> lean = Mesh::build_oriented_manifold(points, {}, std::move(corners), is_closed);
+    ASSERT_TRUE(lean.has_value());
+    EXPECT_EQ(corners.capacity(), 0u);
+    EXPECT_TRUE(is_valid(*lean));
+    EXPECT_EQ(lean->is_closed(), is_closed);
+    ASSERT_EQ(lean->num_halfedges(), reference->num_halfedges());
+    for (Index h = 0; h < lean->num_halfedges(); ++h) {
+      ASSERT_EQ(lean->to_vertex(h), reference->to_vertex(h)) << h;
+      ASSERT_EQ(lean->next(h), reference->next(h)) << h;
+      ASSERT_EQ(lean->face(h), reference->face(h)) << h;
+    }
+    for (Index f = 0; f < lean->num_faces(); ++f) ASSERT_EQ(lean->face_halfedge(f), reference->face_halfedge(f));
+    for (Index v = 0; v < lean->num_vertices(); ++v) ASSERT_EQ(lean->vertex_halfedge(v), reference->vertex_halfedge(v));
+  }
+  // Refused (one face flipped, or not three corners a face): the corners and points stay.
+  std::vector<Vec3> points = kTetra;
+  std::vector<uint32_t> flipped = {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 3, 2};
+  EXPECT_FALSE(Mesh::build_oriented_manifold(points, {}, std::move(flipped), true).has_value());
+  EXPECT_EQ(flipped.size(), 12u);
+  EXPECT_EQ(points.size(), 4u);
+  std::vector<uint32_t> ragged = {0, 2, 1, 0};
+  EXPECT_FALSE(Mesh::build_oriented_manifold(points, {}, std::move(ragged), false).has_value());
+  EXPECT_EQ(ragged.size(), 4u);
+}
+
 TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
   const auto refused = [](const PolygonSoup& soup) { return !Mesh::from_closed_manifold_soup(soup).has_value(); };
   EXPECT_TRUE(refused(soup_of(kTetra, {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}})));                        // open
