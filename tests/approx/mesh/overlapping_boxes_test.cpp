@@ -102,6 +102,32 @@ TEST(OverlappingBoxes, BoxesThatTouchFarFromTheOriginStillMeet) {
   EXPECT_LT(found_near.size(), overlapping_by_sweep(boxes).size() + boxes.size());
 }
 
+TEST(OverlappingBoxes, BoxesOfAnyDoublesThatShareACoordinateAreAllFound) {
+  // Small boxes of arbitrary doubles, every other one touching the one before exactly (its lo is
+  // the other's hi on one axis): the tree keeps each box within its leaf's box rounded outward,
+  // so no pair is lost, and few that do not touch are added.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> at(-1, 1), size(1e-4, 3e-3);
+  std::vector<DoubleBox> boxes;
+  for (size_t i = 0; i < 2 * kTwoThreadBoxes; ++i) {
+    DoubleBox box;
+    box.lo = {at(random), at(random), at(random)};
+    if (i % 2 == 1) {
+      const DoubleBox& before = boxes.back();
+      const int axis = static_cast<int>(i / 2 % 3);
+      box.lo = before.lo;
+      box.lo[axis] = before.hi[axis];
+    }
+    box.hi = box.lo + Vec3{size(random), size(random), size(random)};
+    boxes.push_back(box);
+  }
+  const Pairs expected = overlapping_by_sweep(boxes);
+  ASSERT_GE(expected.size(), kTwoThreadBoxes);
+  const Pairs found = overlapping_by_search(boxes, {0.3, -0.2, 0.1});
+  for (const auto& pair : expected) ASSERT_TRUE(std::binary_search(found.begin(), found.end(), pair));
+  EXPECT_LT(found.size(), expected.size() + expected.size() / 20);
+}
+
 TEST(OverlappingBoxes, FewBoxes) {
   EXPECT_TRUE(overlapping_by_search({}, {0, 0, 0}).empty());
   EXPECT_TRUE(overlapping_by_search({{{0, 0, 0}, {1, 1, 1}}}, {0, 0, 0}).empty());
