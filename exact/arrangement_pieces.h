@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
+#include "approx/common/errors.h"
 #include "exact/mesh_arrangement.h"
 #include "exact/point_table.h"
 
@@ -16,11 +18,25 @@ namespace meshpro::exact {
 
 using Id = PointId;
 using Corners = std::array<Id, 3>;
-using Winding = std::array<int, 2>;  // per operand; at most two
+// Winding numbers, and how crossing a piece changes them, per operand (at most two), in 16 bits so
+// that a piece holds 20 bytes: only more than 32767 layers of surface at one place exceed them,
+// which is refused rather than wrapped.
+using Winding = std::array<int16_t, 2>;
 
-inline Winding operator+(Winding a, const Winding& b) { return {a[0] + b[0], a[1] + b[1]}; }
-inline Winding operator-(Winding a, const Winding& b) { return {a[0] - b[0], a[1] - b[1]}; }
-inline Winding times(int s, const Winding& w) { return {s * w[0], s * w[1]}; }
+inline int16_t checked_winding(int w) {
+  if (w < INT16_MIN || w > INT16_MAX)
+    throw PreconditionError("the surfaces overlap in more than 32767 layers, more than winding numbers are kept for");
+  return static_cast<int16_t>(w);
+}
+inline Winding operator+(const Winding& a, const Winding& b) {
+  return {checked_winding(a[0] + b[0]), checked_winding(a[1] + b[1])};
+}
+inline Winding operator-(const Winding& a, const Winding& b) {
+  return {checked_winding(a[0] - b[0]), checked_winding(a[1] - b[1])};
+}
+inline Winding times(int s, const Winding& w) { return {checked_winding(s * w[0]), checked_winding(s * w[1])}; }
+// The change across one face of operand o, as it faces.
+inline Winding unit_winding(size_t o) { return o == 0 ? Winding{1, 0} : Winding{0, 1}; }
 
 // A triangle of the arrangement, with how crossing it from front to back changes each operand's
 // winding number (+1 for one copy of the operand's face with this orientation, -1 reversed).

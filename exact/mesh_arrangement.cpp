@@ -37,7 +37,8 @@ void release(Containers&... containers) {
 
 // Calls visit(corners, operand) for each triangle of the operands with three distinct corners,
 // its points welded into `table` (a triangle with two equal corners has no area, and its uses of
-// an edge cancel). A double form's polygons are fanned from their first corner, as everywhere.
+// an edge cancel). A double form's polygons are fanned from their first corner, as everywhere. The
+// table reads the operands' double points where they are: it must not outlive them.
 template <class Visit>
 void for_each_welded_triangle(const std::vector<ArrangementOperand>& operands, PointTable& table, Visit visit) {
   auto visit_proper = [&](const Corners& c, size_t o) {
@@ -50,8 +51,7 @@ void for_each_welded_triangle(const std::vector<ArrangementOperand>& operands, P
       const auto& exact_points = operands[o].exact_points ? *operands[o].exact_points : none;
       std::vector<Id> id(mesh.num_vertices(), kNone);
       for_each_vertex_point(mesh.num_vertices(), exact_points, [&](Index v, const Point* exact) {
-        const Vec3& p = mesh.position(v);
-        id[v] = exact ? table.index_of(*exact) : table.index_of(Doubles{p.x, p.y, p.z});
+        id[v] = exact ? table.index_of(*exact) : table.index_of_lasting(mesh.position(v));
       });
       for (Index f = 0; f < mesh.num_faces(); ++f)
         if (!mesh.is_deleted_face(f))
@@ -198,15 +198,14 @@ void Arrangement::weld(const std::vector<ArrangementOperand>& operands) {
     }
   });
   input_points_ = table_.size();
-  coplanar_ = DisjointSets(triangles_.size());
-  in_group_.assign(triangles_.size(), 0);
 }
 
 void Arrangement::find_contacts() {
   const size_t proper = triangles_.size();
   if (table_.size() == 0) return;
   // Float boxes about one input point: precise to a float's step over the inputs' extent.
-  const Vec3 origin{table_.doubles_of(0)[0], table_.doubles_of(0)[1], table_.doubles_of(0)[2]};
+  const Doubles first = table_.doubles_of(0);
+  const Vec3 origin{first[0], first[1], first[2]};
   // Pairs that meet (decided on doubles) or may (points not doubles, or a degenerate triangle),
   // one list per thread of the box search.
   struct Found {
@@ -239,6 +238,9 @@ void Arrangement::find_contacts() {
   }
   // Each pair is met once, by either thread: sorted, they are handled in the same order every run.
   for (auto* list : {&meeting, &undecided}) std::sort(list->begin(), list->end());
+  // Made once the box search has given its memory back.
+  coplanar_ = DisjointSets(triangles_.size());
+  in_group_.assign(triangles_.size(), 0);
   for (const auto& [a, b] : undecided) {
     if (b >= proper) {
       meet_degenerate(static_cast<Id>(b - proper), static_cast<Id>(a));
@@ -414,20 +416,6 @@ void Arrangement::cut() {
   std::unordered_map<Id, std::vector<Id>> groups;  // by the group's representative
   for (Id t = 0; t < triangles_.size(); ++t)
     if (in_group_[t] || constraints_.count(t)) groups[coplanar_.find(t)].push_back(t);
-  report_.cut_faces = 0;
-  pieces_.reserve(triangles_.size() + triangles_.size() / 8);
-  std::vector<char> cut(triangles_.size(), 0);
-  for (const auto& group : groups)
-    for (Id t : group.second) cut[t] = 1;
-  for (Id t = 0; t < triangles_.size(); ++t) {
-    if (cut[t]) {
-      ++report_.cut_faces;
-      continue;
-    }
-    Piece piece{triangles_[t], {0, 0}, t};
-    piece.delta[operand_[t]] = 1;
-    pieces_.push_back(piece);
-  }
   // Pieces of coplanar groups can coincide (one per overlapping face): merged into one piece with
   // the sum of their winding changes.
   CoincidentPieces coincident;
@@ -441,9 +429,22 @@ void Arrangement::cut() {
   }
   report_.constructed_points = table_.size() - input_points_;
   // Coincident copies that cancel (back-to-back faces) bound nothing.
-  pieces_.erase(
-      std::remove_if(pieces_.begin(), pieces_.end(), [](const Piece& p) { return p.delta[0] == 0 && p.delta[1] == 0; }),
-      pieces_.end());
+  std::vector<Piece> cut_pieces = std::move(pieces_);
+  cut_pieces.erase(std::remove_if(cut_pieces.begin(), cut_pieces.end(),
+                                  [](const Piece& p) { return p.delta[0] == 0 && p.delta[1] == 0; }),
+                   cut_pieces.end());
+  // Every other triangle is a piece as it is, ahead of the cut ones; the pieces are made at their size.
+  std::vector<char> cut(triangles_.size(), 0);
+  for (const auto& group : groups)
+    for (Id t : group.second) cut[t] = 1;
+  report_.cut_faces = static_cast<size_t>(std::count(cut.begin(), cut.end(), 1));
+  pieces_ = std::vector<Piece>();
+  pieces_.reserve(triangles_.size() - report_.cut_faces + cut_pieces.size());
+  for (Id t = 0; t < triangles_.size(); ++t)
+    if (!cut[t]) pieces_.push_back({triangles_[t], unit_winding(operand_[t]), t});
+  pieces_.insert(pieces_.end(), cut_pieces.begin(), cut_pieces.end());
+  // The points are all made: their index is no longer needed.
+  table_.release_index();
 }
 
 void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident) {
@@ -587,24 +588,21 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
       const Corners v = facing == CGAL::POSITIVE ? ccw : Corners{ccw[0], ccw[2], ccw[1]};
       const int o = operand_[members[m]];
       if (!coincident) {
-        Piece piece{v, {0, 0}, members.front()};
-        piece.delta[o] = 1;
-        pieces_.push_back(piece);
+        pieces_.push_back({v, unit_winding(o), members.front()});
         continue;
       }
       std::array<Id, 3> key = v;
       std::sort(key.begin(), key.end());
       const auto [it, inserted] = coincident->emplace(key, static_cast<Id>(pieces_.size()));
       if (inserted) {
-        Piece piece{v, {0, 0}, members.front()};
-        piece.delta[o] = 1;
-        pieces_.push_back(piece);
+        pieces_.push_back({v, unit_winding(o), members.front()});
         continue;
       }
       // The same corners: the same orientation if v is a rotation of the piece's corners.
       const Corners& w = pieces_[it->second].v;
       const int at = w[0] == v[0] ? 0 : w[1] == v[0] ? 1 : 2;
-      pieces_[it->second].delta[o] += w[(at + 1) % 3] == v[1] ? 1 : -1;
+      Winding& delta = pieces_[it->second].delta;
+      delta[o] = checked_winding(delta[o] + (w[(at + 1) % 3] == v[1] ? 1 : -1));
     }
   }
 }
@@ -645,11 +643,7 @@ bool find_open_edge(const std::vector<ArrangementOperand>& operands, OpenEdge& o
     operand.push_back(o);
   });
   Id from, to;
-  auto unit = [&](Id t) {
-    Winding w{0, 0};
-    w[operand[t]] = 1;
-    return w;
-  };
+  auto unit = [&](Id t) { return unit_winding(operand[t]); };
   auto corners_of = [&](size_t t) -> const Corners& { return triangles[t]; };
   if (!find_unbalanced_edge(Star(triangles.size(), table.size(), corners_of), corners_of, unit, from, to, open.operand,
                             open.excess))

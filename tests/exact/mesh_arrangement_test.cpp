@@ -11,6 +11,7 @@
 #include "approx/mesh/mesh_append.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
+#include "exact/arrangement_pieces.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "exact/point_table.h"
@@ -101,6 +102,27 @@ TEST(PointTable, ExactlyEqualPointsGetOneIdAndOthersTheirOwn) {
     EXPECT_EQ(table.index_of(points[i]), ids[i]);
     EXPECT_EQ(table.doubles_of(ids[i]), points[i]);
   }
+  // Exact points stay where they are as points are added; with its index freed, the table still
+  // finds every point and adds new ones.
+  const Point& kept = table.point(other);
+  table.release_index();
+  for (int i = 0; i < 5000; ++i) table.index_of(Doubles{coordinate(random), 2.0, 0.0});
+  EXPECT_EQ(&kept, &table.point(other));
+  EXPECT_EQ(kept, near);
+  for (size_t i = 0; i < points.size(); i += 97) EXPECT_EQ(table.index_of(points[i]), ids[i]);
+  EXPECT_EQ(table.index_of(near), other);
+  const size_t before = table.size();
+  EXPECT_EQ(table.index_of(Doubles{5, 5, 5}), before);
+}
+
+// Winding numbers are kept in 16 bits: more layers than that are refused, never wrapped.
+TEST(ArrangementWinding, MoreLayersThan16BitsHoldAreRefused) {
+  EXPECT_EQ((Winding{32766, -32767} + Winding{1, 0}), (Winding{32767, -32767}));
+  EXPECT_EQ(times(-1, Winding{32767, -32767}), (Winding{-32767, 32767}));
+  EXPECT_THROW(Winding({32767, 0}) + Winding({1, 0}), PreconditionError);
+  EXPECT_THROW(Winding({0, -32768}) - Winding({0, 1}), PreconditionError);
+  EXPECT_THROW(times(-1, Winding{0, -32768}), PreconditionError);
+  EXPECT_EQ(unit_winding(1), (Winding{0, 1}));
 }
 
 constexpr double kHalf = 0.2;  // the bars' half width
