@@ -94,11 +94,14 @@ std::optional<Mesh> Mesh::build_oriented_manifold(std::vector<Vec3>& points, con
   // One fan per vertex: turning about v from a corner leaving it (the border's, if any), across
   // the edge arriving before it to the corner leaving v in the next face, must meet every corner
   // leaving v.
-  auto previous_of = [&](Index c) {
+  auto previous_of = [&](Index c) -> Index {
     if (triangles) return c % 3 == 0 ? c + 2 : c - 1;
-    Index p = c;
-    while (next_of(p) != c) p = next_of(p);
-    return p;
+    if (c > 0 && next_corner[c - 1] == c) return c - 1;
+    // c opens its face: the face's last corner leads back to it. Only a face's first corner scans,
+    // so a large polygon costs its degree, not its degree squared.
+    Index last = c;
+    while (next_corner[last] != c) ++last;
+    return last;
   };
   for (size_t v = 0; v < nv; ++v) {
     const Index degree = first_out[v + 1] - first_out[v];
