@@ -95,10 +95,10 @@ bool find_unbalanced_edge(const Star& star, CornersOf corners_of, DeltaOf delta_
 }
 
 // The winding numbers in front of each piece: propagated across the pieces around each edge, sorted
-// exactly about it, and placed for each connected component by one exact ray. The pieces must
-// bound closed cells (find_unbalanced_edge finds no edge); throws std::logic_error when they do not
-// or when two pieces overlap at an edge, which would be a bug in the cutting. `components` gets
-// how many connected components there are.
+// exactly about it where more than two meet, and placed for each connected component by one exact
+// ray. The pieces must bound closed cells (at each edge, its uses weighted by the winding changes
+// cancel); throws std::logic_error when they do not or when two pieces overlap at an edge, which
+// would be a bug in the cutting. `components` gets how many connected components there are.
 std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTable& table, size_t& components);
 
 // The surface between the cells `keep` selects and the others: the pieces with a kept cell on one

@@ -221,6 +221,36 @@ TEST(Arrangement, BackToBackSheetIsRemoved) {
   }
 }
 
+TEST(Arrangement, CoincidentCopiesMergedAgainstTheirNeighboursKeepTheirMeaning) {
+  // A cube's top face given three times, the first copy reversed: the copies merge into one piece
+  // facing down with winding change -1, which at each edge runs the same way as its neighbour and
+  // cancels it. The labelling must not take that edge for a regular one (opposite pieces, the same
+  // cell in front): the solid is still the cube.
+  const Mesh cube = axis_box({0, 0, 0}, {1, 1, 1});
+  const PolygonSoup cube_faces = cube.to_soup();
+  PolygonSoup top;
+  top.points = cube_faces.points;
+  for (size_t f = 0; f < cube_faces.num_faces(); ++f) {
+    bool on_top = true;
+    for (Index k = cube_faces.face_offsets[f]; k < cube_faces.face_offsets[f + 1]; ++k)
+      on_top = on_top && cube_faces.points[cube_faces.face_vertices[k]].z == 1;
+    if (!on_top) continue;
+    top.face_vertices.insert(top.face_vertices.end(), cube_faces.face_vertices.begin() + cube_faces.face_offsets[f],
+                             cube_faces.face_vertices.begin() + cube_faces.face_offsets[f + 1]);
+    top.close_face();
+  }
+  ASSERT_EQ(top.num_faces(), 1u);
+  PolygonSoup reversed_top = top;
+  std::reverse(reversed_top.face_vertices.begin(), reversed_top.face_vertices.end());
+  using meshpro::testing::joined;
+  ExactMesh u = exact_faces_as_given(joined(joined(reversed_top, cube_faces), top));
+  const SelfIntersectionReport report = fix_self_intersections(u);
+  EXPECT_TRUE(report.self_union);
+  EXPECT_GE(report.arrangement.coplanar_groups, 1u);
+  EXPECT_TRUE(is_clean_solid(u));
+  EXPECT_TRUE(exact_volume(u) == ExactScalar(1));
+}
+
 TEST(Arrangement, SelfIntersectingOperandsMeanTheirSelfUnion) {
   const Mesh a = read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectA.obj"));
   const Mesh b = read_mesh(mesh_path("real/booleans/manifold_self_intersect/self_intersectB.obj"));
