@@ -154,8 +154,8 @@ class Arrangement {
   std::unordered_map<Id, std::vector<Constraint>> constraints_;
   // Edge crossings by the edge's corners (smaller first) and the triangle whose plane it crosses.
   std::unordered_map<std::array<Id, 3>, Crossing, CornerKeyHash> crossings_;
-  DisjointSets coplanar_{0};  // overlapping coplanar triangles, triangulated together
-  std::vector<char> in_group_;
+  // Pairs of overlapping coplanar triangles: their sets are triangulated together.
+  std::vector<std::pair<Id, Id>> coplanar_pairs_;
   std::vector<Piece> pieces_;
   std::vector<Winding> front_;  // winding numbers in front of each piece
 };
@@ -168,8 +168,7 @@ Arrangement::Arrangement(const std::vector<ArrangementOperand>& operands, Arrang
   if (stop_when_nothing_meets && report_.meeting_pairs == 0) return;  // no pieces: selects nothing
   cut();
   // Only the pieces and their points are needed from here on.
-  release(triangles_, operand_, degenerate_, degenerate_operand_, constraints_, crossings_, in_group_);
-  coplanar_ = DisjointSets(0);
+  release(triangles_, operand_, degenerate_, degenerate_operand_, constraints_, crossings_, coplanar_pairs_);
   label();
 }
 
@@ -238,9 +237,6 @@ void Arrangement::find_contacts() {
   }
   // Each pair is met once, by either thread: sorted, they are handled in the same order every run.
   for (auto* list : {&meeting, &undecided}) std::sort(list->begin(), list->end());
-  // Made once the box search has given its memory back.
-  coplanar_ = DisjointSets(triangles_.size());
-  in_group_.assign(triangles_.size(), 0);
   for (const auto& [a, b] : undecided) {
     if (b >= proper) {
       meet_degenerate(static_cast<Id>(b - proper), static_cast<Id>(a));
@@ -320,10 +316,7 @@ PlaneCut Arrangement::cut_by_plane(Id triangle, Id plane_triangle) {
 }
 
 void Arrangement::meet_triangles(Id a, Id b) {
-  auto group = [&] {
-    coplanar_.unite(a, b);
-    in_group_[a] = in_group_[b] = 1;
-  };
+  auto group = [&] { coplanar_pairs_.push_back({a, b}); };
   if (shared_corners(triangles_[a], triangles_[b]).count == 3) return group();
   const auto pa = corners_of(triangles_[a]);
   const auto pb = corners_of(triangles_[b]);
@@ -413,38 +406,59 @@ void Arrangement::meet_degenerate(Id degenerate, Id t) {
 }
 
 void Arrangement::cut() {
-  std::unordered_map<Id, std::vector<Id>> groups;  // by the group's representative
-  for (Id t = 0; t < triangles_.size(); ++t)
-    if (in_group_[t] || constraints_.count(t)) groups[coplanar_.find(t)].push_back(t);
+  // The triangles to cut, in order: those with constraints and those overlapping a coplanar one.
+  std::vector<Id> cut;
+  cut.reserve(constraints_.size() + 2 * coplanar_pairs_.size());
+  for (const auto& entry : constraints_) cut.push_back(entry.first);
+  for (const auto& [a, b] : coplanar_pairs_) cut.insert(cut.end(), {a, b});
+  std::sort(cut.begin(), cut.end());
+  cut.erase(std::unique(cut.begin(), cut.end()), cut.end());
+  report_.cut_faces = cut.size();
+  // Sets of overlapping coplanar triangles, over their positions in `cut`: a set's smallest
+  // position is its representative, so the groups come in the order of their smallest member
+  // (the output does not depend on hashing) with their members in increasing order.
+  auto position = [&](Id t) { return static_cast<Id>(std::lower_bound(cut.begin(), cut.end(), t) - cut.begin()); };
+  DisjointSets coplanar(cut.size());
+  for (const auto& [a, b] : coplanar_pairs_) coplanar.unite(position(a), position(b));
+  std::vector<std::vector<Id>> groups;
+  {
+    std::vector<Id> group_of(cut.size(), kNone);
+    for (Id k = 0; k < cut.size(); ++k) {
+      Id& group = group_of[coplanar.find(k)];
+      if (group == kNone) {
+        group = static_cast<Id>(groups.size());
+        groups.emplace_back();
+      }
+      groups[group].push_back(cut[k]);
+    }
+  }
   // Pieces of coplanar groups can coincide (one per overlapping face): merged into one piece with
   // the sum of their winding changes.
   CoincidentPieces coincident;
-  // Groups in the order of their smallest member, so that the output does not depend on hashing.
-  std::vector<const std::vector<Id>*> ordered;
-  for (const auto& group : groups) ordered.push_back(&group.second);
-  std::sort(ordered.begin(), ordered.end(), [](const auto* x, const auto* y) { return x->front() < y->front(); });
-  for (const auto* members : ordered) {
-    if (members->size() > 1) ++report_.coplanar_groups;
-    triangulate_group(*members, members->size() > 1 ? &coincident : nullptr);
+  for (const std::vector<Id>& members : groups) {
+    if (members.size() > 1) ++report_.coplanar_groups;
+    triangulate_group(members, members.size() > 1 ? &coincident : nullptr);
   }
   report_.constructed_points = table_.size() - input_points_;
+  // The points are all made: their index is freed before the pieces are.
+  table_.release_index();
   // Coincident copies that cancel (back-to-back faces) bound nothing.
   std::vector<Piece> cut_pieces = std::move(pieces_);
   cut_pieces.erase(std::remove_if(cut_pieces.begin(), cut_pieces.end(),
                                   [](const Piece& p) { return p.delta[0] == 0 && p.delta[1] == 0; }),
                    cut_pieces.end());
   // Every other triangle is a piece as it is, ahead of the cut ones; the pieces are made at their size.
-  std::vector<char> cut(triangles_.size(), 0);
-  for (const auto& group : groups)
-    for (Id t : group.second) cut[t] = 1;
-  report_.cut_faces = static_cast<size_t>(std::count(cut.begin(), cut.end(), 1));
   pieces_ = std::vector<Piece>();
-  pieces_.reserve(triangles_.size() - report_.cut_faces + cut_pieces.size());
-  for (Id t = 0; t < triangles_.size(); ++t)
-    if (!cut[t]) pieces_.push_back({triangles_[t], unit_winding(operand_[t]), t});
+  pieces_.reserve(triangles_.size() - cut.size() + cut_pieces.size());
+  size_t next_cut = 0;
+  for (Id t = 0; t < triangles_.size(); ++t) {
+    if (next_cut < cut.size() && cut[next_cut] == t) {
+      ++next_cut;
+      continue;
+    }
+    pieces_.push_back({triangles_[t], unit_winding(operand_[t]), t});
+  }
   pieces_.insert(pieces_.end(), cut_pieces.begin(), cut_pieces.end());
-  // The points are all made: their index is no longer needed.
-  table_.release_index();
 }
 
 void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident) {
