@@ -46,52 +46,75 @@ struct Piece {
   Id plane;  // the input triangle whose plane holds it: pieces with the same one are coplanar
 };
 
-// The triangles around each point (compressed rows), of triangles given by corners_of(t).
-struct Star {
-  std::vector<Id> offset, triangle;
-  template <class CornersOf>
-  Star(size_t num_triangles, size_t num_points, CornersOf corners_of) : offset(num_points + 1, 0) {
-    for (size_t t = 0; t < num_triangles; ++t)
-      for (Id v : corners_of(t)) ++offset[v + 1];
-    for (size_t v = 0; v < num_points; ++v) offset[v + 1] += offset[v];
-    triangle.resize(offset.back());
-    std::vector<Id> fill(offset.begin(), offset.end() - 1);
-    for (size_t t = 0; t < num_triangles; ++t)
-      for (Id v : corners_of(t)) triangle[fill[v]++] = static_cast<Id>(t);
-  }
+// One triangle's use of an edge, found at the edge's lower end.
+struct EdgeUse {
+  Id other;      // the edge's upper end
+  Id edge;       // 3 * triangle + e: edge e runs from corner e to the next
+  bool forward;  // whether the triangle runs it from the lower end to the upper
 };
 
-// The first edge whose uses, weighted by each triangle's winding change, do not cancel: a point
-// of a closed surface has its edges used as often one way as the other.
-template <class CornersOf, class DeltaOf>
-bool find_unbalanced_edge(const Star& star, CornersOf corners_of, DeltaOf delta_of, Id& from, Id& to, size_t& operand,
-                          int& excess) {
-  const size_t num_points = star.offset.size() - 1;
-  std::vector<std::pair<Id, Winding>> uses;
+// Calls visit(lower, uses, count) for each edge of the triangles corners_of(0 .. n - 1), with
+// every triangle's use of it, until a visit returns false; returns whether none did. A triangle is
+// listed at its two lower corners only (compressed rows), so each edge is found once, at its lower
+// end, from two entries a triangle.
+template <class CornersOf, class Visit>
+bool for_each_edge(size_t num_triangles, size_t num_points, CornersOf corners_of, Visit visit) {
+  auto lower_corners = [&](size_t t) {
+    const Corners& c = corners_of(t);
+    const int top = c[0] > c[1] ? (c[0] > c[2] ? 0 : 2) : (c[1] > c[2] ? 1 : 2);
+    return std::array<Id, 2>{c[(top + 1) % 3], c[(top + 2) % 3]};
+  };
+  std::vector<Id> offset(num_points + 1, 0), listed(2 * num_triangles);
+  for (size_t t = 0; t < num_triangles; ++t)
+    for (Id v : lower_corners(t)) ++offset[v + 1];
+  for (size_t v = 0; v < num_points; ++v) offset[v + 1] += offset[v];
+  {
+    std::vector<Id> fill(offset.begin(), offset.end() - 1);
+    for (size_t t = 0; t < num_triangles; ++t)
+      for (Id v : lower_corners(t)) listed[fill[v]++] = static_cast<Id>(t);
+  }
+  std::vector<EdgeUse> uses;
   for (Id a = 0; a < num_points; ++a) {
     uses.clear();
-    for (Id k = star.offset[a]; k < star.offset[a + 1]; ++k) {
-      const Id t = star.triangle[k];
+    for (Id k = offset[a]; k < offset[a + 1]; ++k) {
+      const Id t = listed[k];
       const Corners& c = corners_of(t);
       const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
       const Id next = c[(at + 1) % 3], previous = c[(at + 2) % 3];
-      if (next > a) uses.push_back({next, delta_of(t)});
-      if (previous > a) uses.push_back({previous, times(-1, delta_of(t))});
+      if (next > a) uses.push_back({next, 3 * t + at, true});
+      if (previous > a) uses.push_back({previous, 3 * t + (at + 2) % 3, false});
     }
-    std::sort(uses.begin(), uses.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
-    for (size_t i = 0; i < uses.size();) {
-      Winding sum{0, 0};
-      size_t j = i;
-      for (; j < uses.size() && uses[j].first == uses[i].first; ++j) sum = sum + uses[j].second;
-      for (size_t o = 0; o < 2; ++o)
-        if (sum[o] != 0) {
-          from = a, to = uses[i].first, operand = o, excess = sum[o];
-          return true;
-        }
-      i = j;
+    std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) { return x.other < y.other; });
+    for (size_t i = 0, j = 0; i < uses.size(); i = j) {
+      while (j < uses.size() && uses[j].other == uses[i].other) ++j;
+      if (!visit(a, &uses[i], j - i)) return false;
     }
   }
-  return false;
+  return true;
+}
+
+// An edge's uses weighted by each triangle's winding change: zero at every edge of a closed surface,
+// which uses its edges as often one way as the other.
+template <class DeltaOf>
+Winding excess_of(const EdgeUse* uses, size_t count, DeltaOf delta_of) {
+  Winding sum{0, 0};
+  for (size_t k = 0; k < count; ++k) sum = sum + times(uses[k].forward ? 1 : -1, delta_of(uses[k].edge / 3));
+  return sum;
+}
+
+// The first edge whose uses, weighted by each triangle's winding change, do not cancel.
+template <class CornersOf, class DeltaOf>
+bool find_unbalanced_edge(size_t num_triangles, size_t num_points, CornersOf corners_of, DeltaOf delta_of, Id& from,
+                          Id& to, size_t& operand, int& excess) {
+  return !for_each_edge(num_triangles, num_points, corners_of, [&](Id lower, const EdgeUse* uses, size_t count) {
+    const Winding sum = excess_of(uses, count, delta_of);
+    for (size_t o = 0; o < 2; ++o)
+      if (sum[o] != 0) {
+        from = lower, to = uses[0].other, operand = o, excess = sum[o];
+        return false;
+      }
+    return true;
+  });
 }
 
 // The winding numbers in front of each piece: propagated across the pieces around each edge, sorted

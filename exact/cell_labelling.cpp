@@ -70,9 +70,10 @@ Winding seed_winding(const std::vector<Piece>& pieces, const PointTable& table, 
 // 3 * t + e names it). Where exactly two pieces meet, running opposite ways with the same winding
 // change, the cell in front does not change across the edge: across[3t+e] is the other piece's
 // edge, and the labelling steps over it without sorting. Where more meet (where surfaces cross),
-// across[3t+e] is 3 * pieces + g for the g-th such edge, whose pieces are listed to be sorted
+// across[3t+e] is crossing_base + g for the g-th such edge, whose pieces are listed to be sorted
 // about it.
 struct EdgeUses {
+  Id crossing_base = 0;  // 3 * pieces
   std::vector<Id> across;
   std::vector<Id> crossing_offset{0};
   std::vector<std::pair<Id, bool>> crossing_pieces;  // a piece, and whether it runs from the lower end
@@ -81,66 +82,33 @@ struct EdgeUses {
 // Throws when an edge's uses, weighted by the winding changes, do not cancel: the arrangement of
 // closed surfaces would be open there.
 EdgeUses edge_uses(const std::vector<Piece>& pieces, size_t num_points) {
-  if (4 * pieces.size() >= kNoPoint) throw std::length_error("too many pieces in the arrangement");
-  // Each edge is found at its lower end, so a piece is listed at its lowest and middle corners
-  // only: two entries a piece where a full star takes three.
-  auto lower_corners = [&](size_t t) {
-    const Corners& c = pieces[t].v;
-    const int top = c[0] > c[1] ? (c[0] > c[2] ? 0 : 2) : (c[1] > c[2] ? 1 : 2);
-    return std::array<Id, 2>{c[(top + 1) % 3], c[(top + 2) % 3]};
-  };
-  std::vector<Id> offset(num_points + 1, 0), listed(2 * pieces.size());
-  for (size_t t = 0; t < pieces.size(); ++t)
-    for (Id v : lower_corners(t)) ++offset[v + 1];
-  for (size_t v = 0; v < num_points; ++v) offset[v + 1] += offset[v];
-  {
-    std::vector<Id> fill(offset.begin(), offset.end() - 1);
-    for (size_t t = 0; t < pieces.size(); ++t)
-      for (Id v : lower_corners(t)) listed[fill[v]++] = static_cast<Id>(t);
-  }
-  struct Use {
-    Id other;  // the edge's other end, above this one
-    Id edge;   // 3 * piece + edge
-    bool forward;
-  };
-  const Id crossing_base = static_cast<Id>(3 * pieces.size());
+  // across holds 3 * pieces edges and then at most one crossing edge for every two of them.
+  if (3 * pieces.size() + 3 * pieces.size() / 2 >= kNoPoint)
+    throw std::length_error("too many pieces in the arrangement");
   EdgeUses result;
+  result.crossing_base = static_cast<Id>(3 * pieces.size());
   result.across.resize(3 * pieces.size());
-  std::vector<Use> uses;
-  for (Id a = 0; a < num_points; ++a) {
-    uses.clear();
-    for (Id k = offset[a]; k < offset[a + 1]; ++k) {
-      const Id t = listed[k];
-      const Corners& c = pieces[t].v;
-      const int at = c[0] == a ? 0 : c[1] == a ? 1 : 2;
-      const Id next = c[(at + 1) % 3], previous = c[(at + 2) % 3];
-      if (next > a) uses.push_back({next, 3 * t + at, true});
-      if (previous > a) uses.push_back({previous, 3 * t + (at + 2) % 3, false});
+  auto corners_of = [&](size_t t) -> const Corners& { return pieces[t].v; };
+  auto delta_of = [&](Id t) { return pieces[t].delta; };
+  for_each_edge(pieces.size(), num_points, corners_of, [&](Id, const EdgeUse* uses, size_t count) {
+    const Winding excess = excess_of(uses, count, delta_of);
+    if (excess[0] != 0 || excess[1] != 0)
+      throw std::logic_error("the arrangement of closed surfaces is open at an edge (a bug in its cutting)");
+    // Two uses that cancel running opposite ways have the same winding change (a merged piece's
+    // change may be negative: two running the same way can cancel too, and are sorted).
+    if (count == 2 && uses[0].forward != uses[1].forward) {
+      result.across[uses[0].edge] = uses[1].edge;
+      result.across[uses[1].edge] = uses[0].edge;
+      return true;
     }
-    std::sort(uses.begin(), uses.end(), [](const Use& x, const Use& y) { return x.other < y.other; });
-    for (size_t i = 0; i < uses.size();) {
-      size_t j = i;
-      Winding sum{0, 0};
-      for (; j < uses.size() && uses[j].other == uses[i].other; ++j)
-        sum = sum + times(uses[j].forward ? 1 : -1, pieces[uses[j].edge / 3].delta);
-      if (sum[0] != 0 || sum[1] != 0)
-        throw std::logic_error("the arrangement of closed surfaces is open at an edge (a bug in its cutting)");
-      // Two uses that cancel running opposite ways have the same winding change (a merged piece's
-      // change may be negative: two running the same way can cancel too, and are sorted).
-      if (j - i == 2 && uses[i].forward != uses[i + 1].forward) {
-        result.across[uses[i].edge] = uses[i + 1].edge;
-        result.across[uses[i + 1].edge] = uses[i].edge;
-      } else {
-        const Id g = static_cast<Id>(result.crossing_offset.size() - 1);
-        for (size_t k = i; k < j; ++k) {
-          result.across[uses[k].edge] = crossing_base + g;
-          result.crossing_pieces.push_back({uses[k].edge / 3, uses[k].forward});
-        }
-        result.crossing_offset.push_back(static_cast<Id>(result.crossing_pieces.size()));
-      }
-      i = j;
+    const Id g = static_cast<Id>(result.crossing_offset.size() - 1);
+    for (size_t k = 0; k < count; ++k) {
+      result.across[uses[k].edge] = result.crossing_base + g;
+      result.crossing_pieces.push_back({uses[k].edge / 3, uses[k].forward});
     }
-  }
+    result.crossing_offset.push_back(static_cast<Id>(result.crossing_pieces.size()));
+    return true;
+  });
   return result;
 }
 
@@ -148,7 +116,6 @@ EdgeUses edge_uses(const std::vector<Piece>& pieces, size_t num_points) {
 
 std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTable& table, size_t& components) {
   const EdgeUses edges = edge_uses(pieces, table.size());
-  const Id crossing_base = static_cast<Id>(3 * pieces.size());
   std::vector<Winding> in_front(pieces.size(), {0, 0});
   std::vector<char> known(pieces.size(), 0);
 
@@ -166,7 +133,7 @@ std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTa
       queue.pop_front();
       for (int e = 0; e < 3; ++e) {
         const Id across = edges.across[3 * t + e];
-        if (across < crossing_base) {
+        if (across < edges.crossing_base) {
           const Id q = across / 3;
           if (!known[q]) {
             in_front[q] = in_front[t];
@@ -180,7 +147,7 @@ std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTa
         const Id a = pieces[t].v[e], b = pieces[t].v[(e + 1) % 3];
         around.clear();
         bool all_known = true;
-        const Id g = across - crossing_base;
+        const Id g = across - edges.crossing_base;
         for (Id k = edges.crossing_offset[g]; k < edges.crossing_offset[g + 1]; ++k) {
           const auto [q, from_lower] = edges.crossing_pieces[k];
           around.push_back({q, from_lower == (a < b)});  // whether q runs a -> b

@@ -659,8 +659,7 @@ bool find_open_edge(const std::vector<ArrangementOperand>& operands, OpenEdge& o
   Id from, to;
   auto unit = [&](Id t) { return unit_winding(operand[t]); };
   auto corners_of = [&](size_t t) -> const Corners& { return triangles[t]; };
-  if (!find_unbalanced_edge(Star(triangles.size(), table.size(), corners_of), corners_of, unit, from, to, open.operand,
-                            open.excess))
+  if (!find_unbalanced_edge(triangles.size(), table.size(), corners_of, unit, from, to, open.operand, open.excess))
     return false;
   open.from = table.point(from);
   open.to = table.point(to);
