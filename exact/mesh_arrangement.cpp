@@ -122,7 +122,7 @@ class Arrangement {
   PlaneCut cut_by_plane(Id triangle, Id plane_triangle);
   void meet_degenerate(Id degenerate, Id t);
   void cut();
-  void triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident);
+  void triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident, std::vector<Piece>& out);
   void label();
 
   const std::array<const Point*, 3> corners_of(const Corners& c) const {
@@ -212,6 +212,9 @@ void Arrangement::find_contacts() {
   };
   std::vector<Found> found;
   found.reserve(2);
+  // The box search needs no point index: it is freed, so that the search's tree can take its
+  // memory, and rebuilt for the first point the contacts construct.
+  table_.release_index();
   auto box = [&](size_t t) { return box_of(t < proper ? triangles_[t] : degenerate_[t - proper], origin); };
   for_each_overlapping_box_pair(proper + degenerate_.size(), box, [&] {
     Found* out = &found.emplace_back();
@@ -230,6 +233,10 @@ void Arrangement::find_contacts() {
         out->meeting.push_back({a, b});
     };
   });
+  // The pieces' array is taken now, where the search's tree was, before the contacts' many small
+  // allocations split that memory up: a large input has few cut triangles, and the room for an
+  // eighth more pieces than triangles holds their pieces.
+  pieces_.reserve(proper + proper / 8);
   std::vector<std::pair<size_t, size_t>> meeting, undecided;
   for (const Found& f : found) {
     meeting.insert(meeting.end(), f.meeting.begin(), f.meeting.end());
@@ -435,20 +442,19 @@ void Arrangement::cut() {
   // Pieces of coplanar groups can coincide (one per overlapping face): merged into one piece with
   // the sum of their winding changes.
   CoincidentPieces coincident;
+  std::vector<Piece> cut_pieces;
   for (const std::vector<Id>& members : groups) {
     if (members.size() > 1) ++report_.coplanar_groups;
-    triangulate_group(members, members.size() > 1 ? &coincident : nullptr);
+    triangulate_group(members, members.size() > 1 ? &coincident : nullptr, cut_pieces);
   }
   report_.constructed_points = table_.size() - input_points_;
   // The points are all made: their index is freed before the pieces are.
   table_.release_index();
   // Coincident copies that cancel (back-to-back faces) bound nothing.
-  std::vector<Piece> cut_pieces = std::move(pieces_);
   cut_pieces.erase(std::remove_if(cut_pieces.begin(), cut_pieces.end(),
                                   [](const Piece& p) { return p.delta[0] == 0 && p.delta[1] == 0; }),
                    cut_pieces.end());
-  // Every other triangle is a piece as it is, ahead of the cut ones; the pieces are made at their size.
-  pieces_ = std::vector<Piece>();
+  // Every other triangle is a piece as it is, ahead of the cut ones.
   pieces_.reserve(triangles_.size() - cut.size() + cut_pieces.size());
   size_t next_cut = 0;
   for (Id t = 0; t < triangles_.size(); ++t) {
@@ -461,7 +467,8 @@ void Arrangement::cut() {
   pieces_.insert(pieces_.end(), cut_pieces.begin(), cut_pieces.end());
 }
 
-void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident) {
+void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident,
+                                    std::vector<Piece>& out) {
   // Projected along the axis the plane's normal is largest on (exactly non-zero there), with the
   // other two axes in cyclic order, so that a triangle's 2D orientation is its normal's sign there.
   const auto p = corners_of(triangles_[members.front()]);
@@ -602,20 +609,20 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
       const Corners v = facing == CGAL::POSITIVE ? ccw : Corners{ccw[0], ccw[2], ccw[1]};
       const int o = operand_[members[m]];
       if (!coincident) {
-        pieces_.push_back({v, unit_winding(o), members.front()});
+        out.push_back({v, unit_winding(o), members.front()});
         continue;
       }
       std::array<Id, 3> key = v;
       std::sort(key.begin(), key.end());
-      const auto [it, inserted] = coincident->emplace(key, static_cast<Id>(pieces_.size()));
+      const auto [it, inserted] = coincident->emplace(key, static_cast<Id>(out.size()));
       if (inserted) {
-        pieces_.push_back({v, unit_winding(o), members.front()});
+        out.push_back({v, unit_winding(o), members.front()});
         continue;
       }
       // The same corners: the same orientation if v is a rotation of the piece's corners.
-      const Corners& w = pieces_[it->second].v;
+      const Corners& w = out[it->second].v;
       const int at = w[0] == v[0] ? 0 : w[1] == v[0] ? 1 : 2;
-      Winding& delta = pieces_[it->second].delta;
+      Winding& delta = out[it->second].delta;
       delta[o] = checked_winding(delta[o] + (w[(at + 1) % 3] == v[1] ? 1 : -1));
     }
   }

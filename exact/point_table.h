@@ -92,7 +92,10 @@ class PointTable {
  private:
   // `lasting`: where the key's doubles stay, if they do.
   PointId find_or_add(const Doubles& key, bool is_double, const Point* p, const Vec3* lasting) {
-    if (2 * (keys_.size() + 1) > slots_.size()) grow_slots(2 * (keys_.size() + 1));
+    // Growing doubles the slots; an index rebuilt after release_index is sized as reserve sizes it,
+    // with room for an eighth more points.
+    if (2 * (keys_.size() + 1) > slots_.size())
+      grow_slots(slots_.empty() ? keys_.size() + keys_.size() / 8 + 1 : 2 * (keys_.size() + 1));
     const size_t mask = slots_.size() - 1;
     for (size_t s = hash_of(key) & mask;; s = (s + 1) & mask) {
       const PointId i = slots_[s];
