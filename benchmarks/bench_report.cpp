@@ -67,7 +67,8 @@ const Family kFamilies[] = {
      "(3.4, headless) is timed on applying the modifier; its output, as Blender stores it (float32 coordinates, "
      "polygons), is checked by meshpro's exact checks (notes). Manifold also works on float32 coordinates. The "
      "notes of meshpro's booleans, crops and hole fills say what the operation held at its peak (what its process "
-     "grew by, plus the inputs the pipeline keeps meanwhile) against the double meshes of its inputs and output."},
+     "grew by, its program's code aside, plus the inputs the pipeline keeps meanwhile) against the double meshes of "
+     "its inputs and output."},
     {"Voxel operations", "voxel",
      "The voxel union: both meshes to narrow-band level sets, their union, the isosurface back to a mesh."},
 };

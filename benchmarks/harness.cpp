@@ -1,6 +1,7 @@
 #include "harness.h"
 
 #include <malloc.h>
+#include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -64,6 +65,27 @@ size_t status_kilobytes(const char* field) {
     if (line.rfind(field, 0) == 0) return std::strtoull(line.c_str() + std::strlen(field), nullptr, 10);
   return 0;
 }
+// Maps every page of the program's files (its code and its libraries') into the process, before
+// the case starts. A forked child does not inherit its parent's mappings of them: it faults in
+// the code it runs, which counted as the operation's memory (4 MB for an exact boolean, 16 times
+// the double meshes of two 1,280-face spheres) though it is the same shared code for every input.
+// With the files mapped, the child's resident set grows by what the case allocates.
+void map_program_files() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    unsigned long from = 0, to = 0;
+    if (std::sscanf(line.c_str(), "%lx-%lx", &from, &to) != 2) continue;
+    const size_t path = line.find('/');
+    if (path == std::string::npos) continue;  // anonymous: the heap, stacks
+    ::madvise(reinterpret_cast<void*>(from), to - from, MADV_POPULATE_READ);
+  }
+}
+size_t minor_faults() {
+  struct rusage usage;
+  ::getrusage(RUSAGE_SELF, &usage);
+  return static_cast<size_t>(usage.ru_minflt);
+}
 }  // namespace
 
 void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
@@ -79,7 +101,11 @@ void measure(const Options& options, const std::string& operation, const std::st
   const pid_t pid = ::fork();
   if (pid == 0) {
     ::close(fds[0]);
-    const size_t start_kb = status_kilobytes("VmRSS:");
+    // The program's files, mapped before the case, are not the case's memory, nor their faults its faults.
+    const size_t unmapped_kb = status_kilobytes("VmRSS:"), unmapped_faults = minor_faults();
+    map_program_files();
+    const size_t start_kb = status_kilobytes("VmRSS:"), program_files_kb = start_kb - unmapped_kb,
+                 program_files_faults = minor_faults() - unmapped_faults;
     std::vector<Sample> samples;
     try {
       for (int r = 0; r < options.repetitions; ++r) samples.push_back(run());
@@ -92,8 +118,9 @@ void measure(const Options& options, const std::string& operation, const std::st
     const size_t peak_kb = status_kilobytes("VmHWM:");
     char line[200];
     const size_t held_kb = (peak_kb > start_kb ? peak_kb - start_kb : 0) + median.held_bytes / 1024;
-    const int n = std::snprintf(line, sizeof line, "%.9g %zu %.9g %zu %zu %zu\n", median.seconds, median.output_faces,
-                                median.quality, median.input_bytes, held_kb, median.double_mesh_bytes);
+    const int n = std::snprintf(line, sizeof line, "%.9g %zu %.9g %zu %zu %zu %zu %zu\n", median.seconds,
+                                median.output_faces, median.quality, median.input_bytes, held_kb,
+                                median.double_mesh_bytes, program_files_kb, program_files_faults);
     if (::write(fds[1], line, static_cast<size_t>(n)) != n) ::_exit(4);
     ::_exit(0);
   }
@@ -107,13 +134,14 @@ void measure(const Options& options, const std::string& operation, const std::st
   struct rusage usage;
   ::wait4(pid, &status, 0, &usage);
   double seconds = 0, quality = -1;
-  size_t faces = 0, bytes = 0, held_kb = 0, mesh_bytes = 0;
+  size_t faces = 0, bytes = 0, held_kb = 0, mesh_bytes = 0, program_files_kb = 0, program_files_faults = 0;
   std::string verdict = "ok";
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
-      std::sscanf(reply.c_str(), "%lf %zu %lf %zu %zu %zu", &seconds, &faces, &quality, &bytes, &held_kb,
-                  &mesh_bytes) != 6)
+      std::sscanf(reply.c_str(), "%lf %zu %lf %zu %zu %zu %zu %zu", &seconds, &faces, &quality, &bytes, &held_kb,
+                  &mesh_bytes, &program_files_kb, &program_files_faults) != 8)
     verdict = WIFSIGNALED(status) ? "crashed" : "failed";
-  const double peak_mb = usage.ru_maxrss / 1024.0;  // kilobytes on Linux
+  const double peak_mb = (usage.ru_maxrss - static_cast<long>(program_files_kb)) / 1024.0;  // kilobytes on Linux
+  const long faults = usage.ru_minflt - static_cast<long>(program_files_faults);
   std::printf("  %-28s %-22s %-9s %10.4f s %8.1f MB  %s\n", operation.c_str(), input.c_str(), tool.c_str(), seconds,
               peak_mb, verdict.c_str());
   std::fflush(stdout);
@@ -122,7 +150,7 @@ void measure(const Options& options, const std::string& operation, const std::st
     csv << operation << ',' << input << ',' << input_faces << ',' << tool << ',' << seconds << ',' << peak_mb << ','
         << faces << ',' << options.repetitions << ',' << verdict << ',';
     if (quality >= 0) csv << quality;
-    csv << ",," << bytes << ',' << usage.ru_minflt / std::max(1, options.repetitions) << ',';
+    csv << ",," << bytes << ',' << faults / std::max(1, options.repetitions) << ',';
     if (mesh_bytes > 0)
       csv << held_kb / 1024.0 << ',' << mesh_bytes / (1024.0 * 1024.0);
     else

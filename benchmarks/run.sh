@@ -152,7 +152,7 @@ mode=full
   echo
   sed 's/^/- /' "$run_info"
   echo "- machine: $(nproc) cores, $(awk '/MemTotal/ { printf "%.0f GiB", $2 / 1048576 }' /proc/meminfo), $(sed -n 's/^model name\s*: //p' /proc/cpuinfo | head -1)"
-  echo "- mode: $mode; medians of $reps runs, each case in its own process (peak MB is that process's, input included)"
+  echo "- mode: $mode; medians of $reps runs, each case in its own process (peak MB is that process's, input included, the program's own code not: benchmarks/README.md)"
   echo
   "$bin/benchmarks/bench_report" "$csv" "$notes" --plots "$report/plots"
 } > "$report/RESULTS.md"
