@@ -32,6 +32,9 @@ void print_info(const Mesh& mesh, std::ostream& out, const BuildReport* input_re
   if (input_repairs && input_repairs->any_repair())
     out << "as read: " << input_repairs->summary()
         << " (the file as given; every count below is after these repairs)\n";
+  if (input_repairs && input_repairs->kept_coincident_vertices)
+    out << "coincident vertices: " << input_repairs->kept_coincident_vertices
+        << " kept apart (the file is a closed manifold with them apart: the surface touches itself there)\n";
   out << "vertices: " << r.vertices << " (isolated: " << r.isolated_vertices << ")\n";
   out << "edges: " << r.edges << " (boundary: " << r.boundary_edges << ")\n";
   out << "faces: " << r.faces;
@@ -125,7 +128,8 @@ void print_info_json(const Mesh& mesh, std::ostream& out, const BuildReport* inp
         << ", \"dropped_duplicate_faces\": " << b.dropped_duplicate_faces << ", \"flipped_faces\": " << b.flipped_faces
         << ", \"cut_nonorientable_edges\": " << b.cut_nonorientable_edges
         << ", \"split_nonmanifold_edges\": " << b.split_nonmanifold_edges
-        << ", \"split_nonmanifold_vertices\": " << b.split_nonmanifold_vertices << "}";
+        << ", \"split_nonmanifold_vertices\": " << b.split_nonmanifold_vertices << "}"
+        << ", \"kept_coincident_vertices\": " << b.kept_coincident_vertices;
   }
   out << "}\n";
   out.precision(old_precision);

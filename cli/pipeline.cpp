@@ -246,6 +246,10 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
     log_line(context, "", "read " + inv.input + ": " + elapsed_text(t0) + " -> " + mesh_counts(context.mesh));
     if (context.input_repairs.any_repair())
       log_line(context, "", inv.input + ": repaired: " + context.input_repairs.summary());
+    if (const size_t kept = context.input_repairs.kept_coincident_vertices)
+      log_line(context, "",
+               inv.input + ": " + std::to_string(kept) +
+                   " coincident vertices kept apart: the triangles are a closed manifold with them apart");
     load_file_arguments(inv);
     run_steps(context, inv.steps);
     t0 = std::chrono::steady_clock::now();

@@ -227,12 +227,19 @@ class MeshFromSoup {
         if (failure) std::rethrow_exception(failure);
       } else {
         weld_duplicate_points();
-        if (report.merged_duplicate_vertices == 0)
+        if (report.merged_duplicate_vertices == 0) {
           direct = Mesh::build_oriented_manifold(mesh.positions_, soup.face_offsets, soup.face_vertices,
                                                  /*closed=*/false);
+        } else if (every_vertex_in_three_corners()) {
+          std::vector<Vec3> points = soup.points;
+          direct = Mesh::build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, /*closed=*/true);
+        }
       }
-      if (direct && report.merged_duplicate_vertices == 0) {
-        if (report_out) *report_out = report;
+      // Points merged, a closed manifold as given is kept as given (see kept_coincident_vertices).
+      if (direct && (report.merged_duplicate_vertices == 0 || direct->is_closed())) {
+        BuildReport as_given;
+        as_given.kept_coincident_vertices = report.merged_duplicate_vertices;
+        if (report_out) *report_out = as_given;
         return std::move(*direct);
       }
     } else {
@@ -266,6 +273,17 @@ class MeshFromSoup {
   void check_points_finite() const {
     for (size_t i = 0; i < soup.points.size(); ++i)
       if (!is_finite(soup.points[i])) throw InputError("vertex " + std::to_string(i) + " has a non-finite coordinate");
+  }
+
+  // Whether every vertex a triangle uses is a corner of at least three, as in any closed triangle
+  // mesh: a cheap test that rules out a soup of separate triangles before building it as given.
+  bool every_vertex_in_three_corners() const {
+    std::vector<uint8_t> uses(soup.points.size(), 0);
+    for (const uint32_t v : soup.face_vertices) {
+      if (v >= uses.size()) return false;  // the steps below name the face
+      if (uses[v] < 3) ++uses[v];
+    }
+    return std::none_of(uses.begin(), uses.end(), [](uint8_t n) { return n == 1 || n == 2; });
   }
 
   // Merges exact-duplicate points (the first occurrence wins, so order is kept).

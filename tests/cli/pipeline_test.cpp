@@ -252,6 +252,15 @@ TEST(ExactPipeline, CubesTouchingAlongAnEdgeInOneFileUniteWithABoxAcrossTheEdge)
   ASSERT_EQ(exact.code, 0) << exact.err;
   EXPECT_NE(exact.out.find("closed: yes"), std::string::npos) << exact.out;
   EXPECT_NE(exact.out.find("volume: 2.06\n"), std::string::npos) << exact.out;  // two cubes and 2 x 0.1 x 0.5 x 0.6
+  // Read back, the result is the closed solid it was written as, with a copy of each point along
+  // the pinch for each fan: merging the copies would make edges of four faces, split open.
+  const Outcome back = run({temp("u.off"), temp("u_back.off"), "-info"});
+  ASSERT_EQ(back.code, 0) << back.err;
+  EXPECT_NE(back.out.find("coincident vertices: "), std::string::npos) << back.out;
+  EXPECT_EQ(back.out.find("as read:"), std::string::npos) << back.out;
+  EXPECT_NE(back.out.find("closed: yes\n"), std::string::npos) << back.out;
+  EXPECT_NE(back.out.find("manifold: yes\n"), std::string::npos) << back.out;
+  EXPECT_NE(back.out.find("volume: 2.06\n"), std::string::npos) << back.out;
 }
 
 TEST(Output, RefusesToOverwriteTheInput) {

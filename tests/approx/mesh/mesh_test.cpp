@@ -177,6 +177,19 @@ TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
 
 // Large soups weld their points on one thread while the other builds the mesh from the faces as
 // given; that mesh is kept only when no point merged.
+// The soup with a point of its own for every corner of every face, as STL stores it.
+PolygonSoup with_points_per_corner(const PolygonSoup& soup) {
+  PolygonSoup out;
+  for (size_t f = 0; f < soup.num_faces(); ++f) {
+    for (uint32_t c = soup.face_offsets[f]; c < soup.face_offsets[f + 1]; ++c) {
+      out.face_vertices.push_back(static_cast<uint32_t>(out.points.size()));
+      out.points.push_back(soup.points[soup.face_vertices[c]]);
+    }
+    out.close_face();
+  }
+  return out;
+}
+
 TEST(MeshBuild, LargeSoupsKeepTheDirectBuildOnlyWhenNoPointMerges) {
   const Mesh sphere = geodesic_sphere(81);  // 65612 vertices: above the size that overlaps the two
   ASSERT_GE(sphere.num_vertices(), size_t{1} << 16);
@@ -195,14 +208,7 @@ TEST(MeshBuild, LargeSoupsKeepTheDirectBuildOnlyWhenNoPointMerges) {
 
   // Every face with points of its own, as STL stores them: the faces alone build an open mesh of
   // separate triangles, which welding must replace by the closed sphere.
-  PolygonSoup unwelded;
-  for (size_t f = 0; f < clean.num_faces(); ++f) {
-    for (uint32_t c = clean.face_offsets[f]; c < clean.face_offsets[f + 1]; ++c) {
-      unwelded.face_vertices.push_back(static_cast<uint32_t>(unwelded.points.size()));
-      unwelded.points.push_back(clean.points[clean.face_vertices[c]]);
-    }
-    unwelded.close_face();
-  }
+  const PolygonSoup unwelded = with_points_per_corner(clean);
   BuildReport welded_report;
   const Mesh welded = Mesh::from_soup(unwelded, &welded_report);
   EXPECT_EQ(welded_report.merged_duplicate_vertices, unwelded.points.size() - sphere.num_vertices());
@@ -214,6 +220,64 @@ TEST(MeshBuild, LargeSoupsKeepTheDirectBuildOnlyWhenNoPointMerges) {
   ASSERT_EQ(back.face_vertices.size(), clean.face_vertices.size());
   for (size_t c = 0; c < back.face_vertices.size(); ++c)
     ASSERT_EQ(back.points[back.face_vertices[c]], clean.points[clean.face_vertices[c]]) << c;
+}
+
+// A unit cube of triangles offset by `at`, its points appended to `soup`.
+void add_triangulated_cube(PolygonSoup& soup, const Vec3& at) {
+  const PolygonSoup quads = box_grid(1).to_soup();
+  const uint32_t base = static_cast<uint32_t>(soup.points.size());
+  for (const Vec3& p : quads.points) soup.points.push_back(p + at);
+  for (size_t f = 0; f < quads.num_faces(); ++f) {
+    const uint32_t* q = &quads.face_vertices[quads.face_offsets[f]];
+    for (const uint32_t k : {1u, 2u}) {
+      soup.face_vertices.insert(soup.face_vertices.end(), {base + q[0], base + q[k], base + q[k + 1]});
+      soup.close_face();
+    }
+  }
+}
+
+// A solid touching itself, written as meshpro's booleans write it (a copy of each point for each
+// fan of faces), is closed as the file gives it: merging the copies would make edges of four faces,
+// whose splitting opens it. It is kept as given, and the copies are counted.
+TEST(MeshBuild, KeepsASolidTouchingItselfAsGivenWhenItsFacesAreClosedApart) {
+  PolygonSoup touching;  // two cubes sharing the edge x = y = 1
+  add_triangulated_cube(touching, {0, 0, 0});
+  add_triangulated_cube(touching, {1, 1, 0});
+  BuildReport report;
+  const Mesh kept = Mesh::from_soup(touching, &report);
+  EXPECT_TRUE(is_valid(kept));
+  EXPECT_FALSE(report.any_repair()) << report.summary();
+  EXPECT_EQ(report.kept_coincident_vertices, 2u);
+  EXPECT_EQ(kept.num_vertices(), touching.points.size());
+  EXPECT_TRUE(kept.is_closed());
+  EXPECT_EQ(count_components(kept), 2u);
+  EXPECT_NEAR(report_mesh(kept).volume, 2.0, 1e-12);
+
+  // The same cubes with a point of their own for every corner of every face (as STL stores them)
+  // are not closed as given: they are welded, as before.
+  const PolygonSoup unwelded = with_points_per_corner(touching);
+  BuildReport welded_report;
+  const Mesh welded = Mesh::from_soup(unwelded, &welded_report);
+  EXPECT_TRUE(is_valid(welded));
+  EXPECT_EQ(welded_report.kept_coincident_vertices, 0u);
+  EXPECT_EQ(welded_report.merged_duplicate_vertices, unwelded.points.size() - 14);
+  EXPECT_EQ(welded_report.split_nonmanifold_edges, 1u);
+
+  // A large soup takes the other path (the direct build beside the weld): a sphere and a cube
+  // touching it at one of its points, outside it.
+  const Mesh sphere = geodesic_sphere(81);
+  ASSERT_GE(sphere.num_vertices(), size_t{1} << 16);
+  PolygonSoup large = sphere.to_soup();
+  Index corner = 0;
+  while (sphere.position(corner).x <= 0 || sphere.position(corner).y <= 0 || sphere.position(corner).z <= 0) ++corner;
+  add_triangulated_cube(large, sphere.position(corner));  // every point of it but that one is farther out
+  BuildReport large_report;
+  const Mesh large_kept = Mesh::from_soup(large, &large_report);
+  EXPECT_TRUE(is_valid(large_kept));
+  EXPECT_FALSE(large_report.any_repair()) << large_report.summary();
+  EXPECT_EQ(large_report.kept_coincident_vertices, 1u);
+  EXPECT_EQ(large_kept.num_vertices(), large.points.size());
+  EXPECT_TRUE(large_kept.is_closed());
 }
 
 TEST(MeshBuild, KeepsFaceVertexOrder) {
