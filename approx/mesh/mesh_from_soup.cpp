@@ -203,7 +203,7 @@ class MeshFromSoup {
     // corner or names a vertex that does not exist, which the direct build refuses too: so on a
     // triangle soup it runs on the soup's faces. On a large soup it runs on a second thread while
     // the points are welded (two memory-bound passes that take about as long), and is kept if no
-    // point merged.
+    // point merged or if it is closed (see kept_coincident_vertices).
     const bool has_normals = soup.normals.size() == soup.points.size() && !soup.points.empty();
     if (!has_normals && soup.face_vertices.size() == 3 * soup.num_faces()) {
       std::optional<Mesh> direct;

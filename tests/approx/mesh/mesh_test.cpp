@@ -175,8 +175,6 @@ TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
   EXPECT_TRUE(refused(infinite));
 }
 
-// Large soups weld their points on one thread while the other builds the mesh from the faces as
-// given; that mesh is kept only when no point merged.
 // The soup with a point of its own for every corner of every face, as STL stores it.
 PolygonSoup with_points_per_corner(const PolygonSoup& soup) {
   PolygonSoup out;
@@ -190,7 +188,9 @@ PolygonSoup with_points_per_corner(const PolygonSoup& soup) {
   return out;
 }
 
-TEST(MeshBuild, LargeSoupsKeepTheDirectBuildOnlyWhenNoPointMerges) {
+// Large soups weld their points on one thread while the other builds the mesh from the faces as
+// given; that mesh is kept when no point merged (or, below, when it is closed as given).
+TEST(MeshBuild, LargeSoupsKeepTheDirectBuildWhenNoPointMerges) {
   const Mesh sphere = geodesic_sphere(81);  // 65612 vertices: above the size that overlaps the two
   ASSERT_GE(sphere.num_vertices(), size_t{1} << 16);
   const PolygonSoup clean = sphere.to_soup();
@@ -236,6 +236,19 @@ void add_triangulated_cube(PolygonSoup& soup, const Vec3& at) {
   }
 }
 
+// Builds `soup`, which must be a closed manifold as given with `copies` points coinciding with an
+// earlier one, and checks it was kept as given: every point its own vertex, nothing repaired.
+Mesh expect_kept_as_given(const PolygonSoup& soup, size_t copies) {
+  BuildReport report;
+  Mesh kept = Mesh::from_soup(soup, &report);
+  EXPECT_TRUE(is_valid(kept));
+  EXPECT_FALSE(report.any_repair()) << report.summary();
+  EXPECT_EQ(report.kept_coincident_vertices, copies);
+  EXPECT_EQ(kept.num_vertices(), soup.points.size());
+  EXPECT_TRUE(kept.is_closed());
+  return kept;
+}
+
 // A solid touching itself, written as meshpro's booleans write it (a copy of each point for each
 // fan of faces), is closed as the file gives it: merging the copies would make edges of four faces,
 // whose splitting opens it. It is kept as given, and the copies are counted.
@@ -243,13 +256,7 @@ TEST(MeshBuild, KeepsASolidTouchingItselfAsGivenWhenItsFacesAreClosedApart) {
   PolygonSoup touching;  // two cubes sharing the edge x = y = 1
   add_triangulated_cube(touching, {0, 0, 0});
   add_triangulated_cube(touching, {1, 1, 0});
-  BuildReport report;
-  const Mesh kept = Mesh::from_soup(touching, &report);
-  EXPECT_TRUE(is_valid(kept));
-  EXPECT_FALSE(report.any_repair()) << report.summary();
-  EXPECT_EQ(report.kept_coincident_vertices, 2u);
-  EXPECT_EQ(kept.num_vertices(), touching.points.size());
-  EXPECT_TRUE(kept.is_closed());
+  const Mesh kept = expect_kept_as_given(touching, 2);
   EXPECT_EQ(count_components(kept), 2u);
   EXPECT_NEAR(report_mesh(kept).volume, 2.0, 1e-12);
 
@@ -271,13 +278,7 @@ TEST(MeshBuild, KeepsASolidTouchingItselfAsGivenWhenItsFacesAreClosedApart) {
   Index corner = 0;
   while (sphere.position(corner).x <= 0 || sphere.position(corner).y <= 0 || sphere.position(corner).z <= 0) ++corner;
   add_triangulated_cube(large, sphere.position(corner));  // every point of it but that one is farther out
-  BuildReport large_report;
-  const Mesh large_kept = Mesh::from_soup(large, &large_report);
-  EXPECT_TRUE(is_valid(large_kept));
-  EXPECT_FALSE(large_report.any_repair()) << large_report.summary();
-  EXPECT_EQ(large_report.kept_coincident_vertices, 1u);
-  EXPECT_EQ(large_kept.num_vertices(), large.points.size());
-  EXPECT_TRUE(large_kept.is_closed());
+  expect_kept_as_given(large, 1);
 }
 
 TEST(MeshBuild, KeepsFaceVertexOrder) {
