@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <numeric>
 #include <unordered_set>
 #include <vector>
 
@@ -81,9 +82,15 @@ void remesh_patches(SurfaceMesh& sm, const std::vector<std::vector<SurfaceMesh::
         const auto o = sm.opposite(h);
         constrained[sm.edge(h)] = sm.is_border(o) || !in_patch(sm.face(o));
       }
-    PMP::isotropic_remeshing(
-        faces, sum / (last - first + 1), sm,
-        CGAL::parameters::number_of_iterations(5).edge_is_constrained_map(constrained).protect_constraints(true));
+    // Without projection onto the patch as it was: that is the faired surface the relaxation moves
+    // along anyway (a 53-edge hole in a sphere: the same largest distance from it, to 1e-4 of an
+    // edge, and the same smallest angle), and the projection's closest-point queries were half the
+    // remeshing's time.
+    PMP::isotropic_remeshing(faces, sum / (last - first + 1), sm,
+                             CGAL::parameters::number_of_iterations(5)
+                                 .edge_is_constrained_map(constrained)
+                                 .protect_constraints(true)
+                                 .do_project(false));
     first = last + 1;
   }
   sm.remove_property_map(constrained);
@@ -268,8 +275,8 @@ std::vector<char> faces_at_rims(const Mesh& mesh, const std::vector<char>& rim) 
 // Whether any face from `first_new` on crosses another face. The faces before it are the input's,
 // unchanged, so crossings among them are the input's own.
 bool new_faces_cross(const Mesh& mesh, size_t first_new) {
-  std::vector<char> added(mesh.num_faces(), 0);
-  std::fill(added.begin() + static_cast<std::ptrdiff_t>(first_new), added.end(), 1);
+  std::vector<Index> added(mesh.num_faces() - first_new);
+  std::iota(added.begin(), added.end(), static_cast<Index>(first_new));
   return !self_intersecting_face_pairs(mesh, added).empty();
 }
 

@@ -1,7 +1,6 @@
 #include "exact/self_intersections.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
@@ -9,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <numeric>
 #include <string>
 #include <unordered_map>
 #include <unordered_set>
@@ -23,7 +23,6 @@ namespace meshpro::exact {
 namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
-using Box = ContactBox;
 
 struct SoupTriangle {
   std::array<Index, 3> v;  // welded point ids: faces that share a point share its id
@@ -53,11 +52,11 @@ struct SuspectSlab {
 };
 constexpr size_t kMaxSlabs = 4;
 
-// The faces whose boxes may overlap a suspect face's box, flagged; all of them when that cannot be
+// The faces whose boxes may overlap a suspect face's box, in order; all of them when that cannot be
 // narrowed. The suspects go into a grid of cells as large as the largest suspect box, and a face is
-// kept when a cell its box covers holds one. Rounding moves few vertices, so the search then welds,
-// tests and boxes the faces near them instead of every face of the mesh.
-std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect) {
+// kept when a cell its box covers holds one. Rounding or a hole's patch changes few faces, so the
+// search then welds, tests and boxes the faces near them instead of every face of the mesh.
+std::vector<Index> faces_near(const Mesh& mesh, const std::vector<Index>& suspects) {
   // Boxes are made as they are needed, not stored: on a million faces with a few suspects an array
   // of them costs more than the whole search.
   const auto box_of = [&](Index f) {
@@ -71,16 +70,14 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
   const auto extent_of = [](const CGAL::Bbox_3& b) {
     return std::max({b.xmax() - b.xmin(), b.ymax() - b.ymin(), b.zmax() - b.zmin()});
   };
-  std::vector<Index> suspects;
   std::vector<double> extents;
-  for (Index f = 0; f < mesh.num_faces(); ++f)
-    if (suspect[f]) suspects.push_back(f), extents.push_back(extent_of(box_of(f)));
+  for (const Index f : suspects) extents.push_back(extent_of(box_of(f)));
   // Faces over 8 times the median suspect's size go into plane slabs where they fit.
   std::vector<double> sorted = extents;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double large = 8 * sorted[sorted.size() / 2];
   std::vector<SuspectSlab> slabs;
-  std::vector<char> in_slab(mesh.num_faces(), 0);
+  std::vector<char> in_slab(suspects.size(), 0);  // per suspect
   for (size_t i = 0; i < suspects.size() && large > 0; ++i) {
     if (!(extents[i] > large)) continue;
     const Index f = suspects[i];
@@ -113,24 +110,29 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
     if (farthest > 1e-3 * extents[i]) continue;
     slab->half_width = std::max(slab->half_width, farthest);
     slab->box += box_of(f);
-    in_slab[f] = 1;
+    in_slab[i] = 1;
   }
   CGAL::Bbox_3 suspects_box;  // empty
   double cell = 0;
   for (size_t i = 0; i < suspects.size(); ++i) {
-    if (in_slab[suspects[i]]) continue;
+    if (in_slab[i]) continue;
     suspects_box += box_of(suspects[i]);
     cell = std::max(cell, extents[i]);
   }
-  const bool any_in_grid = std::any_of(suspects.begin(), suspects.end(), [&](Index f) { return !in_slab[f]; });
-  std::vector<char> all(mesh.num_faces(), 1);
-  // Point-sized suspects, or a grid too fine to index: no narrowing.
-  if (any_in_grid && !(cell > 0)) return all;
+  const bool any_in_grid = std::find(in_slab.begin(), in_slab.end(), 0) != in_slab.end();
+  const auto all = [&] {
+    std::vector<Index> faces(mesh.num_faces());
+    std::iota(faces.begin(), faces.end(), Index{0});
+    return faces;
+  };
+  // Point-sized suspects, a grid too fine to index, or deleted faces whose halfedges may still name
+  // them: no narrowing.
+  if ((any_in_grid && !(cell > 0)) || mesh.has_garbage()) return all();
   const Vec3 origin{suspects_box.xmin(), suspects_box.ymin(), suspects_box.zmin()}, spacing{cell, cell, cell};
   const GridCell last =
       any_in_grid ? grid_cell(Vec3{suspects_box.xmax(), suspects_box.ymax(), suspects_box.zmax()} - origin, spacing)
                   : GridCell{0, 0, 0};
-  if (*std::max_element(last.begin(), last.end()) > int64_t(1e12)) return all;
+  if (*std::max_element(last.begin(), last.end()) > int64_t(1e12)) return all();
   // Calls `visit` on each cell of `b`, clipped to the suspects' grid (floor is monotone, so boxes
   // that overlap share a cell on every axis); false if `b` covers more cells than `limit`, without
   // visiting.
@@ -150,30 +152,40 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
   };
   std::unordered_set<GridCell, GridCellHash> occupied;
   // A suspect box is at most a cell wide: 2 cells per axis, 3 where the division rounds up.
-  for (Index f : suspects)
-    if (!in_slab[f] && !for_each_cell(box_of(f), 27, [&](const GridCell& c) { occupied.insert(c); })) return all;
+  for (size_t i = 0; i < suspects.size(); ++i)
+    if (!in_slab[i] && !for_each_cell(box_of(suspects[i]), 27, [&](const GridCell& c) { occupied.insert(c); }))
+      return all();
   // Per vertex, a bit per side of the grid suspects' box it lies beyond, and a bit per slab side:
   // a face whose corners are all beyond one side misses everything there, decided from a few bits
   // per corner instead of its box.
-  std::vector<uint8_t> beyond(mesh.num_vertices());
+  // Beyond everything when no suspect is in the grid. The box is copied to locals: the bytes
+  // written could alias it, which would keep the loop from running several vertices at once.
+  std::vector<uint8_t> beyond(mesh.num_vertices(), 1);
+  if (any_in_grid) {
+    const double x0 = suspects_box.xmin(), x1 = suspects_box.xmax(), y0 = suspects_box.ymin(), y1 = suspects_box.ymax(),
+                 z0 = suspects_box.zmin(), z1 = suspects_box.zmax();
+    const Vec3* position = mesh.positions().data();
+    uint8_t* bits = beyond.data();
+    for (size_t v = 0; v < beyond.size(); ++v) {
+      const Vec3 p = position[v];
+      bits[v] =
+          uint8_t((p.x < x0) | (p.x > x1) << 1 | (p.y < y0) << 2 | (p.y > y1) << 3 | (p.z < z0) << 4 | (p.z > z1) << 5);
+    }
+  }
   std::vector<uint8_t> off_slab(slabs.empty() ? 0 : mesh.num_vertices());
-  for (Index v = 0; v < mesh.num_vertices(); ++v) {
-    const Vec3& p = mesh.position(v);
-    beyond[v] = !any_in_grid ? uint8_t(1)
-                             : uint8_t((p.x < suspects_box.xmin()) | (p.x > suspects_box.xmax()) << 1 |
-                                       (p.y < suspects_box.ymin()) << 2 | (p.y > suspects_box.ymax()) << 3 |
-                                       (p.z < suspects_box.zmin()) << 4 | (p.z > suspects_box.zmax()) << 5);
+  for (size_t v = 0; v < off_slab.size(); ++v)
     for (size_t k = 0; k < slabs.size(); ++k) {
       double error;
-      const double value = slabs[k].value(p, error);
+      const double value = slabs[k].value(mesh.position(static_cast<Index>(v)), error);
       off_slab[v] |= uint8_t((value - error > slabs[k].half_width) << (2 * k) | (value + error < -slabs[k].half_width)
                                                                                     << (2 * k + 1));
     }
-  }
-  std::vector<char> near(mesh.num_faces(), 0);
+  std::vector<Index> near;
+  auto next_suspect = suspects.begin();  // the suspects are in order: the first not yet passed
   for (Index f = 0; f < mesh.num_faces(); ++f) {
-    if (suspect[f]) {
-      near[f] = 1;
+    if (next_suspect != suspects.end() && *next_suspect == f) {
+      near.push_back(f);
+      ++next_suspect;
       continue;
     }
     uint8_t all_beyond = 0x3f, all_off_slab = 0xff;
@@ -194,23 +206,28 @@ std::vector<char> faces_near(const Mesh& mesh, const std::vector<char>& suspect)
     if (!found && maybe_in_grid &&
         !for_each_cell(box, 512, [&](const GridCell& c) { found = found || occupied.count(c) > 0; }))
       found = true;
-    near[f] = found;
+    if (found) near.push_back(f);
   }
   return near;
 }
 
-// `suspect` empty: every pair is searched. Otherwise only the faces that may meet a suspect one.
-std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const std::vector<char>& suspect) {
-  const std::vector<char> searched =
-      suspect.empty() ? std::vector<char>(mesh.num_faces(), 1) : faces_near(mesh, suspect);
+// `suspects` null: every pair is searched. Otherwise (sorted, none twice, not empty) only the faces
+// that may meet a suspect one.
+std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const std::vector<Index>* suspects) {
+  std::vector<Index> searched;
+  if (!suspects) {
+    searched.resize(mesh.num_faces());
+    std::iota(searched.begin(), searched.end(), Index{0});
+  } else {
+    searched = faces_near(mesh, *suspects);
+  }
   // Weld exactly equal positions, so that faces meeting at a split non-manifold vertex count as
   // sharing it, as they did in the file.
-  const size_t searched_faces = suspect.empty() ? mesh.num_faces() : std::count(searched.begin(), searched.end(), 1);
   std::vector<Point> points;
   std::vector<Index> id(mesh.num_vertices(), kInvalid);
   {
     std::unordered_map<Vec3, Index, Vec3Hash> first;
-    first.reserve(std::min<size_t>(mesh.num_vertices(), searched_faces * 3));
+    first.reserve(std::min<size_t>(mesh.num_vertices(), searched.size() * 3));
     auto weld = [&](Index v) {
       if (id[v] != kInvalid) return;
       const Vec3& p = mesh.position(v);
@@ -218,71 +235,73 @@ std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const 
       if (inserted) points.emplace_back(p.x, p.y, p.z);
       id[v] = it->second;
     };
-    if (suspect.empty()) {
+    if (!suspects) {
       for (Index v = 0; v < mesh.num_vertices(); ++v) weld(v);
     } else {
-      for (Index f = 0; f < mesh.num_faces(); ++f)
-        if (searched[f]) mesh.for_each_face_halfedge(f, [&](Index h) { weld(mesh.to_vertex(h)); });
+      for (const Index f : searched) mesh.for_each_face_halfedge(f, [&](Index h) { weld(mesh.to_vertex(h)); });
     }
   }
   std::vector<SoupTriangle> triangles;
-  triangles.reserve(searched_faces * 2);
-  for (Index f = 0; f < mesh.num_faces(); ++f) {
-    if (!searched[f]) continue;
+  triangles.reserve(searched.size() * 2);
+  std::vector<char> from_suspect;  // per triangle, with suspects
+  auto next_suspect = suspects ? suspects->begin() : std::vector<Index>::const_iterator{};
+  for (const Index f : searched) {
+    // Every suspect face is searched, and both lists are in order.
+    const bool is_suspect = suspects && next_suspect != suspects->end() && *next_suspect == f;
+    next_suspect += is_suspect;
     mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
       const SoupTriangle t{{id[a], id[b], id[c]}, f};
       // Zero-area triangles have no interior to cross (and CGAL's tests reject them).
-      if (!CGAL::collinear(points[t.v[0]], points[t.v[1]], points[t.v[2]])) triangles.push_back(t);
+      if (CGAL::collinear(points[t.v[0]], points[t.v[1]], points[t.v[2]])) return;
+      triangles.push_back(t);
+      if (suspects) from_suspect.push_back(is_suspect);
     });
   }
   std::vector<std::pair<Index, Index>> face_pairs;
-  auto record_if_meeting = [&triangles, &points](size_t i, size_t j, std::vector<std::pair<Index, Index>>& out) {
+  // With suspects, only pairs that hold one: the others are among faces that did not change.
+  auto record_if_meeting = [&](size_t i, size_t j, std::vector<std::pair<Index, Index>>& out) {
     const SoupTriangle& a = triangles[i];
     const SoupTriangle& b = triangles[j];
-    if (a.face == b.face) return;  // the fan of one polygon, or a suspect face met as itself
+    if (a.face == b.face) return;  // the fan of one polygon
+    if (suspects && !from_suspect[i] && !from_suspect[j]) return;
     if (triangles_intersect(points, a, b)) out.emplace_back(std::min(a.face, b.face), std::max(a.face, b.face));
   };
-  auto box_of = [&](const SoupTriangle& t) {
-    return points[t.v[0]].bbox() + points[t.v[1]].bbox() + points[t.v[2]].bbox();
+  if (triangles.empty()) return face_pairs;
+  const Vec3 origin{points[0].x(), points[0].y(), points[0].z()};
+  auto float_box_of_triangle = [&](size_t i) {
+    const SoupTriangle& t = triangles[i];
+    return float_box_of(points[t.v[0]].bbox() + points[t.v[1]].bbox() + points[t.v[2]].bbox(), origin);
   };
-  if (suspect.empty()) {
-    if (triangles.empty()) return face_pairs;
-    const Vec3 origin{points[0].x(), points[0].y(), points[0].z()};
-    auto float_box_of_triangle = [&](size_t t) { return float_box_of(box_of(triangles[t]), origin); };
-    std::vector<std::vector<std::pair<Index, Index>>> found;
-    found.reserve(2);  // one per thread; the references handed out must stay valid
-    for_each_overlapping_box_pair(triangles.size(), float_box_of_triangle, [&] {
-      auto* out = &found.emplace_back();
-      return [&, out](size_t i, size_t j) { record_if_meeting(i, j, *out); };
-    });
-    for (const auto& pairs : found) face_pairs.insert(face_pairs.end(), pairs.begin(), pairs.end());
-  } else {
-    std::vector<Box> boxes, suspect_boxes;
-    boxes.reserve(triangles.size());
-    for (size_t i = 0; i < triangles.size(); ++i) {
-      boxes.emplace_back(box_of(triangles[i]), i);
-      if (suspect[triangles[i].face]) suspect_boxes.push_back(boxes.back());
-    }
-    // A pair of two suspect faces is met twice, once from each side; the unique below keeps one.
-    CGAL::box_intersection_d<CGAL::Sequential_tag>(
-        suspect_boxes.begin(), suspect_boxes.end(), boxes.begin(), boxes.end(),
-        [&](const Box& x, const Box& y) { record_if_meeting(x.info(), y.info(), face_pairs); }, kBoxScanCutoff);
-  }
+  std::vector<std::vector<std::pair<Index, Index>>> found;
+  found.reserve(2);  // one per thread; the references handed out must stay valid
+  for_each_overlapping_box_pair(triangles.size(), float_box_of_triangle, [&] {
+    auto* out = &found.emplace_back();
+    return [&, out](size_t i, size_t j) { record_if_meeting(i, j, *out); };
+  });
+  for (const auto& pairs : found) face_pairs.insert(face_pairs.end(), pairs.begin(), pairs.end());
   std::sort(face_pairs.begin(), face_pairs.end());
   face_pairs.erase(std::unique(face_pairs.begin(), face_pairs.end()), face_pairs.end());
   return face_pairs;
 }
 }  // namespace
 
-size_t count_self_intersections(const Mesh& mesh) { return face_pairs_meeting(mesh, {}).size(); }
+size_t count_self_intersections(const Mesh& mesh) { return face_pairs_meeting(mesh, nullptr).size(); }
 
 std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh) {
-  return face_pairs_meeting(mesh, {});
+  return face_pairs_meeting(mesh, nullptr);
 }
 
 std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh, const std::vector<char>& suspect) {
-  if (std::find(suspect.begin(), suspect.end(), 1) == suspect.end()) return {};
-  return face_pairs_meeting(mesh, suspect);
+  std::vector<Index> suspect_faces;
+  for (Index f = 0; f < suspect.size(); ++f)
+    if (suspect[f]) suspect_faces.push_back(f);
+  return self_intersecting_face_pairs(mesh, suspect_faces);
+}
+
+std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh,
+                                                                  const std::vector<Index>& suspect_faces) {
+  if (suspect_faces.empty()) return {};
+  return face_pairs_meeting(mesh, &suspect_faces);
 }
 
 size_t count_zero_area_faces(const Mesh& mesh) {

@@ -19,6 +19,10 @@ std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& me
 // to be free of crossings except where some faces changed, a search a few faces wide instead of
 // over every pair of neighbours.
 std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh, const std::vector<char>& suspect);
+// The same with the suspect faces listed, in order, each once: a few new faces of a large mesh
+// are found without a pass over a flag per face.
+std::vector<std::pair<Index, Index>> self_intersecting_face_pairs(const Mesh& mesh,
+                                                                  const std::vector<Index>& suspect_faces);
 
 // The number of faces whose fan triangles are all zero-area (collinear corners, exactly).
 size_t count_zero_area_faces(const Mesh& mesh);

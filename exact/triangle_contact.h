@@ -4,7 +4,7 @@
 // they meet other than through the points they share. The contact test is written once for
 // any CGAL kernel: the filtered doubles of Epick on input coordinates, the exact kernel on
 // constructed ones.
-#include <CGAL/box_intersection_d.h>
+#include <CGAL/Bbox_3.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
@@ -20,13 +20,6 @@ namespace meshpro::exact {
 inline FloatBox float_box_of(const CGAL::Bbox_3& b, const Vec3& origin) {
   return float_box({b.xmin(), b.ymin(), b.zmin()}, {b.xmax(), b.ymax(), b.zmax()}, origin);
 }
-
-// A box for CGAL's search between two sets of boxes (the faces near a few suspect ones).
-using ContactBox = CGAL::Box_intersection_d::Box_with_info_d<double, 3, size_t>;
-
-// Below this many boxes CGAL's segment tree stops splitting and scans. Mesh faces are small boxes
-// that meet few others, so scanning much sooner than CGAL's default of 10 pays.
-constexpr std::ptrdiff_t kBoxScanCutoff = 1000;
 
 // How many corners two triangles share (by point id), and where: a[i] == b[j] for the last pair.
 struct SharedCorners {

@@ -9,6 +9,7 @@
 
 #include "approx/analysis/normals_curvature.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/overlapping_boxes.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "approx/warps/translate_scale_rotate.h"
 #include "test_support.h"
@@ -63,13 +64,29 @@ TEST(SelfIntersections, TwoOverlappingSpheresInOneMesh) {
 }
 
 TEST(SelfIntersections, TheTwoThreadSearchOfALargeMeshFindsExactlyTheSequentialPairs) {
-  // 2 x 51,200 triangles, past the size where the whole-mesh search splits at the median x onto two
-  // threads. The crossing curve runs across the split; the suspect search (all faces suspect, one
-  // thread) is the reference.
+  // 2 x 51,200 triangles, past the size where the box search runs on two threads (the whole-mesh
+  // search, and a suspect search with every face suspect). The crossing curve runs across the
+  // split. The reference: suspect searches of thin slabs of faces across x, each a few thousand
+  // faces (with the faces near them), searched on one thread; every pair has its faces in a slab.
   const Mesh mesh = overlapping_spheres(40, {0.37, 0.1, 0.05});
   const auto pairs = exact::self_intersecting_face_pairs(mesh);
   EXPECT_GT(pairs.size(), 400u);
   EXPECT_EQ(pairs, exact::self_intersecting_face_pairs(mesh, std::vector<char>(mesh.num_faces(), 1)));
+  constexpr int kSlabs = 40;
+  std::vector<std::vector<Index>> slabs(kSlabs);
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    const double x = face_centroid(mesh, f).x;  // in [-1, 1.37]
+    slabs[std::clamp(static_cast<int>((x + 1) / 2.37 * kSlabs), 0, kSlabs - 1)].push_back(f);
+  }
+  std::vector<std::pair<Index, Index>> from_slabs;
+  for (const auto& slab : slabs) {
+    ASSERT_LT(slab.size(), kTwoThreadBoxes / 8);
+    const auto found = exact::self_intersecting_face_pairs(mesh, slab);
+    from_slabs.insert(from_slabs.end(), found.begin(), found.end());
+  }
+  std::sort(from_slabs.begin(), from_slabs.end());
+  from_slabs.erase(std::unique(from_slabs.begin(), from_slabs.end()), from_slabs.end());
+  EXPECT_EQ(pairs, from_slabs);
 }
 
 TEST(SelfIntersections, TheSuspectSearchFindsExactlyThePairsWithASuspectFace) {
