@@ -79,6 +79,7 @@ Mesh with_small_hole(const Mesh& sphere) {
 
 // meshpro's -fixholes against CGAL's hole filler on the first border loop, one row per hole.
 void bench_fill(const Options& options, const std::string& operation, const std::string& input, const Mesh& holed) {
+  const OneCpuForEveryTool one_cpu;  // both fillers, and meshpro's crossing check of the patch, run on one thread
   measure(options, operation, input, holed.num_faces(), "meshpro", [&] {
     Mesh m = holed;  // the working mesh, filled in place
     const double t0 = now();

@@ -1,6 +1,7 @@
 #include "harness.h"
 
 #include <malloc.h>
+#include <sched.h>
 #include <sys/mman.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -157,6 +158,28 @@ void measure(const Options& options, const std::string& operation, const std::st
       csv << ',';
     csv << '\n';
   }
+}
+
+OneCpuForEveryTool::OneCpuForEveryTool() {
+  cpu_set_t allowed;
+  if (::sched_getaffinity(0, sizeof allowed, &allowed) != 0) return;  // then the cases run as they would
+  saved_mask_.resize(sizeof allowed);
+  std::memcpy(saved_mask_.data(), &allowed, sizeof allowed);
+  for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu)
+    if (CPU_ISSET(cpu, &allowed)) {
+      cpu_set_t one;
+      CPU_ZERO(&one);
+      CPU_SET(cpu, &one);
+      ::sched_setaffinity(0, sizeof one, &one);  // forked children inherit it
+      return;
+    }
+}
+
+OneCpuForEveryTool::~OneCpuForEveryTool() {
+  if (saved_mask_.empty()) return;
+  cpu_set_t allowed;
+  std::memcpy(&allowed, saved_mask_.data(), sizeof allowed);
+  ::sched_setaffinity(0, sizeof allowed, &allowed);
 }
 
 }  // namespace meshpro::bench

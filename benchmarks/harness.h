@@ -48,6 +48,21 @@ size_t double_mesh_bytes(const Mesh& mesh);
 void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
              const std::string& tool, const std::function<Sample()>& run);
 
+// While one lives, the cases measured run on one CPU, the first this process may use: for cases
+// whose every tool runs on one thread. The CPUs of a virtual machine can differ in speed (by 40%
+// on the one RESULTS.md was measured on), and the scheduler puts each forked child on either, so
+// two tools' ratio depended on where each landed; on one CPU they are compared on equal terms.
+class OneCpuForEveryTool {
+ public:
+  OneCpuForEveryTool();
+  ~OneCpuForEveryTool();
+  OneCpuForEveryTool(const OneCpuForEveryTool&) = delete;
+  OneCpuForEveryTool& operator=(const OneCpuForEveryTool&) = delete;
+
+ private:
+  std::vector<unsigned char> saved_mask_;  // the CPU set before (empty if unknown), restored at the end
+};
+
 // Seconds since `start` (steady clock), for timing the measured part inside `run`.
 double seconds_since(double start);
 double now();
