@@ -155,11 +155,9 @@ std::vector<Index> faces_near(const Mesh& mesh, const std::vector<Index>& suspec
   for (size_t i = 0; i < suspects.size(); ++i)
     if (!in_slab[i] && !for_each_cell(box_of(suspects[i]), 27, [&](const GridCell& c) { occupied.insert(c); }))
       return all();
-  // Per vertex, a bit per side of the grid suspects' box it lies beyond, and a bit per slab side:
-  // a face whose corners are all beyond one side misses everything there, decided from a few bits
-  // per corner instead of its box.
-  // Beyond everything when no suspect is in the grid. The box is copied to locals: the bytes
-  // written could alias it, which would keep the loop from running several vertices at once.
+  // Per vertex, a bit per side of the grid suspects' box it lies beyond (beyond everything when no
+  // suspect is in the grid), and a bit per slab side: a face whose corners are all beyond one side
+  // misses everything there, decided from a few bits per corner instead of its box.
   std::vector<uint8_t> beyond(mesh.num_vertices(), 1);
   if (any_in_grid) {
     const double x0 = suspects_box.xmin(), x1 = suspects_box.xmax(), y0 = suspects_box.ymin(), y1 = suspects_box.ymax(),
