@@ -52,6 +52,12 @@ struct SuspectSlab {
 };
 constexpr size_t kMaxSlabs = 4;
 
+std::vector<Index> every_face(const Mesh& mesh) {
+  std::vector<Index> faces(mesh.num_faces());
+  std::iota(faces.begin(), faces.end(), Index{0});
+  return faces;
+}
+
 // The faces whose boxes may overlap a suspect face's box, in order; all of them when that cannot be
 // narrowed. The suspects go into a grid of cells as large as the largest suspect box, and a face is
 // kept when a cell its box covers holds one. Rounding or a hole's patch changes few faces, so the
@@ -120,19 +126,14 @@ std::vector<Index> faces_near(const Mesh& mesh, const std::vector<Index>& suspec
     cell = std::max(cell, extents[i]);
   }
   const bool any_in_grid = std::find(in_slab.begin(), in_slab.end(), 0) != in_slab.end();
-  const auto all = [&] {
-    std::vector<Index> faces(mesh.num_faces());
-    std::iota(faces.begin(), faces.end(), Index{0});
-    return faces;
-  };
   // Point-sized suspects, a grid too fine to index, or deleted faces whose halfedges may still name
   // them: no narrowing.
-  if ((any_in_grid && !(cell > 0)) || mesh.has_garbage()) return all();
+  if ((any_in_grid && !(cell > 0)) || mesh.has_garbage()) return every_face(mesh);
   const Vec3 origin{suspects_box.xmin(), suspects_box.ymin(), suspects_box.zmin()}, spacing{cell, cell, cell};
   const GridCell last =
       any_in_grid ? grid_cell(Vec3{suspects_box.xmax(), suspects_box.ymax(), suspects_box.zmax()} - origin, spacing)
                   : GridCell{0, 0, 0};
-  if (*std::max_element(last.begin(), last.end()) > int64_t(1e12)) return all();
+  if (*std::max_element(last.begin(), last.end()) > int64_t(1e12)) return every_face(mesh);
   // Calls `visit` on each cell of `b`, clipped to the suspects' grid (floor is monotone, so boxes
   // that overlap share a cell on every axis); false if `b` covers more cells than `limit`, without
   // visiting.
@@ -154,30 +155,25 @@ std::vector<Index> faces_near(const Mesh& mesh, const std::vector<Index>& suspec
   // A suspect box is at most a cell wide: 2 cells per axis, 3 where the division rounds up.
   for (size_t i = 0; i < suspects.size(); ++i)
     if (!in_slab[i] && !for_each_cell(box_of(suspects[i]), 27, [&](const GridCell& c) { occupied.insert(c); }))
-      return all();
-  // Per vertex, a bit per side of the grid suspects' box it lies beyond (beyond everything when no
-  // suspect is in the grid), and a bit per slab side: a face whose corners are all beyond one side
-  // misses everything there, decided from a few bits per corner instead of its box.
-  std::vector<uint8_t> beyond(mesh.num_vertices(), 1);
-  if (any_in_grid) {
-    const double x0 = suspects_box.xmin(), x1 = suspects_box.xmax(), y0 = suspects_box.ymin(), y1 = suspects_box.ymax(),
-                 z0 = suspects_box.zmin(), z1 = suspects_box.zmax();
-    const Vec3* position = mesh.positions().data();
-    uint8_t* bits = beyond.data();
-    for (size_t v = 0; v < beyond.size(); ++v) {
-      const Vec3 p = position[v];
-      bits[v] =
-          uint8_t((p.x < x0) | (p.x > x1) << 1 | (p.y < y0) << 2 | (p.y > y1) << 3 | (p.z < z0) << 4 | (p.z > z1) << 5);
-    }
-  }
+      return every_face(mesh);
+  // Per vertex, a bit per side of the grid suspects' box it lies beyond, and a bit per slab side:
+  // a face whose corners are all beyond one side misses everything there, decided from a few bits
+  // per corner instead of its box.
+  std::vector<uint8_t> beyond(mesh.num_vertices());
   std::vector<uint8_t> off_slab(slabs.empty() ? 0 : mesh.num_vertices());
-  for (size_t v = 0; v < off_slab.size(); ++v)
+  for (Index v = 0; v < mesh.num_vertices(); ++v) {
+    const Vec3& p = mesh.position(v);
+    beyond[v] = !any_in_grid ? uint8_t(1)
+                             : uint8_t((p.x < suspects_box.xmin()) | (p.x > suspects_box.xmax()) << 1 |
+                                       (p.y < suspects_box.ymin()) << 2 | (p.y > suspects_box.ymax()) << 3 |
+                                       (p.z < suspects_box.zmin()) << 4 | (p.z > suspects_box.zmax()) << 5);
     for (size_t k = 0; k < slabs.size(); ++k) {
       double error;
-      const double value = slabs[k].value(mesh.position(static_cast<Index>(v)), error);
+      const double value = slabs[k].value(p, error);
       off_slab[v] |= uint8_t((value - error > slabs[k].half_width) << (2 * k) | (value + error < -slabs[k].half_width)
                                                                                     << (2 * k + 1));
     }
+  }
   std::vector<Index> near;
   auto next_suspect = suspects.begin();  // the suspects are in order: the first not yet passed
   for (Index f = 0; f < mesh.num_faces(); ++f) {
@@ -212,13 +208,7 @@ std::vector<Index> faces_near(const Mesh& mesh, const std::vector<Index>& suspec
 // `suspects` null: every pair is searched. Otherwise (sorted, none twice, not empty) only the faces
 // that may meet a suspect one.
 std::vector<std::pair<Index, Index>> face_pairs_meeting(const Mesh& mesh, const std::vector<Index>* suspects) {
-  std::vector<Index> searched;
-  if (!suspects) {
-    searched.resize(mesh.num_faces());
-    std::iota(searched.begin(), searched.end(), Index{0});
-  } else {
-    searched = faces_near(mesh, *suspects);
-  }
+  const std::vector<Index> searched = suspects ? faces_near(mesh, *suspects) : every_face(mesh);
   // Weld exactly equal positions, so that faces meeting at a split non-manifold vertex count as
   // sharing it, as they did in the file.
   std::vector<Point> points;
