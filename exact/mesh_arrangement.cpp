@@ -68,20 +68,16 @@ void for_each_welded_triangle(const std::vector<ArrangementOperand>& operands, P
   }
 }
 
-// A crossing of an edge with a triangle's plane, made once for both faces of the edge.
-struct Crossing {
-  Point point;
-  Id id = kNoPoint;  // in the point table, once an end of a constraint
-};
 // Where a triangle meets the plane of another: its corners on the plane and the crossings of its
-// edges with the plane.
+// edges with the plane. A crossing is made for each face of its edge that asks, and kept only when
+// it ends a constraint (then the point table holds it): most crossings only decide where the cuts
+// overlap, and keeping them all for the other face would hold an exact point for each.
 struct PlaneCut {
   Point ends[2];
-  Id ids[2] = {kNoPoint, kNoPoint};  // a corner's id; crossings get theirs when used
-  Crossing* crossing[2] = {nullptr, nullptr};
-  int8_t edge[2] = {-1, -1};  // the edge k (corner k to k + 1) an end crosses at, or -1 at a corner
-  int count = 0;              // 0: all corners on one side; 1 or 2: the cut, a point or a segment
-  bool in_plane = false;      // every corner on the plane: coplanar
+  Id ids[2] = {kNoPoint, kNoPoint};  // a corner's id; a crossing gets its id when it ends a constraint
+  int8_t edge[2] = {-1, -1};         // the edge k (corner k to k + 1) an end crosses at, or -1 at a corner
+  int count = 0;                     // 0: all corners on one side; 1 or 2: the cut, a point or a segment
+  bool in_plane = false;             // every corner on the plane: coplanar
 };
 
 // A segment or a point where another face meets a triangle: the pieces must have it as edges or
@@ -119,12 +115,15 @@ class Arrangement {
   void weld(const std::vector<ArrangementOperand>& operands);
   void find_contacts();
   void meet_triangles(Id a, Id b);
-  PlaneCut cut_by_plane(Id triangle, Id plane_triangle);
+  PlaneCut cut_by_plane(Id cut_triangle, Id plane_triangle);
   void meet_degenerate(Id degenerate, Id t);
   void cut();
   void triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident, std::vector<Piece>& out);
   void label();
 
+  // Input triangle t, until cut().
+  const Corners& triangle(size_t t) const { return pieces_[t].v; }
+  uint8_t operand_of(size_t t) const { return pieces_[t].delta[0] == 1 ? 0 : 1; }
   const std::array<const Point*, 3> corners_of(const Corners& c) const {
     return {&table_.point(c[0]), &table_.point(c[1]), &table_.point(c[2])};
   }
@@ -147,15 +146,14 @@ class Arrangement {
   ArrangementReport& report_;
   PointTable table_;
   size_t input_points_ = 0;
-  std::vector<Corners> triangles_;  // proper input triangles
-  std::vector<uint8_t> operand_;
   std::vector<Corners> degenerate_;  // collinear input triangles: they add no area, only corners on edges
   std::vector<uint8_t> degenerate_operand_;
   std::unordered_map<Id, std::vector<Constraint>> constraints_;
-  // Edge crossings by the edge's corners (smaller first) and the triangle whose plane it crosses.
-  std::unordered_map<std::array<Id, 3>, Crossing, CornerKeyHash> crossings_;
   // Pairs of overlapping coplanar triangles: their sets are triangulated together.
   std::vector<std::pair<Id, Id>> coplanar_pairs_;
+  // The proper input triangles as pieces, each with its operand's winding change, until cut()
+  // replaces the cut ones by their pieces: one array serves both, so the input's triangles are not
+  // held twice while they are cut.
   std::vector<Piece> pieces_;
   std::vector<Winding> front_;  // winding numbers in front of each piece
 };
@@ -165,10 +163,13 @@ Arrangement::Arrangement(const std::vector<ArrangementOperand>& operands, Arrang
     : report_(report) {
   weld(operands);
   find_contacts();
-  if (stop_when_nothing_meets && report_.meeting_pairs == 0) return;  // no pieces: selects nothing
+  if (stop_when_nothing_meets && report_.meeting_pairs == 0) {
+    release(pieces_);  // no pieces: selects nothing
+    return;
+  }
   cut();
   // Only the pieces and their points are needed from here on.
-  release(triangles_, operand_, degenerate_, degenerate_operand_, constraints_, crossings_, coplanar_pairs_);
+  release(degenerate_, degenerate_operand_, constraints_, coplanar_pairs_);
   label();
 }
 
@@ -179,8 +180,8 @@ void Arrangement::weld(const std::vector<ArrangementOperand>& operands) {
     faces += operand.mesh ? operand.mesh->num_faces() : operand.surface->number_of_faces();
   }
   table_.reserve(points + points / 8);  // and room for the constructed points
-  triangles_.reserve(faces);
-  operand_.reserve(faces);
+  // With room for an eighth more pieces than triangles: a large input has few cut triangles.
+  pieces_.reserve(faces + faces / 8);
   auto collinear = [&](const Corners& c) {
     if (table_.is_double(c[0]) && table_.is_double(c[1]) && table_.is_double(c[2]))
       return CGAL::collinear(epick_point(c[0]), epick_point(c[1]), epick_point(c[2]));
@@ -192,15 +193,14 @@ void Arrangement::weld(const std::vector<ArrangementOperand>& operands) {
       degenerate_.push_back(c);
       degenerate_operand_.push_back(o);
     } else {
-      triangles_.push_back(c);
-      operand_.push_back(o);
+      pieces_.push_back({c, unit_winding(o), static_cast<Id>(pieces_.size())});
     }
   });
   input_points_ = table_.size();
 }
 
 void Arrangement::find_contacts() {
-  const size_t proper = triangles_.size();
+  const size_t proper = pieces_.size();
   if (table_.size() == 0) return;
   // Float boxes about one input point: precise to a float's step over the inputs' extent.
   const Doubles first = table_.doubles_of(0);
@@ -215,15 +215,15 @@ void Arrangement::find_contacts() {
   // The box search needs no point index: it is freed, so that the search's tree can take its
   // memory, and rebuilt for the first point the contacts construct.
   table_.release_index();
-  auto box = [&](size_t t) { return box_of(t < proper ? triangles_[t] : degenerate_[t - proper], origin); };
+  auto box = [&](size_t t) { return box_of(t < proper ? triangle(t) : degenerate_[t - proper], origin); };
   for_each_overlapping_box_pair(proper + degenerate_.size(), box, [&] {
     Found* out = &found.emplace_back();
     return [&, out](size_t a, size_t b) {
       if (a > b) std::swap(a, b);
       if (a >= proper) return;  // two degenerate triangles: neither has area to cut
       if (b >= proper) return out->undecided.push_back({a, b});
-      const Corners& ca = triangles_[a];
-      const Corners& cb = triangles_[b];
+      const Corners& ca = triangle(a);
+      const Corners& cb = triangle(b);
       const bool all_doubles = table_.is_double(ca[0]) && table_.is_double(ca[1]) && table_.is_double(ca[2]) &&
                                table_.is_double(cb[0]) && table_.is_double(cb[1]) && table_.is_double(cb[2]);
       if (!all_doubles) return out->undecided.push_back({a, b});
@@ -233,10 +233,6 @@ void Arrangement::find_contacts() {
         out->meeting.push_back({a, b});
     };
   });
-  // The pieces' array is taken now, where the search's tree was, before the contacts' many small
-  // allocations split that memory up: a large input has few cut triangles, and the room for an
-  // eighth more pieces than triangles holds their pieces.
-  pieces_.reserve(proper + proper / 8);
   std::vector<std::pair<size_t, size_t>> meeting, undecided;
   for (const Found& f : found) {
     meeting.insert(meeting.end(), f.meeting.begin(), f.meeting.end());
@@ -249,17 +245,17 @@ void Arrangement::find_contacts() {
       meet_degenerate(static_cast<Id>(b - proper), static_cast<Id>(a));
       continue;
     }
-    if (triangles_meet<Kernel>(triangles_[a], triangles_[b], corners_of(triangles_[a]), corners_of(triangles_[b])))
+    if (triangles_meet<Kernel>(triangle(a), triangle(b), corners_of(triangle(a)), corners_of(triangle(b))))
       meeting.push_back({a, b});
   }
   report_.meeting_pairs = meeting.size();
   for (const auto& [a, b] : meeting) meet_triangles(static_cast<Id>(a), static_cast<Id>(b));
 }
 
-PlaneCut Arrangement::cut_by_plane(Id triangle, Id plane_triangle) {
-  const Corners& corners = triangles_[triangle];
+PlaneCut Arrangement::cut_by_plane(Id cut_triangle, Id plane_triangle) {
+  const Corners& corners = triangle(cut_triangle);
   const auto t = corners_of(corners);
-  const Corners& plane_corners = triangles_[plane_triangle];
+  const Corners& plane_corners = triangle(plane_triangle);
   const auto plane = corners_of(plane_corners);
   PlaneCut cut;
   int side[3];
@@ -269,8 +265,8 @@ PlaneCut Arrangement::cut_by_plane(Id triangle, Id plane_triangle) {
     return cut;
   }
   if (side[0] == side[1] && side[1] == side[2]) return cut;
-  // A crossing is made once, for the first of its edge's faces to ask. On doubles (input
-  // points) it is made in Mpzf with its exact value known; the plane is set up when first needed.
+  // On doubles (input points) a crossing is made in Mpzf with its exact value known; the plane is
+  // set up when first needed.
   std::array<double, 3> td[3], pd[3];
   bool doubles = true, plane_ready = false;
   CGAL::Mpzf normal_of_doubles[3];
@@ -302,21 +298,14 @@ PlaneCut Arrangement::cut_by_plane(Id triangle, Id plane_triangle) {
       cut.ends[cut.count++] = *t[k];
     }
     if (side[k] * side[l] < 0) {
-      const auto [made, inserted] =
-          crossings_.try_emplace({std::min(corners[k], corners[l]), std::max(corners[k], corners[l]), plane_triangle});
-      Crossing& crossing = made->second;
-      if (inserted) {
-        if (!plane_ready) make_plane();
-        if (doubles) {
-          crossing.point = crossing_point(td[k], td[l], value_of_doubles(td[k]), value_of_doubles(td[l]));
-        } else {
-          const Kernel::FT dk = normal * (*t[k] - *plane[0]), dl = normal * (*t[l] - *plane[0]);
-          crossing.point = *t[k] + (*t[l] - *t[k]) * (dk / (dk - dl));
-        }
+      if (!plane_ready) make_plane();
+      if (doubles) {
+        cut.ends[cut.count] = crossing_point(td[k], td[l], value_of_doubles(td[k]), value_of_doubles(td[l]));
+      } else {
+        const Kernel::FT dk = normal * (*t[k] - *plane[0]), dl = normal * (*t[l] - *plane[0]);
+        cut.ends[cut.count] = *t[k] + (*t[l] - *t[k]) * (dk / (dk - dl));
       }
-      cut.edge[cut.count] = static_cast<int8_t>(k);
-      cut.crossing[cut.count] = &crossing;
-      cut.ends[cut.count++] = crossing.point;
+      cut.edge[cut.count++] = static_cast<int8_t>(k);
     }
   }
   return cut;
@@ -324,9 +313,9 @@ PlaneCut Arrangement::cut_by_plane(Id triangle, Id plane_triangle) {
 
 void Arrangement::meet_triangles(Id a, Id b) {
   auto group = [&] { coplanar_pairs_.push_back({a, b}); };
-  if (shared_corners(triangles_[a], triangles_[b]).count == 3) return group();
-  const auto pa = corners_of(triangles_[a]);
-  const auto pb = corners_of(triangles_[b]);
+  if (shared_corners(triangle(a), triangle(b)).count == 3) return group();
+  const auto pa = corners_of(triangle(a));
+  const auto pb = corners_of(triangle(b));
   const PlaneCut cut_a = cut_by_plane(a, b);
   if (!cut_a.in_plane) {
     // Not coplanar: both cuts lie on the line where the planes meet, and the triangles meet where
@@ -340,9 +329,8 @@ void Arrangement::meet_triangles(Id a, Id b) {
       const Point* point;
       int8_t edge;
       Id id;
-      Crossing* crossing;
     };
-    auto end_of = [](const PlaneCut& c, int k) { return End{&c.ends[k], c.edge[k], c.ids[k], c.crossing[k]}; };
+    auto end_of = [](const PlaneCut& c, int k) { return End{&c.ends[k], c.edge[k], c.ids[k]}; };
     auto sorted = [&](const PlaneCut& c) {
       std::pair<End, End> ends{end_of(c, 0), end_of(c, c.count - 1)};
       if (order(*ends.first.point, *ends.second.point) > 0) std::swap(ends.first, ends.second);
@@ -358,11 +346,7 @@ void Arrangement::meet_triangles(Id a, Id b) {
     const Point &first = *first_end.point, &last = *last_end.point;
     const int length = order(last, first);
     if (length < 0) return;
-    auto id_of = [&](const End& end) {
-      if (end.id != kNone) return end.id;
-      if (end.crossing->id == kNone) end.crossing->id = table_.index_of(end.crossing->point);
-      return end.crossing->id;
-    };
+    auto id_of = [&](const End& end) { return end.id != kNone ? end.id : table_.index_of(*end.point); };
     const Id first_id = id_of(first_end), last_id = length > 0 ? id_of(last_end) : first_id;
     auto edge_in = [](int comparison, int when_a, const End& end) { return comparison * when_a >= 0 ? end.edge : -1; };
     Constraint in_a{first, last, first_id, last_id, length > 0, -1, -1};
@@ -393,7 +377,7 @@ void Arrangement::meet_triangles(Id a, Id b) {
 
 void Arrangement::meet_degenerate(Id degenerate, Id t) {
   const auto pd = corners_of(degenerate_[degenerate]);
-  const auto pt = corners_of(triangles_[t]);
+  const auto pt = corners_of(triangle(t));
   const Kernel::Triangle_3 triangle(*pt[0], *pt[1], *pt[2]);
   // The collinear corners' hull: the two outer ones.
   int middle = 0;
@@ -455,15 +439,15 @@ void Arrangement::cut() {
                                   [](const Piece& p) { return p.delta[0] == 0 && p.delta[1] == 0; }),
                    cut_pieces.end());
   // Every other triangle is a piece as it is, ahead of the cut ones.
-  pieces_.reserve(triangles_.size() - cut.size() + cut_pieces.size());
-  size_t next_cut = 0;
-  for (Id t = 0; t < triangles_.size(); ++t) {
+  size_t next_cut = 0, kept = 0;
+  for (Id t = 0; t < pieces_.size(); ++t) {
     if (next_cut < cut.size() && cut[next_cut] == t) {
       ++next_cut;
       continue;
     }
-    pieces_.push_back({triangles_[t], unit_winding(operand_[t]), t});
+    pieces_[kept++] = pieces_[t];
   }
+  pieces_.resize(kept);
   pieces_.insert(pieces_.end(), cut_pieces.begin(), cut_pieces.end());
 }
 
@@ -471,7 +455,7 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
                                     std::vector<Piece>& out) {
   // Projected along the axis the plane's normal is largest on (exactly non-zero there), with the
   // other two axes in cyclic order, so that a triangle's 2D orientation is its normal's sign there.
-  const auto p = corners_of(triangles_[members.front()]);
+  const auto p = corners_of(triangle(members.front()));
   const Vector normal = CGAL::cross_product(*p[1] - *p[0], *p[2] - *p[0]);
   int axis = 0;
   for (int k = 1; k < 3; ++k)
@@ -507,7 +491,7 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
   };
   std::vector<std::array<Point2, 3>> projected;
   for (Id t : members) {
-    const Corners& c = triangles_[t];
+    const Corners& c = triangle(t);
     const auto q = corners_of(c);
     Triangulation::Vertex_handle v[3];
     for (int k = 0; k < 3; ++k) remember(c[k], v[k] = insert(*q[k], c[k]));
@@ -536,7 +520,7 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
     // edge directly (each splits the piece of the edge it lies on).
     const Id t = members.front();
     const auto found = constraints_.find(t);
-    const Corners& c = triangles_[t];
+    const Corners& c = triangle(t);
     std::vector<std::pair<Id, const Point*>> on_edge[3];
     if (found != constraints_.end())
       for (const Constraint& k : found->second) {
@@ -607,7 +591,7 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
         if (!inside) continue;
       }
       const Corners v = facing == CGAL::POSITIVE ? ccw : Corners{ccw[0], ccw[2], ccw[1]};
-      const int o = operand_[members[m]];
+      const int o = operand_of(members[m]);
       if (!coincident) {
         out.push_back({v, unit_winding(o), members.front()});
         continue;
