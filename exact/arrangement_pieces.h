@@ -19,7 +19,7 @@ namespace meshpro::exact {
 using Id = PointId;
 using Corners = std::array<Id, 3>;
 // Winding numbers, and how crossing a piece changes them, per operand (at most two), in 16 bits so
-// that a piece holds 20 bytes: only more than 32767 layers of surface at one place exceed them,
+// that a piece holds 16 bytes: only more than 32767 layers of surface at one place exceed them,
 // which is refused rather than wrapped.
 using Winding = std::array<int16_t, 2>;
 
@@ -43,7 +43,18 @@ inline Winding unit_winding(size_t o) { return o == 0 ? Winding{1, 0} : Winding{
 struct Piece {
   Corners v;
   Winding delta;
-  Id plane;  // the input triangle whose plane holds it: pieces with the same one are coplanar
+};
+
+// The pieces known to be coplanar: the pieces of one cut triangle, or of one set of overlapping
+// coplanar triangles, share the plane of that triangle (of the set's first). The pieces before
+// `first_cut` are input triangles as they were, each the only piece from its plane, so only the
+// cut ones' planes are kept.
+struct PiecePlanes {
+  size_t first_cut = 0;
+  std::vector<Id> of_cut;  // the input triangle whose plane holds piece first_cut + k
+  bool same(size_t p, size_t q) const {
+    return p >= first_cut && q >= first_cut && of_cut[p - first_cut] == of_cut[q - first_cut];
+  }
 };
 
 // One triangle's use of an edge, found at the edge's lower end.
@@ -122,7 +133,8 @@ bool find_unbalanced_edge(size_t num_triangles, size_t num_points, CornersOf cor
 // ray. The pieces must bound closed cells (at each edge, its uses weighted by the winding changes
 // cancel); throws std::logic_error when they do not or when two pieces overlap at an edge, which
 // would be a bug in the cutting. `components` gets how many connected components there are.
-std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTable& table, size_t& components);
+std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PiecePlanes& planes, const PointTable& table,
+                                 size_t& components);
 
 // The surface between the cells `keep` selects and the others: the pieces with a kept cell on one
 // side only, facing out of it, given the winding numbers in front of each piece.

@@ -114,7 +114,8 @@ EdgeUses edge_uses(const std::vector<Piece>& pieces, size_t num_points) {
 
 }  // namespace
 
-std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTable& table, size_t& components) {
+std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PiecePlanes& planes, const PointTable& table,
+                                 size_t& components) {
   const EdgeUses edges = edge_uses(pieces, table.size());
   std::vector<Winding> in_front(pieces.size(), {0, 0});
   std::vector<char> known(pieces.size(), 0);
@@ -172,7 +173,7 @@ std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PointTa
           std::vector<Keyed> keyed;
           for (const auto& x : around) {
             // A piece in t's plane at the edge lies opposite t (testing that would need exact values).
-            const bool start = x.first == t, opposite = !start && pieces[x.first].plane == pieces[t].plane;
+            const bool start = x.first == t, opposite = !start && planes.same(x.first, t);
             const Vector direction = start ? order.start : third(x.first);
             keyed.push_back({direction, start ? 0 : opposite ? 2 : order.half(direction), x});
           }

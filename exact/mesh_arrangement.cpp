@@ -118,7 +118,9 @@ class Arrangement {
   PlaneCut cut_by_plane(Id cut_triangle, Id plane_triangle);
   void meet_degenerate(Id degenerate, Id t);
   void cut();
-  void triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident, std::vector<Piece>& out);
+  // Appends the group's pieces to `out` and the plane of each (the group's first member) to `planes`.
+  void triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident, std::vector<Piece>& out,
+                         std::vector<Id>& planes);
   void label();
 
   // Input triangle t, until cut().
@@ -155,6 +157,7 @@ class Arrangement {
   // replaces the cut ones by their pieces: one array serves both, so the input's triangles are not
   // held twice while they are cut.
   std::vector<Piece> pieces_;
+  PiecePlanes planes_;          // for the labelling
   std::vector<Winding> front_;  // winding numbers in front of each piece
 };
 
@@ -193,7 +196,7 @@ void Arrangement::weld(const std::vector<ArrangementOperand>& operands) {
       degenerate_.push_back(c);
       degenerate_operand_.push_back(o);
     } else {
-      pieces_.push_back({c, unit_winding(o), static_cast<Id>(pieces_.size())});
+      pieces_.push_back({c, unit_winding(o)});
     }
   });
   input_points_ = table_.size();
@@ -427,17 +430,23 @@ void Arrangement::cut() {
   // the sum of their winding changes.
   CoincidentPieces coincident;
   std::vector<Piece> cut_pieces;
+  std::vector<Id> cut_planes;
   for (const std::vector<Id>& members : groups) {
     if (members.size() > 1) ++report_.coplanar_groups;
-    triangulate_group(members, members.size() > 1 ? &coincident : nullptr, cut_pieces);
+    triangulate_group(members, members.size() > 1 ? &coincident : nullptr, cut_pieces, cut_planes);
   }
   report_.constructed_points = table_.size() - input_points_;
   // The points are all made: their index is freed before the pieces are.
   table_.release_index();
   // Coincident copies that cancel (back-to-back faces) bound nothing.
-  cut_pieces.erase(std::remove_if(cut_pieces.begin(), cut_pieces.end(),
-                                  [](const Piece& p) { return p.delta[0] == 0 && p.delta[1] == 0; }),
-                   cut_pieces.end());
+  size_t bounding = 0;
+  for (size_t k = 0; k < cut_pieces.size(); ++k) {
+    if (cut_pieces[k].delta[0] == 0 && cut_pieces[k].delta[1] == 0) continue;
+    cut_pieces[bounding] = cut_pieces[k];
+    cut_planes[bounding++] = cut_planes[k];
+  }
+  cut_pieces.resize(bounding);
+  cut_planes.resize(bounding);
   // Every other triangle is a piece as it is, ahead of the cut ones.
   size_t next_cut = 0, kept = 0;
   for (Id t = 0; t < pieces_.size(); ++t) {
@@ -449,10 +458,11 @@ void Arrangement::cut() {
   }
   pieces_.resize(kept);
   pieces_.insert(pieces_.end(), cut_pieces.begin(), cut_pieces.end());
+  planes_ = {kept, std::move(cut_planes)};
 }
 
 void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPieces* coincident,
-                                    std::vector<Piece>& out) {
+                                    std::vector<Piece>& out, std::vector<Id>& planes) {
   // Projected along the axis the plane's normal is largest on (exactly non-zero there), with the
   // other two axes in cyclic order, so that a triangle's 2D orientation is its normal's sign there.
   const auto p = corners_of(triangle(members.front()));
@@ -593,14 +603,16 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
       const Corners v = facing == CGAL::POSITIVE ? ccw : Corners{ccw[0], ccw[2], ccw[1]};
       const int o = operand_of(members[m]);
       if (!coincident) {
-        out.push_back({v, unit_winding(o), members.front()});
+        out.push_back({v, unit_winding(o)});
+        planes.push_back(members.front());
         continue;
       }
       std::array<Id, 3> key = v;
       std::sort(key.begin(), key.end());
       const auto [it, inserted] = coincident->emplace(key, static_cast<Id>(out.size()));
       if (inserted) {
-        out.push_back({v, unit_winding(o), members.front()});
+        out.push_back({v, unit_winding(o)});
+        planes.push_back(members.front());
         continue;
       }
       // The same corners: the same orientation if v is a rotation of the piece's corners.
@@ -612,7 +624,10 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
   }
 }
 
-void Arrangement::label() { front_ = label_cells(pieces_, table_, report_.components); }
+void Arrangement::label() {
+  front_ = label_cells(pieces_, planes_, table_, report_.components);
+  release(planes_.of_cut);
+}
 
 ArrangementSolid Arrangement::select(CellSelection keep) const {
   return selected_surface(pieces_, front_, table_, keep);
