@@ -84,12 +84,25 @@ std::optional<Mesh> Mesh::build_oriented_manifold(std::vector<Vec3>& points, con
       continue;
     }
     if (mate[found] != kNoMate) return std::nullopt;  // inconsistently oriented
-    // A triangle and its reversed copy close each other up: the repairing build drops the copy as
-    // a duplicate face, so such a soup is not one this build makes. (Both faces are in the cache.)
-    const Index c2 = next_of(next_of(c)), d1 = next_of(found);
-    if (next_of(c2) == c && next_of(next_of(d1)) == found && corners[next_of(d1)] == corners[c2]) return std::nullopt;
     mate[c] = found;
     mate[found] = static_cast<Index>(c);
+  }
+  // A face and its reversed copy close each other up: the repairing build drops the copy as a
+  // duplicate face, so such a soup is not one this build makes. A face is one when every corner of
+  // it is mated into the face across its first edge, and that face is as long.
+  for (size_t f = 0; f < nf; ++f) {
+    const uint32_t b = first_corner(f), e = first_corner(f + 1);
+    const Index across = mate[b];
+    if (across == kNoMate) continue;
+    Index first = across - across % 3, last = first + 2;
+    if (!triangles) {
+      for (last = across; next_corner[last] == last + 1;) ++last;
+      first = next_corner[last];
+    }
+    if (last + 1 - first != e - b) continue;
+    bool reversed_copy = true;
+    for (uint32_t c = b; c < e && reversed_copy; ++c) reversed_copy = mate[c] >= first && mate[c] <= last;
+    if (reversed_copy) return std::nullopt;
   }
   // One fan per vertex: turning about v from a corner leaving it (the border's, if any), across
   // the edge arriving before it to the corner leaving v in the next face, must meet every corner

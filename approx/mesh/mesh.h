@@ -35,8 +35,8 @@ struct BuildReport {
   size_t cut_nonorientable_edges = 0;     // edges cut because no consistent orientation exists
   size_t split_nonmanifold_edges = 0;     // edges with more than two faces, split apart
   size_t split_nonmanifold_vertices = 0;  // extra vertex copies made for vertices with several fans
-  // Not a repair: vertices at the same point as an earlier one, kept apart because the triangles
-  // are a closed oriented manifold with them apart (a solid touching itself, written with a copy of
+  // Not a repair: vertices at the same point as an earlier one, kept apart because the faces are
+  // a closed oriented manifold with them apart (a solid touching itself, written with a copy of
   // each point for each fan), which merging them would pinch and the edge splits then open.
   size_t kept_coincident_vertices = 0;
 

@@ -203,47 +203,49 @@ class MeshFromSoup {
     // corner or names a vertex that does not exist, which the direct build refuses too: so on a
     // triangle soup it runs on the soup's faces. On a large soup it runs on a second thread while
     // the points are welded (two memory-bound passes that take about as long), and is kept if no
-    // point merged or if it is closed (see kept_coincident_vertices).
+    // point merged or if it is closed (see kept_coincident_vertices). When points merged, any soup
+    // whose faces close up as given is built as given.
     const bool has_normals = soup.normals.size() == soup.points.size() && !soup.points.empty();
-    if (!has_normals && soup.face_vertices.size() == 3 * soup.num_faces()) {
-      std::optional<Mesh> direct;
-      if (soup.points.size() >= kOverlappedWeldPoints) {
-        std::vector<Vec3> points = soup.points;
-        std::exception_ptr failure;
-        std::thread other([&] {
-          try {
-            direct = Mesh::build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, /*closed=*/false);
-          } catch (...) {
-            failure = std::current_exception();
-          }
-        });
+    const bool triangles = soup.face_vertices.size() == 3 * soup.num_faces();
+    std::optional<Mesh> direct;
+    if (triangles && !has_normals && soup.points.size() >= kOverlappedWeldPoints) {
+      std::vector<Vec3> points = soup.points;
+      std::exception_ptr failure;
+      std::thread other([&] {
         try {
-          weld_duplicate_points();
+          direct = Mesh::build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, /*closed=*/false);
         } catch (...) {
-          other.join();
-          throw;
+          failure = std::current_exception();
         }
-        other.join();
-        if (failure) std::rethrow_exception(failure);
-      } else {
+      });
+      try {
         weld_duplicate_points();
-        if (report.merged_duplicate_vertices == 0) {
-          direct = Mesh::build_oriented_manifold(mesh.positions_, soup.face_offsets, soup.face_vertices,
-                                                 /*closed=*/false);
-        } else if (every_vertex_in_three_corners()) {
-          std::vector<Vec3> points = soup.points;
-          direct = Mesh::build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, /*closed=*/true);
-        }
+      } catch (...) {
+        other.join();
+        throw;
       }
-      // Points merged, a closed manifold as given is kept as given (see kept_coincident_vertices).
-      if (direct && (report.merged_duplicate_vertices == 0 || direct->is_closed())) {
-        BuildReport as_given;
-        as_given.kept_coincident_vertices = report.merged_duplicate_vertices;
-        if (report_out) *report_out = as_given;
-        return std::move(*direct);
-      }
+      other.join();
+      if (failure) std::rethrow_exception(failure);
     } else {
       weld_duplicate_points();
+      if (report.merged_duplicate_vertices == 0) {
+        if (triangles && !has_normals)
+          direct = Mesh::build_oriented_manifold(mesh.positions_, soup.face_offsets, soup.face_vertices,
+                                                 /*closed=*/false);
+      } else if (every_vertex_in_corners(triangles ? 3 : 2)) {
+        std::vector<Vec3> points = soup.points;
+        direct = Mesh::build_oriented_manifold(points, soup.face_offsets, soup.face_vertices, /*closed=*/true);
+      }
+    }
+    // Points merged, a closed manifold as given is kept as given (see kept_coincident_vertices):
+    // what meshpro writes after splitting a non-manifold edge and closing the mesh up reads back
+    // closed.
+    if (direct && (report.merged_duplicate_vertices == 0 || direct->is_closed())) {
+      BuildReport as_given;
+      as_given.kept_coincident_vertices = report.merged_duplicate_vertices;
+      if (has_normals) direct->set_vertex_normals(soup.normals);
+      if (report_out) *report_out = as_given;
+      return std::move(*direct);
     }
     clean_faces();
     // Most files need no repair past welding: an oriented manifold of triangles, closed or not, is
@@ -252,11 +254,11 @@ class MeshFromSoup {
     // build misses.)
     if (report.dropped_degenerate_faces == 0 && report.split_pinched_faces == 0 && file_normals.empty() &&
         faces.verts.size() == 3 * faces.size()) {
-      std::optional<Mesh> direct =
+      std::optional<Mesh> welded =
           Mesh::build_oriented_manifold(mesh.positions_, faces.offsets, faces.verts, /*closed=*/false);
-      if (direct) {
+      if (welded) {
         if (report_out) *report_out = report;
-        return std::move(*direct);
+        return std::move(*welded);
       }
     }
     pair_edges_dropping_duplicate_faces();
@@ -275,15 +277,16 @@ class MeshFromSoup {
       if (!is_finite(soup.points[i])) throw InputError("vertex " + std::to_string(i) + " has a non-finite coordinate");
   }
 
-  // Whether every vertex a triangle uses is a corner of at least three, as in any closed triangle
-  // mesh: a cheap test that rules out a soup of separate triangles before building it as given.
-  bool every_vertex_in_three_corners() const {
+  // Whether every vertex a face uses is a corner of at least `fewest` faces, as in any closed mesh
+  // (three for triangles, two for polygons, where a vertex may sit on the edge between two): a
+  // cheap test that rules out a soup of separate faces before building it as given.
+  bool every_vertex_in_corners(uint8_t fewest) const {
     std::vector<uint8_t> uses(soup.points.size(), 0);
     for (const uint32_t v : soup.face_vertices) {
       if (v >= uses.size()) return false;  // the steps below name the face
-      if (uses[v] < 3) ++uses[v];
+      if (uses[v] < fewest) ++uses[v];
     }
-    return std::none_of(uses.begin(), uses.end(), [](uint8_t n) { return n == 1 || n == 2; });
+    return std::none_of(uses.begin(), uses.end(), [fewest](uint8_t n) { return n > 0 && n < fewest; });
   }
 
   // Merges exact-duplicate points (the first occurrence wins, so order is kept).

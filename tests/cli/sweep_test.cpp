@@ -232,6 +232,9 @@ std::string broken_promise(const Promise& p, const PolygonSoup& soup, const Mesh
   if (p.closed) {
     if (const size_t open = unmatched_edge_uses(soup))
       return "not closed: " + std::to_string(open) + " unmatched edge uses";
+    // Closed as written must also read back closed: welding coincident copies (what splitting a
+    // non-manifold edge leaves) and splitting the edges that makes would open it again.
+    if (!out.is_closed()) return "closed as written, but open as meshpro reads it back";
   }
   if (p.crossing_free) {
     const size_t crossings = exact::count_self_intersections(out);

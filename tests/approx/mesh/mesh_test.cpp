@@ -152,6 +152,9 @@ TEST(ClosedManifoldBuild, RefusesEverySoupThatNeedsRepair) {
   // A triangle and its reversed copy (what filling the hole of a lone triangle makes): closed, but
   // the repairing build drops the copy as a duplicate face.
   EXPECT_TRUE(refused(soup_of(kTetra, {{0, 1, 2}, {0, 2, 1}})));
+  EXPECT_TRUE(refused(soup_of(kTetra, {{0, 1, 2, 3}, {2, 1, 0, 3}})));  // a quad and its reversed copy
+  // Two quads and two triangles on four points, each edge in two faces: closed, no copy.
+  EXPECT_FALSE(refused(soup_of(kTetra, {{0, 1, 2, 3}, {1, 0, 3}, {3, 2, 1}})));
   // With borders allowed, from_soup's direct build still leaves to the repairing steps what they
   // repair: two fans at one vertex, an edge used twice one way.
   const auto refused_open = [](const PolygonSoup& soup) {
@@ -249,19 +252,13 @@ Mesh expect_kept_as_given(const PolygonSoup& soup, size_t copies) {
   return kept;
 }
 
-// A solid touching itself, written as meshpro's booleans write it (a copy of each point for each
-// fan of faces), is closed as the file gives it: merging the copies would make edges of four faces,
-// whose splitting opens it. It is kept as given, and the copies are counted.
-TEST(MeshBuild, KeepsASolidTouchingItselfAsGivenWhenItsFacesAreClosedApart) {
-  PolygonSoup touching;  // two cubes sharing the edge x = y = 1
-  add_triangulated_cube(touching, {0, 0, 0});
-  add_triangulated_cube(touching, {1, 1, 0});
-  const Mesh kept = expect_kept_as_given(touching, 2);
+// `touching`, two unit cubes sharing one edge, each with points of its own, is kept as given. The
+// same cubes with a point of their own for every corner of every face (as STL stores them) are not
+// closed as given: they are welded, as before, and the shared edge is split.
+Mesh expect_two_cubes_kept_apart_and_welded_when_unshared(const PolygonSoup& touching) {
+  Mesh kept = expect_kept_as_given(touching, 2);
   EXPECT_EQ(count_components(kept), 2u);
   EXPECT_NEAR(report_mesh(kept).volume, 2.0, 1e-12);
-
-  // The same cubes with a point of their own for every corner of every face (as STL stores them)
-  // are not closed as given: they are welded, as before.
   const PolygonSoup unwelded = with_points_per_corner(touching);
   BuildReport welded_report;
   const Mesh welded = Mesh::from_soup(unwelded, &welded_report);
@@ -269,6 +266,17 @@ TEST(MeshBuild, KeepsASolidTouchingItselfAsGivenWhenItsFacesAreClosedApart) {
   EXPECT_EQ(welded_report.kept_coincident_vertices, 0u);
   EXPECT_EQ(welded_report.merged_duplicate_vertices, unwelded.points.size() - 14);
   EXPECT_EQ(welded_report.split_nonmanifold_edges, 1u);
+  return kept;
+}
+
+// A solid touching itself, written as meshpro's booleans write it (a copy of each point for each
+// fan of faces), is closed as the file gives it: merging the copies would make edges of four faces,
+// whose splitting opens it. It is kept as given, and the copies are counted.
+TEST(MeshBuild, KeepsASolidTouchingItselfAsGivenWhenItsFacesAreClosedApart) {
+  PolygonSoup touching;  // two cubes sharing the edge x = y = 1
+  add_triangulated_cube(touching, {0, 0, 0});
+  add_triangulated_cube(touching, {1, 1, 0});
+  expect_two_cubes_kept_apart_and_welded_when_unshared(touching);
 
   // A large soup takes the other path (the direct build beside the weld): a sphere and a cube
   // touching it at one of its points, outside it.
@@ -279,6 +287,26 @@ TEST(MeshBuild, KeepsASolidTouchingItselfAsGivenWhenItsFacesAreClosedApart) {
   while (sphere.position(corner).x <= 0 || sphere.position(corner).y <= 0 || sphere.position(corner).z <= 0) ++corner;
   add_triangulated_cube(large, sphere.position(corner));  // every point of it but that one is farther out
   expect_kept_as_given(large, 1);
+}
+
+// The same for a solid of polygons, as -fixholes writes one after splitting a non-manifold edge:
+// two cubes of quads sharing an edge, kept as given with their normals, and welded when every
+// corner has a point of its own (and the faces are open as given).
+TEST(MeshBuild, KeepsAPolygonSolidTouchingItselfAsGivenWhenItsFacesAreClosedApart) {
+  PolygonSoup touching = box_grid(1).to_soup();
+  const size_t cube_points = touching.points.size();
+  const PolygonSoup other = box_grid(1).to_soup();
+  for (const Vec3& p : other.points) touching.points.push_back(p + Vec3{1, 1, 0});
+  for (size_t f = 0; f < other.num_faces(); ++f) {
+    for (uint32_t c = other.face_offsets[f]; c < other.face_offsets[f + 1]; ++c)
+      touching.face_vertices.push_back(static_cast<uint32_t>(cube_points + other.face_vertices[c]));
+    touching.close_face();
+  }
+  for (const Vec3& p : touching.points) touching.normals.push_back(normalized(p - Vec3{1, 1, 0.5}));
+  const Mesh kept = expect_two_cubes_kept_apart_and_welded_when_unshared(touching);
+  EXPECT_EQ(kept.num_faces(), 12u);
+  ASSERT_TRUE(kept.has_normals());
+  EXPECT_EQ(kept.attributes().normals, touching.normals);
 }
 
 TEST(MeshBuild, KeepsFaceVertexOrder) {
