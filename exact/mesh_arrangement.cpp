@@ -587,6 +587,11 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
 
   std::vector<CGAL::Orientation> facing_of;
   for (const auto& tri : projected) facing_of.push_back(CGAL::orientation(tri[0], tri[1], tri[2]));
+  // A piece and the plane it came from go in together: the labelling reads them side by side.
+  auto add_piece = [&](const Corners& v, int o) {
+    out.push_back({v, unit_winding(o)});
+    planes.push_back(members.front());
+  };
   for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
     const Corners ccw{f->vertex(0)->info().id, f->vertex(1)->info().id, f->vertex(2)->info().id};
     const Point2 centroid =
@@ -603,16 +608,14 @@ void Arrangement::triangulate_group(const std::vector<Id>& members, CoincidentPi
       const Corners v = facing == CGAL::POSITIVE ? ccw : Corners{ccw[0], ccw[2], ccw[1]};
       const int o = operand_of(members[m]);
       if (!coincident) {
-        out.push_back({v, unit_winding(o)});
-        planes.push_back(members.front());
+        add_piece(v, o);
         continue;
       }
       std::array<Id, 3> key = v;
       std::sort(key.begin(), key.end());
       const auto [it, inserted] = coincident->emplace(key, static_cast<Id>(out.size()));
       if (inserted) {
-        out.push_back({v, unit_winding(o)});
-        planes.push_back(members.front());
+        add_piece(v, o);
         continue;
       }
       // The same corners: the same orientation if v is a rotation of the piece's corners.
