@@ -114,20 +114,24 @@ void bench_exact_boolean(const Options& options, const std::string& input, const
                          bool with_nef, bool union_variants) {
   const size_t faces = a.num_faces() + b.num_faces();
   const std::string operation = operation_name(op);
-  measure(options, operation, input, faces, "meshpro", [&] {
-    const double t0 = now();
-    const Mesh out = meshpro_boolean(a, b, op);
-    Sample sample{seconds_since(t0), out.num_faces()};
-    sample.held_bytes = double_mesh_bytes(a) + double_mesh_bytes(b);  // the working mesh and the operand
-    sample.double_mesh_bytes = sample.held_bytes + double_mesh_bytes(out);
-    return sample;
-  });
-  measure(options, operation, input, faces, "CGAL exact kernel", [&] {
-    CgalExactMesh x = to_cgal<CgalExactMesh>(a), y = to_cgal<CgalExactMesh>(b), out;
-    const double t0 = now();
-    if (!cgal_corefine(op, x, y, out)) throw std::runtime_error(operation + " failed");
-    return Sample{seconds_since(t0), out.number_of_faces()};
-  });
+  // The pair the targets are stated on, taken in turn.
+  measure_interleaved(options, operation, input, faces,
+                      {{"meshpro",
+                        [&] {
+                          const double t0 = now();
+                          const Mesh out = meshpro_boolean(a, b, op);
+                          Sample sample{seconds_since(t0), out.num_faces()};
+                          // the working mesh and the operand
+                          sample.held_bytes = double_mesh_bytes(a) + double_mesh_bytes(b);
+                          sample.double_mesh_bytes = sample.held_bytes + double_mesh_bytes(out);
+                          return sample;
+                        }},
+                       {"CGAL exact kernel", [&] {
+                          CgalExactMesh x = to_cgal<CgalExactMesh>(a), y = to_cgal<CgalExactMesh>(b), out;
+                          const double t0 = now();
+                          if (!cgal_corefine(op, x, y, out)) throw std::runtime_error(operation + " failed");
+                          return Sample{seconds_since(t0), out.number_of_faces()};
+                        }}});
   if (op != BooleanOp::Union || !union_variants) return;
   // The exact union alone, without the checks before and after: what the checks cost.
   measure(options, operation, input, faces, "meshpro boolean only", [&] {
@@ -179,23 +183,26 @@ void bench_self_union(const Options& options, const std::string& name, const Mes
   Mesh both = a;
   append_mesh(both, b);
   const std::string operation = "fix intersections of two spheres in one mesh";
-  measure(options, operation, name, both.num_faces(), "meshpro", [&] {
-    const double t0 = now();
-    // As the pipeline runs -fixintersections on a solid of doubles: cut where it is.
-    std::optional<exact::ExactMesh> cut;
-    if (exact::is_closed_outward_triangle_mesh(both)) cut = exact::self_union_of_doubles(both);
-    if (!cut) throw std::runtime_error("the two spheres in one mesh must cross and bound a volume");
-    const Mesh out = exact::round_to_mesh(std::move(*cut), "fixintersections");
-    Sample sample{seconds_since(t0), out.num_faces()};
-    sample.held_bytes = double_mesh_bytes(both);
-    sample.double_mesh_bytes = sample.held_bytes + double_mesh_bytes(out);
-    return sample;
-  });
-  measure(options, operation, name, both.num_faces(), "meshpro union of the two apart", [&] {
-    const double t0 = now();
-    const Mesh out = meshpro_boolean(a, b, BooleanOp::Union);
-    return Sample{seconds_since(t0), out.num_faces()};
-  });
+  measure_interleaved(options, operation, name, both.num_faces(),
+                      {{"meshpro",
+                        [&] {
+                          const double t0 = now();
+                          // As the pipeline runs -fixintersections on a solid of doubles: cut where it is.
+                          std::optional<exact::ExactMesh> cut;
+                          if (exact::is_closed_outward_triangle_mesh(both)) cut = exact::self_union_of_doubles(both);
+                          if (!cut)
+                            throw std::runtime_error("the two spheres in one mesh must cross and bound a volume");
+                          const Mesh out = exact::round_to_mesh(std::move(*cut), "fixintersections");
+                          Sample sample{seconds_since(t0), out.num_faces()};
+                          sample.held_bytes = double_mesh_bytes(both);
+                          sample.double_mesh_bytes = sample.held_bytes + double_mesh_bytes(out);
+                          return sample;
+                        }},
+                       {"meshpro union of the two apart", [&] {
+                          const double t0 = now();
+                          const Mesh out = meshpro_boolean(a, b, BooleanOp::Union);
+                          return Sample{seconds_since(t0), out.num_faces()};
+                        }}});
 }
 
 // The booleans of one pair, and the pair written as OFF files (every double as it is) for the peers

@@ -87,14 +87,17 @@ size_t minor_faults() {
   ::getrusage(RUSAGE_SELF, &usage);
   return static_cast<size_t>(usage.ru_minflt);
 }
-}  // namespace
 
-void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
-             const std::string& tool, const std::function<Sample()>& run) {
-  if ((operation + " | " + input).find(options.only) == std::string::npos) return;
-  for (const std::string* field : {&operation, &input, &tool})
-    if (field->find(',') != std::string::npos)
-      throw std::runtime_error("benchmark names may not contain commas (CSV): " + *field);
+// What one child reports of its repetitions: the median's figures, and the process's own.
+struct ChildResult {
+  double seconds = 0, quality = -1, peak_mb = 0;
+  size_t faces = 0, bytes = 0, held_kb = 0, mesh_bytes = 0;
+  long faults = 0;  // minor page faults over all its repetitions, the program's files' not counted
+  std::string verdict = "ok";
+};
+
+ChildResult run_in_child(const std::string& operation, const std::string& input, const std::string& tool,
+                         const std::function<Sample()>& run, int repetitions) {
   int fds[2];
   if (::pipe(fds) != 0) throw std::runtime_error("pipe failed");
   std::cout.flush();
@@ -109,7 +112,7 @@ void measure(const Options& options, const std::string& operation, const std::st
                  program_files_faults = minor_faults() - unmapped_faults;
     std::vector<Sample> samples;
     try {
-      for (int r = 0; r < options.repetitions; ++r) samples.push_back(run());
+      for (int r = 0; r < repetitions; ++r) samples.push_back(run());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "  %s / %s / %s failed: %s\n", operation.c_str(), input.c_str(), tool.c_str(), e.what());
       ::_exit(3);
@@ -134,29 +137,84 @@ void measure(const Options& options, const std::string& operation, const std::st
   int status = 0;
   struct rusage usage;
   ::wait4(pid, &status, 0, &usage);
-  double seconds = 0, quality = -1;
-  size_t faces = 0, bytes = 0, held_kb = 0, mesh_bytes = 0, program_files_kb = 0, program_files_faults = 0;
-  std::string verdict = "ok";
+  ChildResult r;
+  size_t program_files_kb = 0, program_files_faults = 0;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
-      std::sscanf(reply.c_str(), "%lf %zu %lf %zu %zu %zu %zu %zu", &seconds, &faces, &quality, &bytes, &held_kb,
-                  &mesh_bytes, &program_files_kb, &program_files_faults) != 8)
-    verdict = WIFSIGNALED(status) ? "crashed" : "failed";
-  const double peak_mb = (usage.ru_maxrss - static_cast<long>(program_files_kb)) / 1024.0;  // kilobytes on Linux
-  const long faults = usage.ru_minflt - static_cast<long>(program_files_faults);
-  std::printf("  %-28s %-22s %-9s %10.4f s %8.1f MB  %s\n", operation.c_str(), input.c_str(), tool.c_str(), seconds,
-              peak_mb, verdict.c_str());
+      std::sscanf(reply.c_str(), "%lf %zu %lf %zu %zu %zu %zu %zu", &r.seconds, &r.faces, &r.quality, &r.bytes,
+                  &r.held_kb, &r.mesh_bytes, &program_files_kb, &program_files_faults) != 8)
+    r.verdict = WIFSIGNALED(status) ? "crashed" : "failed";
+  r.peak_mb = (usage.ru_maxrss - static_cast<long>(program_files_kb)) / 1024.0;  // kilobytes on Linux
+  r.faults = usage.ru_minflt - static_cast<long>(program_files_faults);
+  return r;
+}
+
+void write_row(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
+               const std::string& tool, const ChildResult& r) {
+  std::printf("  %-28s %-22s %-9s %10.4f s %8.1f MB  %s\n", operation.c_str(), input.c_str(), tool.c_str(), r.seconds,
+              r.peak_mb, r.verdict.c_str());
   std::fflush(stdout);
-  if (!options.csv_path.empty()) {
-    std::ofstream csv(options.csv_path, std::ios::app);
-    csv << operation << ',' << input << ',' << input_faces << ',' << tool << ',' << seconds << ',' << peak_mb << ','
-        << faces << ',' << options.repetitions << ',' << verdict << ',';
-    if (quality >= 0) csv << quality;
-    csv << ",," << bytes << ',' << faults / std::max(1, options.repetitions) << ',';
-    if (mesh_bytes > 0)
-      csv << held_kb / 1024.0 << ',' << mesh_bytes / (1024.0 * 1024.0);
-    else
-      csv << ',';
-    csv << '\n';
+  if (options.csv_path.empty()) return;
+  std::ofstream csv(options.csv_path, std::ios::app);
+  csv << operation << ',' << input << ',' << input_faces << ',' << tool << ',' << r.seconds << ',' << r.peak_mb << ','
+      << r.faces << ',' << options.repetitions << ',' << r.verdict << ',';
+  if (r.quality >= 0) csv << r.quality;
+  csv << ",," << r.bytes << ',' << r.faults / std::max(1, options.repetitions) << ',';
+  if (r.mesh_bytes > 0)
+    csv << r.held_kb / 1024.0 << ',' << r.mesh_bytes / (1024.0 * 1024.0);
+  else
+    csv << ',';
+  csv << '\n';
+}
+
+// Whether the case is to run, and its names fit a CSV row.
+bool selected(const Options& options, const std::string& operation, const std::string& input,
+              const std::vector<std::string>& tools) {
+  if ((operation + " | " + input).find(options.only) == std::string::npos) return false;
+  std::vector<const std::string*> fields = {&operation, &input};
+  for (const std::string& tool : tools) fields.push_back(&tool);
+  for (const std::string* field : fields)
+    if (field->find(',') != std::string::npos)
+      throw std::runtime_error("benchmark names may not contain commas (CSV): " + *field);
+  return true;
+}
+
+}  // namespace
+
+void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
+             const std::string& tool, const std::function<Sample()>& run) {
+  if (!selected(options, operation, input, {tool})) return;
+  write_row(options, operation, input, input_faces, tool,
+            run_in_child(operation, input, tool, run, options.repetitions));
+}
+
+void measure_interleaved(const Options& options, const std::string& operation, const std::string& input,
+                         size_t input_faces, const std::vector<Tool>& tools) {
+  std::vector<std::string> names;
+  for (const Tool& tool : tools) names.push_back(tool.name);
+  if (!selected(options, operation, input, names)) return;
+  std::vector<std::vector<ChildResult>> runs(tools.size());
+  for (int r = 0; r < options.repetitions; ++r)
+    for (size_t t = 0; t < tools.size(); ++t)
+      runs[t].push_back(run_in_child(operation, input, tools[t].name, tools[t].run, 1));
+  for (size_t t = 0; t < tools.size(); ++t) {
+    std::vector<ChildResult>& mine = runs[t];
+    const auto failed = std::find_if(mine.begin(), mine.end(), [](const ChildResult& r) { return r.verdict != "ok"; });
+    if (failed != mine.end()) {
+      write_row(options, operation, input, input_faces, tools[t].name, *failed);
+      continue;
+    }
+    // The median repetition's figures; the peaks, as one child's peak over every repetition
+    // would be, the largest; the faults, every repetition's.
+    std::sort(mine.begin(), mine.end(),
+              [](const ChildResult& a, const ChildResult& b) { return a.seconds < b.seconds; });
+    ChildResult row = mine[mine.size() / 2];
+    row.faults = 0;
+    for (const ChildResult& r : mine) {
+      row.peak_mb = std::max(row.peak_mb, r.peak_mb);
+      row.held_kb = std::max(row.held_kb, r.held_kb);
+      row.faults += r.faults;
+    }
+    write_row(options, operation, input, input_faces, tools[t].name, row);
   }
 }
 

@@ -48,6 +48,20 @@ size_t double_mesh_bytes(const Mesh& mesh);
 void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
              const std::string& tool, const std::function<Sample()>& run);
 
+// A tool of a case measured with measure_interleaved.
+struct Tool {
+  std::string name;
+  std::function<Sample()> run;
+};
+
+// The same rows as measure, one per tool, with the tools' repetitions taken in turn (each in a
+// child of its own: the first tool, the second, ..., then the first again), so that the machine
+// slowing down during a case weighs on every tool alike: for the cases whose ratio a target
+// is stated on. Measured one after the other, two tools that take the same time on two 82k-face
+// spheres were 1.57x apart in a full run and 0.95-1.05x apart in five runs of the case alone.
+void measure_interleaved(const Options& options, const std::string& operation, const std::string& input,
+                         size_t input_faces, const std::vector<Tool>& tools);
+
 // While one lives, the cases measured run on one CPU, the first this process may use: for cases
 // whose every tool runs on one thread. The CPUs of a virtual machine can differ in speed (by 40%
 // on the one RESULTS.md was measured on), and the scheduler puts each forked child on either, so
