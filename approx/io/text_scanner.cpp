@@ -3,7 +3,10 @@
 #include <fast_float/fast_float.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
+#include <string>
 
 namespace meshpro {
 
@@ -23,6 +26,20 @@ void TextScanner::fail_at(const char* where, const std::string& message) const {
   throw InputError(name_ + ":" + std::to_string(line_of(where)) + ": " + message);
 }
 
+namespace {
+// A C99 hexadecimal float, as printf's %a writes an exact double ("-0x1.cf66949252defp-2"), which
+// fast_float does not read: the whole token [first, last), by strtod, which reads it exactly.
+bool hexadecimal_real(const char* first, const char* last, double& value) {
+  const char* digits = first + (first < last && (*first == '-' || *first == '+'));
+  if (last - digits < 3 || digits[0] != '0' || (digits[1] != 'x' && digits[1] != 'X')) return false;
+  const std::string token(first, last);
+  char* stop = nullptr;
+  errno = 0;
+  value = std::strtod(token.c_str(), &stop);
+  return stop == token.c_str() + token.size() && errno != ERANGE;
+}
+}  // namespace
+
 double TextScanner::real(const char* what) {
   skip_spaces();
   const char* start = p_;
@@ -33,6 +50,11 @@ double TextScanner::real(const char* what) {
   if (result.ec != std::errc() || (result.ptr < end_ && !is_space(*result.ptr))) {
     const char* e = start;
     while (e < end_ && !is_space(*e)) ++e;
+    if (hexadecimal_real(start, e, value)) {
+      if (!std::isfinite(value)) fail_at(start, std::string(what) + " is not finite");
+      p_ = e;
+      return value;
+    }
     // fast_float refuses "nan"/"inf" spellings it does not know and overflow alike: name them.
     fail_at(start, describe_token(what, std::string_view(start, static_cast<size_t>(e - start))));
   }

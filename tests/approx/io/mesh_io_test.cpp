@@ -268,6 +268,35 @@ TEST(ObjReader, FaceTokenFormsNegativeIndicesAndIgnoredRecords) {
   EXPECT_EQ(m.to_soup().face_vertices, (std::vector<uint32_t>{0, 1, 2, 0, 2, 3}));
 }
 
+// C99 hexadecimal floats (printf's %a), as Manifold's test models store exact doubles: read bit for
+// bit, in every text format, the same points as the 17-digit decimals.
+TEST(TextReaders, HexadecimalFloatsAreReadExactly) {
+  const std::vector<double> values = {-0x1.cf66949252defp-2,   0x1.8p+1, 0x1p-1074, -0x0p+0,
+                                      0x1.fffffffffffffp+1023, 1.0 / 3.0};
+  std::string hex, decimal;  // two vertex lines of three coordinates each
+  char text[64];
+  for (size_t i = 0; i < values.size(); ++i) {
+    const char* start = i % 3 == 0 ? "v" : "";
+    std::snprintf(text, sizeof text, "%s %a%s", start, values[i], i % 3 == 2 ? "\n" : ""), hex += text;
+    std::snprintf(text, sizeof text, "%s %.17g%s", start, values[i], i % 3 == 2 ? "\n" : ""), decimal += text;
+  }
+  const auto points_of = [](const PolygonSoup& soup) {
+    std::vector<double> out;
+    for (const Vec3& p : soup.points) out.insert(out.end(), {p.x, p.y, p.z});
+    return out;
+  };
+  const std::string tail = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 3 4 5\n";
+  const std::vector<double> from_hex = points_of(parse_obj(hex + tail, "h.obj"));
+  EXPECT_EQ(points_of(parse_obj(decimal + tail, "d.obj")), from_hex);
+  ASSERT_EQ(from_hex.size(), 3u * 5);
+  for (size_t i = 0; i < values.size(); ++i) EXPECT_EQ(std::signbit(from_hex[i]), std::signbit(values[i])) << i;
+  EXPECT_EQ(std::vector<double>(from_hex.begin(), from_hex.begin() + 6), values);
+  const PolygonSoup off = parse_off("OFF\n3 1 0\n0x1.8p+1 -0x1p-2 +0x10p0\n1 0 0\n0 1 0\n3 0 1 2\n", "h.off");
+  EXPECT_EQ(off.points[0], (Vec3{3, -0.25, 16}));
+  EXPECT_THROW(parse_obj("v 0x 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj"), InputError);
+  EXPECT_THROW(parse_obj("v 0x1p99999 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj"), InputError);
+}
+
 TEST(ObjReader, RejectsIndexZeroAndOutOfRange) {
   EXPECT_THROW(parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "t.obj"), InputError);
   EXPECT_THROW(parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "t.obj"), InputError);
