@@ -26,6 +26,7 @@
 #include "approx/surfaces/primitive_shapes.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
+#include "exact/rounding.h"
 #include "exact/self_intersection_removal.h"
 #include "harness.h"
 #include "peers.h"

@@ -17,6 +17,7 @@
 #include "exact/crop.h"
 #include "exact/exact_mesh.h"
 #include "exact/hole_filling.h"
+#include "exact/rounding.h"
 #include "exact/self_intersections.h"
 #include "peers.h"
 

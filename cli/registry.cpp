@@ -10,6 +10,7 @@
 #include "cli/operations/families.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
+#include "exact/rounding.h"
 
 namespace meshpro::cli {
 
@@ -53,6 +54,7 @@ void settle_exact_mesh(Context& c) {
   const std::string summary = report.summary();
   log_line(c, c.exact_producer,
            "rounding to double, checked exactly: " + elapsed_text(start) + (summary.empty() ? "" : ", " + summary));
+  for (const std::string& line : report.vanished_shells) log_line(c, c.exact_producer, line, LogLevel::Warning);
 }
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {

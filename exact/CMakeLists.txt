@@ -7,6 +7,8 @@ add_library(meshpro_exact STATIC
   hole_filling.cpp
   cell_labelling.cpp
   mesh_arrangement.cpp
+  rounding.cpp
+  rounding_check.cpp
   self_intersection_removal.cpp
   self_intersections.cpp
   solid_mesh_building.cpp

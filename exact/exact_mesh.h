@@ -1,8 +1,7 @@
 #pragma once
 // A polygon mesh with exact coordinates (CGAL's exact kernel on GMP rationals): the state that
 // consecutive exact operations hand to one another, so that `-union a -subtract b -crop ...` rounds
-// to double only once, at the end. Its one way back to doubles is round_to_mesh, which checks what
-// rounding did with exact predicates and repairs it or refuses.
+// to double only once, at the end. Its one way back to doubles is exact/rounding.h's round_to_mesh.
 #include <memory>
 #include <string>
 
@@ -73,24 +72,5 @@ class ExactScalar {
 
 // The signed volume enclosed by the faces (fan-triangulated), exactly. Meaningful when closed.
 ExactScalar exact_volume(const ExactMesh& mesh);
-
-struct RoundingReport {
-  size_t rerounded_vertices = 0;  // rounded to the other double bracketing a coordinate instead
-  size_t collapsed_faces = 0;     // faces that rounding made zero-area, removed
-  size_t repaired_crossings = 0;  // face pairs that rounding made cross, re-refined exactly
-  size_t collapsed_edges = 0;     // edges below 1e-7 x radius collapsed where re-refinement failed
-  size_t passes = 0;              // round-check-repair passes (1 when rounding broke nothing)
-  std::string summary() const;    // "" when rounding changed nothing
-};
-
-// Rounds every coordinate to a double and checks the result with exact predicates: no face may
-// become zero-area and, when the exact mesh was free of self-intersections, no faces may cross.
-// What rounding broke is repaired: first exactly (degenerate faces removed, crossings re-cut) and
-// rounded again; failing that, by collapsing edges far below the model's size. What cannot be
-// repaired throws PreconditionError naming `op`.
-Mesh round_to_mesh(const ExactMesh& mesh, const std::string& op, RoundingReport* report = nullptr);
-// The same, taking the mesh: a result whose rounding broke nothing is moved out, not copied,
-// which leaves the mesh empty.
-Mesh round_to_mesh(ExactMesh&& mesh, const std::string& op, RoundingReport* report = nullptr);
 
 }  // namespace meshpro::exact

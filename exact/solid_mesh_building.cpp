@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <map>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "approx/common/errors.h"
@@ -126,8 +127,10 @@ using Vector = Kernel::Vector_3;
 // edge the faces are paired radially, each face with its neighbour across the solid's inside,
 // and every vertex gets one copy per fan of faces joined through edges. Returns false when the
 // soup is not of that kind (an odd or unbalanced edge, faces at one angle), leaving `out` alone.
+using Edge = std::pair<size_t, size_t>;  // its two points, the smaller first
+
 bool build_pinched_solid(const std::vector<Point>& points, const std::vector<Index>& triangle_corners,
-                         SurfaceMesh& out) {
+                         const std::set<Edge>& across_outside, std::set<Edge>& repeated, SurfaceMesh& out) {
   const size_t num_faces = triangle_corners.size() / 3;
   auto corner = [&](size_t f, int k) -> size_t { return triangle_corners[3 * f + k]; };
   // Each face's directed edges, grouped by undirected edge.
@@ -170,7 +173,8 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<Ind
       if (order.compare(third(sorted[i]), third(next)) >= 0 && i + 1 < sorted.size())
         return false;  // two faces at one angle
       if (runs_forward(sorted[i]) == runs_forward(next)) return false;
-      if (!runs_forward(sorted[i])) join(sorted[i].first, sorted[i].second, next.first, next.second);
+      if (runs_forward(sorted[i]) == across_outside.count(edge) > 0)
+        join(sorted[i].first, sorted[i].second, next.first, next.second);
     }
   }
   // One point copy per fan.
@@ -183,11 +187,36 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<Ind
       if (inserted) copies.push_back(points[corner(f, k)]);
       manifold_faces[f][k] = it->second;
     }
+  // Where two faces' copies of an edge are the same pair of copies (the fans at both its ends join
+  // through other edges), the pairing at that edge must change.
+  std::map<Edge, size_t> directed;  // copies (from, to) -> its edge's uses so far
+  repeated.clear();
+  for (size_t f = 0; f < num_faces; ++f)
+    for (int k = 0; k < 3; ++k)
+      if (++directed[{manifold_faces[f][k], manifold_faces[f][(k + 1) % 3]}] == 2) {
+        const size_t u = corner(f, k), v = corner(f, (k + 1) % 3);
+        repeated.insert({std::min(u, v), std::max(u, v)});
+      }
+  if (!repeated.empty()) return false;
   SurfaceMesh built;
   if (!PMP::is_polygon_soup_a_polygon_mesh(manifold_faces)) return false;
   PMP::polygon_soup_to_polygon_mesh(copies, manifold_faces, built);
   out = std::move(built);
   return true;
+}
+
+// build_pinched_solid, first with every edge paired across the inside; each edge whose copies
+// repeat is then paired across the outside instead (and back), a few times over.
+bool build_pinched_solid_pairing_each_edge(const std::vector<Point>& points, const std::vector<Index>& corners,
+                                           SurfaceMesh& out) {
+  std::set<Edge> across_outside, repeated;
+  for (int attempt = 0; attempt < 16; ++attempt) {
+    if (build_pinched_solid(points, corners, across_outside, repeated, out)) return true;
+    if (repeated.empty()) return false;  // not of that kind at all
+    for (const Edge& e : repeated)
+      if (!across_outside.erase(e)) across_outside.insert(e);
+  }
+  return false;
 }
 
 }  // namespace
@@ -230,7 +259,7 @@ size_t build_solid_mesh(const ArrangementSolid& solid, SurfaceMesh& out) {
   for (auto h : out.halfedges()) closed &= !out.is_border(h);
   // Orienting the soup pairs the faces at an edge of four arbitrarily and can leave it open;
   // pairing them radially keeps it closed.
-  if (!closed && !build_pinched_solid(points, solid.corners, out))
+  if (!closed && !build_pinched_solid_pairing_each_edge(points, solid.corners, out))
     throw PreconditionError(
         "the result is non-manifold along edges where more than two of its faces meet, and cannot be written as a "
         "closed mesh");

@@ -16,7 +16,7 @@ cd build-sanitize
 # halt_on_error: any report fails the test that triggered it.
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:abort_on_error=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
-# Run in the normal test command only, to keep CI within its time: the three slowest exact-kernel
+# Run in the normal test command only, to keep CI within its time: the slowest exact-kernel
 # tests (seconds in release, many minutes under the sanitizers), and the voxel tests that spend
 # their time inside OpenVDB's rasterizer on large grids. The voxel path's own code (adapter, winding
 # number, extraction, CLI) is still covered here by the level-set, remesh and command-line tests.
@@ -24,4 +24,4 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
 # cases (400 exact booleans) run in the normal test command: instrumented, they would take most of
 # CI's time.
 ctest --output-on-failure -j"$(nproc)" \
-  -E "Sweep\.|^meshstress$|BooleanStress.HundredRandomTinyRotationsAndOffsets|BooleanStress.SphereWith|FillHoles.HolesOfThreeToAThousandBoundaryVertices|VoxelBoolean\.|VoxelOffset\.|VoxelRemesh.ClosesABrokenScan|VoxelPipeline.OffsetAndRemesh"
+  -E "Sweep\.|^meshstress$|BooleanStress.HundredRandomTinyRotationsAndOffsets|BooleanStress.SphereWith|BooleanPairs\.|SnapRounding.Mends|FillHoles.HolesOfThreeToAThousandBoundaryVertices|VoxelBoolean\.|VoxelOffset\.|VoxelRemesh.ClosesABrokenScan|VoxelPipeline.OffsetAndRemesh"

@@ -19,6 +19,8 @@
 #include "exact/crop.h"
 #include "exact/exact_mesh.h"
 #include "exact/exact_mesh_impl.h"
+#include "exact/exact_test_support.h"
+#include "exact/rounding.h"
 #include "exact/self_intersections.h"
 #include "exact/volume.h"
 #include "test_support.h"
@@ -51,17 +53,8 @@ Mesh nudged(Mesh m, int ulps) {
   return m;
 }
 
-ExactMesh solid(const Mesh& m) {
-  ExactMesh e(m);
-  prepare_solid(e, "-test", "operand");
-  return e;
-}
-
-ExactMesh compute(const ExactMesh& a, const ExactMesh& b, BooleanOp op) {
-  ExactMesh r = a;
-  boolean(r, b, op);
-  return r;
-}
+using testing::compute;
+using testing::solid;
 
 // The checks every rounded result must pass.
 ::testing::AssertionResult is_valid_solid(const ExactMesh& result) {
@@ -164,7 +157,8 @@ TEST(BooleanStress, SphereWithCopyRotatedBelowRoundingIsValidOrRefused) {
     try {
       EXPECT_TRUE(is_valid_solid(r));
     } catch (const PreconditionError& e) {
-      EXPECT_NE(std::string(e.what()).find("could not be repaired"), std::string::npos);
+      EXPECT_NE(std::string(e.what()).find("rounding the exact result to double precision"), std::string::npos)
+          << e.what();
     }
   }
 }

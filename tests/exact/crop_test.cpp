@@ -13,6 +13,7 @@
 #include "approx/surfaces/primitive_shapes.h"
 #include "exact/exact_mesh.h"
 #include "exact/exact_mesh_impl.h"
+#include "exact/rounding.h"
 #include "exact/self_intersections.h"
 #include "exact/volume.h"
 #include "test_support.h"

@@ -15,6 +15,7 @@
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "exact/point_table.h"
+#include "exact/rounding.h"
 #include "exact/self_intersection_removal.h"
 #include "exact/self_intersections.h"
 #include "test_support.h"

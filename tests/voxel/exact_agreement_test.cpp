@@ -24,6 +24,7 @@
 #include "approx/mesh/bounding_box.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
+#include "exact/rounding.h"
 #include "test_support.h"
 #include "voxel/level_set_operations.h"
 #include "voxel_test_support.h"

@@ -18,6 +18,7 @@
 #include "approx/warps/translate_scale_rotate.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
+#include "exact/rounding.h"
 #include "test_support.h"
 #include "voxel_test_support.h"
 
