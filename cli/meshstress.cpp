@@ -1,8 +1,11 @@
 // meshstress OUT_DIR [-cases N] [-seed S] [-method exact|voxel|auto|all] [-ops union,intersect,subtract]
+//            [-family boxes]
 // Generates seeded near-coplanar boolean cases, runs A u B, A n B, A - B and B - A through the
 // chosen paths, checks every result exactly (closed, oriented, edge-manifold, no crossings, no
 // zero-area faces; the volume identities exactly before rounding and to 1e-9 after), and writes
-// OUT_DIR/report.md, OUT_DIR/index.html and every input and result under OUT_DIR/results/.
+// OUT_DIR/report.md, OUT_DIR/index.html and every input and result under OUT_DIR/results/. The
+// boxes cases also run A's self-union (-fixintersections), and every result's volume is checked
+// against the union of the boxes computed apart (cli/stress_cases.h).
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,6 +30,8 @@
 #include "cli/stress_cases.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
+#include "exact/rounding.h"
+#include "exact/self_intersection_removal.h"
 #include "exact/self_intersections.h"
 #include "voxel/level_set_operations.h"
 
@@ -45,12 +50,13 @@ struct Options {
   uint64_t seed = 426;
   std::vector<std::string> methods = {"exact"};
   std::vector<std::string> ops = {"union", "intersect", "subtract"};
+  bool only_boxes = false;  // -family boxes
 };
 
 [[noreturn]] void usage(const std::string& why) {
   throw UsageError(why +
                    " (usage: meshstress OUT_DIR [-cases N] [-seed S] [-method exact|voxel|auto|all] "
-                   "[-ops union,intersect,subtract])");
+                   "[-ops union,intersect,subtract] [-family boxes])");
 }
 
 unsigned long long parse_count(const std::string& flag, const std::string& text) {
@@ -91,6 +97,10 @@ Options parse(int argc, char** argv) {
           usage("-ops takes union, intersect and subtract, got '" + op + "'");
         o.ops.push_back(op);
       }
+    } else if (arg == "-family") {
+      const std::string f = value();
+      if (f != "boxes") usage("-family takes boxes, got '" + f + "'");
+      o.only_boxes = true;
     } else if (arg.size() > 1 && arg[0] == '-') {
       usage("unknown option '" + arg + "'");
     } else if (o.out_dir.empty()) {
@@ -188,6 +198,38 @@ Run run_exact(const Mesh& a, const Mesh& b, const OpSpec& spec, const fs::path& 
   });
 }
 
+// A's self-union, as -fixintersections computes it: the surface where A's winding number is positive.
+Run run_self_union(const Mesh& a, const fs::path& folder) {
+  const OpSpec spec{"self-union of A", "self_union_a", BooleanOp::Union, false};
+  return guarded_run("exact", spec, folder / ("exact_" + spec.file_stem + ".off"), [&](Run& run) {
+    exact::ExactMesh x(a);
+    exact::fix_self_intersections(x);
+    run.exact_volume = exact::exact_volume(x);
+    run.has_exact = true;
+    return exact::round_to_mesh(x, "fixintersections");
+  });
+}
+
+// Each valid exact result against the volume known apart: "" when every one is within tolerance.
+std::string expected_volume_defect(const std::vector<Run>& runs, const cli::ExpectedVolumes& e) {
+  const std::map<std::string, double> expected = {{"union", e.union_ab},
+                                                  {"intersect", e.intersection},
+                                                  {"A - B", e.a_minus_b},
+                                                  {"B - A", e.b_minus_a},
+                                                  {"self-union of A", e.a}};
+  std::string defect;
+  for (const Run& r : runs) {
+    if (r.method == "voxel" || r.verdict != Verdict::Valid) continue;
+    const double want = expected.at(r.op);
+    const double tolerance = e.relative_tolerance * (want > 0 ? want : std::max(e.a, e.b));
+    if (std::abs(r.volume - want) <= tolerance) continue;
+    std::ostringstream s;
+    s << std::setprecision(17) << r.op << " has volume " << r.volume << ", the boxes' " << want;
+    defect += (defect.empty() ? "" : "; ") + s.str();
+  }
+  return defect;
+}
+
 Run run_voxel(const Mesh& a, const Mesh& b, const OpSpec& spec, const fs::path& folder, double voxel_size,
               const std::string& method = "voxel") {
   voxel::VoxelSettings s;
@@ -242,6 +284,7 @@ std::string command_line(const std::string& meshpro, const fs::path& folder, con
   const std::string first = (folder / (swapped ? "B.off" : "A.off")).string(),
                     second = (folder / (swapped ? "A.off" : "B.off")).string();
   const std::string out = (folder / (run.file.empty() ? run.method + "_result.off" : run.file)).string();
+  if (run.op == "self-union of A") return meshpro + " " + first + " " + out + " -fixintersections";
   return meshpro + " " + first + " " + out + method + " " + op + " " + second;
 }
 
@@ -253,7 +296,8 @@ int run(int argc, char** argv) {
   fs::create_directories(images);
   const fs::path here = fs::canonical("/proc/self/exe").parent_path();
   const std::string meshpro = (here / "meshpro").string(), meshview = (here / "meshview").string();
-  const std::vector<cli::StressCase> cases = cli::stress_cases(o.cases, o.seed, MESHPRO_DATA_DIR "/meshes");
+  const std::vector<cli::StressCase> cases =
+      cli::stress_cases(o.cases, o.seed, MESHPRO_DATA_DIR "/meshes", o.only_boxes);
   const std::vector<OpSpec> specs = op_specs(o.ops);
 
   std::vector<CaseResult> outcomes;
@@ -287,9 +331,17 @@ int run(int argc, char** argv) {
             out.runs.push_back(r);
           }
         }
-      for (const std::string& method : o.methods) {
-        const std::string defect = identity_defect(out.runs, method, va, vb, da, db);
-        if (!defect.empty()) out.verdict = Verdict::Invalid, out.detail = method + ": " + defect;
+      if (c.expected) {
+        if (std::count(o.methods.begin(), o.methods.end(), "exact")) out.runs.push_back(run_self_union(a, folder));
+        // An operand's own volume counts its overlapping boxes twice: the identities do not apply,
+        // the boxes' volumes do.
+        const std::string defect = expected_volume_defect(out.runs, *c.expected);
+        if (!defect.empty()) out.verdict = Verdict::Invalid, out.detail = defect;
+      } else {
+        for (const std::string& method : o.methods) {
+          const std::string defect = identity_defect(out.runs, method, va, vb, da, db);
+          if (!defect.empty()) out.verdict = Verdict::Invalid, out.detail = method + ": " + defect;
+        }
       }
       for (const Run& r : out.runs) {
         if (r.verdict == Verdict::Invalid && out.verdict != Verdict::Invalid)

@@ -1,5 +1,7 @@
 #include "cli/stress_cases.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -69,6 +71,101 @@ void add_named_cases(std::vector<StressCase>& cases) {
   cases.push_back({"nested and touching from inside", "touching_inside_corner", cube, box({0, 0, 0}, {0.5, 0.5, 0.5})});
 }
 
+// An axis-aligned box with integer corners.
+struct GridBox {
+  std::array<int, 3> lo, hi;
+  bool holds(const std::array<int, 3>& cell_lo) const {  // the unit-or-larger cell starting there
+    for (int k = 0; k < 3; ++k)
+      if (cell_lo[k] < lo[k] || cell_lo[k] >= hi[k]) return false;
+    return true;
+  }
+};
+
+// The boxes as one mesh, each box with its own corners (coincident corners of two boxes stay
+// apart, so that no face of one is merged with a face of another).
+Mesh boxes_mesh(const std::vector<GridBox>& boxes) {
+  PolygonSoup soup;
+  for (const GridBox& b : boxes) {
+    const Mesh m =
+        box({double(b.lo[0]), double(b.lo[1]), double(b.lo[2])}, {double(b.hi[0]), double(b.hi[1]), double(b.hi[2])});
+    const PolygonSoup part = m.to_soup();
+    const uint32_t offset = static_cast<uint32_t>(soup.points.size());
+    soup.points.insert(soup.points.end(), part.points.begin(), part.points.end());
+    for (size_t f = 0; f < part.num_faces(); ++f) {
+      for (uint32_t i = part.face_offsets[f]; i < part.face_offsets[f + 1]; ++i)
+        soup.face_vertices.push_back(part.face_vertices[i] + offset);
+      soup.close_face();
+    }
+  }
+  return *Mesh::from_closed_manifold_soup(soup);
+}
+
+// The volumes of the union of each operand's boxes and of the four booleans, by coordinate
+// compression: the boxes' corner coordinates cut space into cells, each inside a box or not.
+ExpectedVolumes box_volumes(const std::vector<GridBox>& a, const std::vector<GridBox>& b) {
+  std::array<std::vector<int>, 3> cuts;
+  for (const auto* boxes : {&a, &b})
+    for (const GridBox& box : *boxes)
+      for (int k = 0; k < 3; ++k) cuts[k].push_back(box.lo[k]), cuts[k].push_back(box.hi[k]);
+  for (auto& c : cuts) {
+    std::sort(c.begin(), c.end());
+    c.erase(std::unique(c.begin(), c.end()), c.end());
+  }
+  auto inside = [](const std::vector<GridBox>& boxes, const std::array<int, 3>& cell) {
+    return std::any_of(boxes.begin(), boxes.end(), [&](const GridBox& box) { return box.holds(cell); });
+  };
+  int64_t va = 0, vb = 0, vu = 0, vi = 0, vab = 0, vba = 0;  // integers: the volumes are exact
+  for (size_t i = 0; i + 1 < cuts[0].size(); ++i)
+    for (size_t j = 0; j + 1 < cuts[1].size(); ++j)
+      for (size_t k = 0; k + 1 < cuts[2].size(); ++k) {
+        const std::array<int, 3> cell = {cuts[0][i], cuts[1][j], cuts[2][k]};
+        const int64_t volume =
+            int64_t(cuts[0][i + 1] - cuts[0][i]) * (cuts[1][j + 1] - cuts[1][j]) * (cuts[2][k + 1] - cuts[2][k]);
+        const bool in_a = inside(a, cell), in_b = inside(b, cell);
+        va += in_a * volume, vb += in_b * volume, vu += (in_a || in_b) * volume, vi += (in_a && in_b) * volume;
+        vab += (in_a && !in_b) * volume, vba += (in_b && !in_a) * volume;
+      }
+  ExpectedVolumes e;
+  e.a = double(va), e.b = double(vb), e.union_ab = double(vu), e.intersection = double(vi);
+  e.a_minus_b = double(vab), e.b_minus_a = double(vba);
+  return e;
+}
+
+// Seeded boxes cases: 2 to 20 boxes an operand on a grid of 4 to 8 cells a side; one case in
+// `rotate_every` turned (both operands, about the grid's centre) by one generic rotation.
+void add_box_cases(std::vector<StressCase>& cases, size_t count, uint64_t seed, size_t rotate_every) {
+  std::mt19937_64 rng(seed ^ 0xB0BE5ull);
+  std::uniform_int_distribution<int> box_count(2, 20), grid(4, 8);
+  std::uniform_real_distribution<double> angle(0.2, 3.0);
+  std::normal_distribution<double> normal;
+  for (size_t n = 0; n < count; ++n) {
+    const int g = grid(rng);
+    auto random_boxes = [&] {
+      std::vector<GridBox> boxes(box_count(rng));
+      for (GridBox& box : boxes)
+        for (int k = 0; k < 3; ++k) {
+          box.lo[k] = std::uniform_int_distribution<int>(0, g - 1)(rng);
+          box.hi[k] = std::uniform_int_distribution<int>(box.lo[k] + 1, g)(rng);
+        }
+      return boxes;
+    };
+    const std::vector<GridBox> a = random_boxes(), b = random_boxes();
+    StressCase c{kBoxesFamily, "boxes_" + std::to_string(n), boxes_mesh(a), boxes_mesh(b), box_volumes(a, b)};
+    c.expected->relative_tolerance = 1e-12;
+    if (n % rotate_every == rotate_every - 1) {
+      const Vec3 axis = normalized(Vec3{normal(rng), normal(rng), normal(rng)});
+      const double turn = angle(rng), half = 0.5 * g;
+      rotate(c.a, turn, {half, half, half}, axis);
+      rotate(c.b, turn, {half, half, half}, axis);
+      c.family = kRotatedBoxesFamily;
+      c.name += "_rotated";
+      c.expected->relative_tolerance = 1e-9;
+    }
+    c.name += "_" + std::to_string(a.size()) + "x" + std::to_string(b.size());
+    cases.push_back(std::move(c));
+  }
+}
+
 // The shipped boolean pairs the exact path takes, as (A, B) file pairs.
 std::vector<std::pair<std::string, std::string>> shipped_pairs(const std::string& root) {
   const std::string b = root + "/real/booleans/";
@@ -93,9 +190,14 @@ std::vector<std::pair<std::string, std::string>> shipped_pairs(const std::string
 std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 }  // namespace
 
-std::vector<StressCase> stress_cases(size_t count, uint64_t seed, const std::string& shipped_meshes) {
+std::vector<StressCase> stress_cases(size_t count, uint64_t seed, const std::string& shipped_meshes, bool only_boxes) {
   std::vector<StressCase> cases;
+  if (only_boxes) {
+    add_box_cases(cases, count, seed, 2);
+    return cases;
+  }
   add_named_cases(cases);
+  if (cases.size() < count) add_box_cases(cases, std::min(kDefaultBoxCases, count - cases.size()), seed, 10);
   if (cases.size() >= count) {
     cases.resize(count);
     return cases;

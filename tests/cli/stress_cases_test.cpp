@@ -67,9 +67,9 @@ TEST(StressChecks, ACleanCubePassesAndEachBrokenCopyIsCaught) {
   EXPECT_NE(solid_defect(crossing).find("crossing"), std::string::npos) << solid_defect(crossing);
 }
 
-TEST(StressCases, NamedFamiliesFirstThenSeededMotionsOfShippedPairs) {
-  const std::vector<StressCase> cases = stress_cases(100, 426, meshpro::testing::mesh_path(""));
-  ASSERT_EQ(cases.size(), 100u);
+TEST(StressCases, NamedFamiliesFirstThenBoxesThenSeededMotionsOfShippedPairs) {
+  const std::vector<StressCase> cases = stress_cases(200, 426, meshpro::testing::mesh_path(""));
+  ASSERT_EQ(cases.size(), 200u);
   std::set<std::string> names, families;
   for (const StressCase& c : cases) {
     EXPECT_TRUE(names.insert(c.name).second) << c.name << " twice";
@@ -80,15 +80,48 @@ TEST(StressCases, NamedFamiliesFirstThenSeededMotionsOfShippedPairs) {
   for (const char* f : {"cube rotated about x", "cube rotated about generic", "cube translated by ulps",
                         "sharing a face, an edge, a vertex", "thin slab crossing a box", "coplanar overlapping faces",
                         "sphere and a copy rotated about its centre", "nested and touching from inside",
-                        "tiny rigid motions of shipped pairs"})
+                        "tiny rigid motions of shipped pairs", kBoxesFamily, kRotatedBoxesFamily})
     EXPECT_TRUE(families.count(f)) << f;
   EXPECT_EQ(cases.front().name, "rotate_x_1e-3");
+  EXPECT_EQ(std::count_if(cases.begin(), cases.end(), [](const StressCase& c) { return c.expected.has_value(); }),
+            static_cast<long>(kDefaultBoxCases));
   // The same seed gives the same cases, another seed other motions.
-  const auto again = stress_cases(100, 426, meshpro::testing::mesh_path(""));
-  const auto other = stress_cases(100, 7, meshpro::testing::mesh_path(""));
+  const auto again = stress_cases(200, 426, meshpro::testing::mesh_path(""));
+  const auto other = stress_cases(200, 7, meshpro::testing::mesh_path(""));
   EXPECT_EQ(again.back().name, cases.back().name);
   EXPECT_EQ(again.back().b.positions(), cases.back().b.positions());
   EXPECT_NE(other.back().b.positions(), cases.back().b.positions());
+}
+
+double volume_of(const Mesh& m) {
+  double v = 0;
+  for (Index f = 0; f < m.num_faces(); ++f)
+    m.for_each_fan_triangle(
+        f, [&](Index a, Index b, Index c) { v += dot(m.position(a), cross(m.position(b), m.position(c))) / 6; });
+  return v;
+}
+
+TEST(StressCases, BoxesCasesKnowTheirVolumesApart) {
+  const std::vector<StressCase> cases = stress_cases(40, 426, meshpro::testing::mesh_path(""), /*only_boxes=*/true);
+  ASSERT_EQ(cases.size(), 40u);
+  for (const StressCase& c : cases) {
+    SCOPED_TRACE(c.name);
+    ASSERT_TRUE(c.expected);
+    const ExpectedVolumes& e = *c.expected;
+    // The four booleans partition the union; each operand's union is its part of it.
+    EXPECT_EQ(e.union_ab, e.a_minus_b + e.b_minus_a + e.intersection);
+    EXPECT_EQ(e.a, e.a_minus_b + e.intersection);
+    EXPECT_EQ(e.b, e.b_minus_a + e.intersection);
+    EXPECT_GT(e.a, 0);
+    // Each box is its own closed shell in the file: the faces add up every box's volume, at least
+    // the union's (exactly more where boxes overlap).
+    EXPECT_TRUE(c.a.is_closed());
+    EXPECT_GE(volume_of(c.a), e.a * (1 - 1e-12));
+    const bool rotated = c.family == std::string(kRotatedBoxesFamily);
+    EXPECT_EQ(c.expected->relative_tolerance, rotated ? 1e-9 : 1e-12);
+  }
+  EXPECT_EQ(cases[0].name.find("boxes_0_"), 0u);
+  EXPECT_NE(cases[1].name.find("_rotated_"), std::string::npos);  // every other one, with only_boxes
 }
 
 }  // namespace
