@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <iomanip>
 #include <ostream>
+#include <unordered_set>
 
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
@@ -17,6 +18,16 @@
 namespace meshpro::cli {
 
 namespace {
+// Vertices that share their position with another vertex: the copies a solid touching itself keeps
+// apart, which a format of positions alone (STL) cannot.
+size_t coincident_vertices(const Mesh& mesh) {
+  std::unordered_set<Vec3, Vec3Hash> seen;
+  size_t coincident = 0;
+  for (Index v = 0; v < mesh.num_vertices(); ++v)
+    if (!mesh.is_isolated(v) && !seen.insert(mesh.position(v)).second) ++coincident;
+  return coincident;
+}
+
 double parse_real(const std::string& op, const Param& p, const std::string& token) {
   char* end = nullptr;
   const double v = std::strtod(token.c_str(), &end);
@@ -259,6 +270,13 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
       out << std::flush;
       if (!out) throw OutputError("standard output: write failed");
     } else {
+      if (format_for_writing(inv.output) == MeshFormat::Stl)
+        if (const size_t copies = coincident_vertices(context.mesh))
+          log_line(context, "",
+                   inv.output + ": STL keeps positions only, so the " + std::to_string(copies) +
+                       " vertex copies where the solid touches itself will be merged by a reader (OFF, OBJ "
+                       "and PLY keep them apart)",
+                   LogLevel::Warning);
       write_mesh(context.mesh, inv.output);
     }
     log_line(context, "",

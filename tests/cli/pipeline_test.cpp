@@ -377,6 +377,23 @@ TEST(ExactPipeline, ConsecutiveExactOperationsRoundOnceAtTheEnd) {
   EXPECT_TRUE(written.is_closed());
 }
 
+// Manifold's pair touching along edges: their union touches itself, which OFF keeps apart and an STL
+// file cannot, so writing STL warns; the union's volume is Manifold's 1.5.
+TEST(ExactPipeline, AUnionTouchingItselfIsWrittenClosedAndSTLWarnsOfItsCopies) {
+  const std::string pair = mesh_path("real/booleans/manifold_union_difference/UnionDifference");
+  const Outcome off = run({pair + "1.obj", temp("touching.off"), "-union", pair + "2.obj", "-infojson"});
+  ASSERT_EQ(off.code, 0) << off.err;
+  EXPECT_EQ(off.err.find("warning"), std::string::npos) << off.err;
+  const size_t volume = off.err.find("\"volume\": ");
+  ASSERT_NE(volume, std::string::npos) << off.err;
+  EXPECT_NEAR(std::stod(off.err.substr(volume + 10)), 1.5, 1e-12) << off.err;
+  EXPECT_TRUE(read_mesh(temp("touching.off")).is_closed());
+  const Outcome stl = run({pair + "1.obj", temp("touching.stl"), "-union", pair + "2.obj"});
+  ASSERT_EQ(stl.code, 0) << stl.err;
+  EXPECT_NE(stl.err.find("meshpro: warning: " + temp("touching.stl") + ": STL keeps positions only"), std::string::npos)
+      << stl.err;
+}
+
 TEST(ExactPipeline, PreconditionFailuresNameTheOperandAndExitThree) {
   const Outcome open =
       run({mesh_path("real/holes/hole_capsule.off"), temp("open.off"), "-union", mesh_path("cos426/cube.off")});
