@@ -173,7 +173,7 @@ bool build_pinched_solid(const std::vector<Point>& points, const std::vector<Ind
       if (order.compare(third(sorted[i]), third(next)) >= 0 && i + 1 < sorted.size())
         return false;  // two faces at one angle
       if (runs_forward(sorted[i]) == runs_forward(next)) return false;
-      if (runs_forward(sorted[i]) == across_outside.count(edge) > 0)
+      if (runs_forward(sorted[i]) == (across_outside.count(edge) > 0))
         join(sorted[i].first, sorted[i].second, next.first, next.second);
     }
   }
