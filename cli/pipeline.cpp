@@ -249,6 +249,7 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
     {
       auto soup = std::make_shared<const PolygonSoup>(read_soup(inv.input));
       context.mesh = build_file_mesh(*soup, inv.input, &context.input_repairs);
+      for (const std::string& note : soup->reading_notes) log_line(context, "", note, LogLevel::Warning);
       const BuildReport& r = context.input_repairs;
       if (r.dropped_duplicate_faces || r.split_nonmanifold_edges || r.split_nonmanifold_vertices ||
           r.cut_nonorientable_edges || r.flipped_faces || r.split_pinched_faces)
@@ -262,6 +263,10 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
                inv.input + ": " + std::to_string(kept) +
                    " coincident vertices kept apart: the triangles are a closed manifold with them apart");
     load_file_arguments(inv);
+    for (const Step& step : inv.steps)
+      for (const Argument& arg : step.args)
+        if (arg.soup)
+          for (const std::string& note : arg.soup->reading_notes) log_line(context, "", note, LogLevel::Warning);
     run_steps(context, inv.steps);
     t0 = std::chrono::steady_clock::now();
     if (inv.output == "-") {

@@ -26,6 +26,8 @@ PolygonSoup parse_obj(std::string_view data, const std::string& name) {
   // The normal each vertex gets from the faces that use it; kept only if every vertex gets one.
   std::vector<int64_t> vertex_normal;
   bool normals_consistent = true;
+  int64_t undefined_normal = 0;  // the first normal index cited before or without its vn record
+  size_t undefined_normal_line = 0;
   while (true) {
     in.skip_blank_lines_and_comments();
     if (in.at_end()) break;
@@ -56,7 +58,14 @@ PolygonSoup parse_obj(std::string_view data, const std::string& name) {
             in.integer("a texture index");  // not used
           if (in.starts_with("/")) {
             in.advance(1);
-            n = resolve_index(in, at, in.integer("a normal index"), file_normals.size(), "normal");
+            const int64_t raw = in.integer("a normal index");
+            // A normal the file never defines costs the normals, not the geometry (as in Blender).
+            const int64_t index = raw > 0 ? raw - 1 : static_cast<int64_t>(file_normals.size()) + raw;
+            if (raw == 0 || index < 0 || index >= static_cast<int64_t>(file_normals.size())) {
+              if (!undefined_normal) undefined_normal = raw, undefined_normal_line = in.line_of(at);
+            } else {
+              n = index;
+            }
           }
         }
         if (!in.at_end() && !TextScanner::is_space(*in.position()))
@@ -74,6 +83,13 @@ PolygonSoup parse_obj(std::string_view data, const std::string& name) {
     in.skip_line();
   }
   vertex_normal.resize(soup.points.size(), -1);
+  if (undefined_normal) {
+    normals_consistent = false;
+    soup.reading_notes.push_back(name + ":" + std::to_string(undefined_normal_line) + ": a face cites normal index " +
+                                 std::to_string(undefined_normal) + ", which the file does not define (" +
+                                 std::to_string(file_normals.size()) +
+                                 " normals before it): the faces are kept and the file's normals dropped");
+  }
   if (normals_consistent && !file_normals.empty() && !soup.points.empty()) {
     soup.normals.resize(soup.points.size());
     for (size_t v = 0; v < soup.points.size(); ++v) {

@@ -1,6 +1,7 @@
 #pragma once
 // A polygon soup: what every reader produces and what the mesh is built from.
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "approx/mesh/vec3.h"
@@ -14,6 +15,9 @@ struct PolygonSoup {
   std::vector<uint32_t> face_vertices;
   // Per-point normals as given by the file (empty when the file has none).
   std::vector<Vec3> normals;
+  // What the reader left out of a file it still read, one line each, for a warning (a face citing a
+  // normal the file never defines: its vertices are kept and the file's normals dropped).
+  std::vector<std::string> reading_notes;
 
   size_t num_faces() const { return face_offsets.size() - 1; }
   uint32_t face_size(size_t f) const { return face_offsets[f + 1] - face_offsets[f]; }

@@ -79,9 +79,10 @@ bool exists(const std::string& path) {
   return ::stat(path.c_str(), &st) == 0;
 }
 
+// Exit code 0 rows are files read with a part left out: one warning line instead of the error.
 void expect_one_line_error(const Result& r, int code, const std::string& must_contain) {
   EXPECT_EQ(r.code, code) << r.err;
-  EXPECT_EQ(r.err.rfind("meshpro: error: ", 0), 0u) << r.err;
+  EXPECT_EQ(r.err.rfind(code == 0 ? "meshpro: warning: " : "meshpro: error: ", 0), 0u) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find(must_contain), std::string::npos) << "expected '" << must_contain << "' in: " << r.err;
 }
@@ -97,7 +98,7 @@ TEST(MalformedInput, EachFileGivesItsExitCodeAndMessageAndNoOutput) {
     const Result r = run_meshpro(quote(input) + " " + quote(output) + " -translate 1 0 0");
     expect_one_line_error(r, c.code, c.message);
     EXPECT_NE(r.err.find(input), std::string::npos) << "the message names the file: " << r.err;
-    EXPECT_FALSE(exists(output));
+    EXPECT_EQ(exists(output), c.code == 0);
   }
 }
 

@@ -273,8 +273,12 @@ TEST_P(Sweep, EveryInputEndsInAResultThatKeepsThePromiseOrInAOneLineError) {
     if (o.exit_code != 0) {
       ++refused;
       EXPECT_NE(o.exit_code, 1) << "a usage error for valid parameters: " << o.err;
-      EXPECT_EQ(o.err.rfind("meshpro: error: ", 0), 0u) << o.err;
-      EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << "not one line: " << o.err;
+      // Warnings that came before (what a reader left out of the file) are lines of their own.
+      std::string error = o.err;
+      while (error.rfind("meshpro: warning: ", 0) == 0 && error.find('\n') != std::string::npos)
+        error.erase(0, error.find('\n') + 1);
+      EXPECT_EQ(error.rfind("meshpro: error: ", 0), 0u) << o.err;
+      EXPECT_EQ(std::count(error.begin(), error.end(), '\n'), 1) << "not one line: " << o.err;
       EXPECT_FALSE(fs::exists(out_path)) << "an output was left behind by a failed run";
       continue;
     }

@@ -297,6 +297,24 @@ TEST(TextReaders, HexadecimalFloatsAreReadExactly) {
   EXPECT_THROW(parse_obj("v 0x1p99999 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj"), InputError);
 }
 
+// A face citing a normal the file never defines keeps its vertices; the file's normals are dropped,
+// with one note for the warning (Manifold's B2179 cites normals and defines none).
+TEST(ObjReader, NormalsTheFileNeverDefinesCostTheNormalsNotTheFaces) {
+  const PolygonSoup soup = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//2\n", "t.obj");
+  EXPECT_EQ(soup.num_faces(), 1u);
+  EXPECT_TRUE(soup.normals.empty());
+  ASSERT_EQ(soup.reading_notes.size(), 1u);
+  EXPECT_EQ(soup.reading_notes[0].find("t.obj:5: a face cites normal index 2"), 0u) << soup.reading_notes[0];
+  const PolygonSoup b2179 = read_soup(mesh_path("real/degenerate/manifold_B2179.obj"));
+  EXPECT_EQ(b2179.points.size(), 288u);
+  EXPECT_EQ(b2179.num_faces(), 490u);
+  EXPECT_EQ(b2179.reading_notes.size(), 1u);
+  // Defined normals, cited before or after, are kept as before.
+  const PolygonSoup kept = parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//-1\n", "k.obj");
+  EXPECT_EQ(kept.normals.size(), 3u);
+  EXPECT_TRUE(kept.reading_notes.empty());
+}
+
 TEST(ObjReader, RejectsIndexZeroAndOutOfRange) {
   EXPECT_THROW(parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", "t.obj"), InputError);
   EXPECT_THROW(parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "t.obj"), InputError);
