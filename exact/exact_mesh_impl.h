@@ -21,6 +21,8 @@ using Point = Kernel::Point_3;
 using SurfaceMesh = CGAL::Surface_mesh<Point>;
 using Rational = std::decay_t<decltype(CGAL::exact(Kernel::FT()))>;  // GMP rational
 
+inline Point point_of(const Vec3& p) { return Point(p.x, p.y, p.z); }
+
 // Exact points in lexicographic order (x, then y, then z): the key order of maps that merge
 // exactly equal points.
 struct PointLess {
@@ -121,6 +123,19 @@ Point crossing_point(const std::array<double, 3>& p, const std::array<double, 3>
 // Rounds one coordinate: the nearest double when the filtered approximation already pins it down,
 // otherwise from the exact value.
 double round_coordinate(const Kernel::FT& x);
+
+// Signed volumes summed exactly, per shell: six times the volume of the tetrahedron (0, a, b, c) of
+// each triangle, in CGAL's Mpzf where its corners are doubles (products and sums exact without a
+// rational's gcds, and no lazy-number expression tree, which over a million faces overflows the
+// stack when destroyed), in rationals otherwise (exact/volume.cpp).
+struct ExactVolumeSums {
+  explicit ExactVolumeSums(size_t shells);
+  void add(Index shell, const Vec3& a, const Vec3& b, const Vec3& c);
+  void add(Index shell, const Point& a, const Point& b, const Point& c);
+  std::vector<Rational> volumes() const;  // per shell
+  std::vector<CGAL::Mpzf> of_doubles;
+  std::vector<Rational> of_others;
+};
 
 // The sign of the volume the (triangular) faces enclose, from doubles when their error bound
 // decides it, exactly otherwise.

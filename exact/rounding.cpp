@@ -106,8 +106,6 @@ Rounding nearest_rounding(ExactMesh&& exact) {
   return nearest_rounding(static_cast<const ExactMesh&>(exact));
 }
 
-Point point_of(const Vec3& p) { return Point(p.x, p.y, p.z); }
-
 // What rounding broke: faces it made zero-area, and face pairs it made meet (their exact selves do
 // not). Only faces with a moved corner can differ from their exact selves.
 struct Defects {

@@ -37,8 +37,6 @@ std::vector<Index> faces_around_moved(const Rounding& r) {
 
 namespace {
 
-Point point_of(const Vec3& p) { return Point(p.x, p.y, p.z); }
-
 // ---- The volume bound -------------------------------------------------------------------------
 //
 // When the corners of a triangle move linearly from their exact points to their doubles, each by at
@@ -197,40 +195,10 @@ struct Shells {
   std::vector<Rational> volume;
 };
 
-// Six times the signed volume of the tetrahedron (0, a, b, c), summed per shell: in Mpzf where all
-// three corners are doubles (no gcds), in rationals otherwise.
-struct ShellVolumeSums {
-  explicit ShellVolumeSums(size_t shells) : of_doubles(shells, CGAL::Mpzf(0)), of_others(shells, Rational(0)) {}
-  void add(Index s, const Vec3& a, const Vec3& b, const Vec3& c) {
-    const CGAL::Mpzf ax(a.x), ay(a.y), az(a.z), bx(b.x), by(b.y), bz(b.z), cx(c.x), cy(c.y), cz(c.z);
-    of_doubles[s] = of_doubles[s] + (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx));
-  }
-  void add(Index s, const Point& a, const Point& b, const Point& c) {
-    std::array<double, 3> da, db, dc;
-    if (known_doubles(a, da) && known_doubles(b, db) && known_doubles(c, dc))
-      return add(s, Vec3{da[0], da[1], da[2]}, Vec3{db[0], db[1], db[2]}, Vec3{dc[0], dc[1], dc[2]});
-    auto coordinates = [](const Point& p) {
-      return std::array<Rational, 3>{CGAL::exact(p.x()), CGAL::exact(p.y()), CGAL::exact(p.z())};
-    };
-    of_others[s] += det(coordinates(a), coordinates(b), coordinates(c));
-  }
-  std::vector<Rational> volumes() const {
-    std::vector<Rational> out(of_doubles.size());
-    for (size_t s = 0; s < out.size(); ++s) {
-      Rational doubles;  // zero, as the export requires
-      of_doubles[s].export_to_mpq_t(doubles.get_mpq_t());
-      out[s] = (doubles + of_others[s]) / 6;
-    }
-    return out;
-  }
-  std::vector<CGAL::Mpzf> of_doubles;
-  std::vector<Rational> of_others;
-};
-
 Shells shells_of(const Mesh& mesh, const std::vector<const Point*>* exact) {
   Shells shells;
   const size_t n = label_components(mesh, shells.of_face);
-  ShellVolumeSums sums(n);
+  ExactVolumeSums sums(n);
   for (Index f = 0; f < mesh.num_faces(); ++f)
     mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
       if (exact && ((*exact)[a] || (*exact)[b] || (*exact)[c])) {
@@ -258,7 +226,7 @@ Shells shells_of(const SurfaceMesh& mesh, std::vector<Index>& shell_of_vertex) {
     const auto [it, inserted] = number.emplace(sets.find(static_cast<Index>(f)), static_cast<Index>(number.size()));
     shells.of_face[f] = it->second;
   }
-  ShellVolumeSums sums(number.size());
+  ExactVolumeSums sums(number.size());
   shell_of_vertex.assign(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), kInvalid);
   for (auto f : mesh.faces()) {
     const auto h0 = mesh.halfedge(f);

@@ -2,7 +2,6 @@
 // with the sign of an exact mesh's volume that orients solids.
 #include "exact/volume.h"
 
-#include <CGAL/Exact_rational.h>
 #include <CGAL/Mpzf.h>
 
 #include <algorithm>
@@ -13,55 +12,54 @@
 
 namespace meshpro::exact {
 
-double exact_volume(const Mesh& mesh) {
-  // Summed in CGAL's Mpzf, an exact multiprecision float: products and sums of doubles are exact
-  // in it without the gcds of a rational, and no lazy-number expression tree builds up (the
-  // kernel's lazy numbers summed over a million faces overflow the stack when destroyed).
-  CGAL::Mpzf six_volume = 0;
-  for (Index f = 0; f < mesh.num_faces(); ++f) {
-    mesh.for_each_fan_triangle(f, [&](Index ia, Index ib, Index ic) {
-      const Vec3 &a = mesh.position(ia), &b = mesh.position(ib), &c = mesh.position(ic);
-      const CGAL::Mpzf ax(a.x), ay(a.y), az(a.z), bx(b.x), by(b.y), bz(b.z), cx(c.x), cy(c.y), cz(c.z);
-      // a . (b x c): six times the signed volume of the tetrahedron (0, a, b, c).
-      six_volume = six_volume + (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx));
-    });
+ExactVolumeSums::ExactVolumeSums(size_t shells) : of_doubles(shells, CGAL::Mpzf(0)), of_others(shells, Rational(0)) {}
+
+void ExactVolumeSums::add(Index shell, const Vec3& a, const Vec3& b, const Vec3& c) {
+  const CGAL::Mpzf ax(a.x), ay(a.y), az(a.z), bx(b.x), by(b.y), bz(b.z), cx(c.x), cy(c.y), cz(c.z);
+  // a . (b x c)
+  of_doubles[shell] =
+      of_doubles[shell] + (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx));
+}
+
+void ExactVolumeSums::add(Index shell, const Point& a, const Point& b, const Point& c) {
+  std::array<double, 3> da, db, dc;
+  if (known_doubles(a, da) && known_doubles(b, db) && known_doubles(c, dc))
+    return add(shell, Vec3{da[0], da[1], da[2]}, Vec3{db[0], db[1], db[2]}, Vec3{dc[0], dc[1], dc[2]});
+  const Rational ax = CGAL::exact(a.x()), ay = CGAL::exact(a.y()), az = CGAL::exact(a.z());
+  const Rational bx = CGAL::exact(b.x()), by = CGAL::exact(b.y()), bz = CGAL::exact(b.z());
+  const Rational cx = CGAL::exact(c.x()), cy = CGAL::exact(c.y()), cz = CGAL::exact(c.z());
+  of_others[shell] += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
+}
+
+std::vector<Rational> ExactVolumeSums::volumes() const {
+  std::vector<Rational> out(of_doubles.size());
+  for (size_t s = 0; s < out.size(); ++s) {
+    Rational doubles;  // zero, as the export requires
+    of_doubles[s].export_to_mpq_t(doubles.get_mpq_t());
+    out[s] = (doubles + of_others[s]) / 6;
   }
-  CGAL::Exact_rational volume;  // zero, as the export requires
-  six_volume.export_to_mpq_t(volume.get_mpq_t());
-  volume /= 6;
-  return CGAL::to_double(volume);
+  return out;
+}
+
+double exact_volume(const Mesh& mesh) {
+  ExactVolumeSums sum(1);
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    mesh.for_each_fan_triangle(
+        f, [&](Index a, Index b, Index c) { sum.add(0, mesh.position(a), mesh.position(b), mesh.position(c)); });
+  return CGAL::to_double(sum.volumes()[0]);
 }
 
 ExactScalar exact_volume(const ExactMesh& exact_mesh) {
   const SurfaceMesh& mesh = exact_mesh.impl().surface();
-  // Triangles whose corners are doubles (most of a boolean's result) are summed in CGAL's Mpzf,
-  // an exact multiprecision float without a rational's gcds; the rest in rationals.
-  CGAL::Mpzf six_volume_of_doubles = 0;
-  Rational six_volume = 0;
+  // Triangles whose corners are doubles (most of a boolean's result) take the Mpzf sum.
+  ExactVolumeSums sum(1);
   for (auto f : mesh.faces()) {
     const auto h0 = mesh.halfedge(f);
     const Point& a = mesh.point(mesh.target(h0));
-    for (auto h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h)) {
-      const Point& b = mesh.point(mesh.target(h));
-      const Point& c = mesh.point(mesh.target(mesh.next(h)));
-      std::array<double, 3> da, db, dc;
-      if (known_doubles(a, da) && known_doubles(b, db) && known_doubles(c, dc)) {
-        const CGAL::Mpzf ax(da[0]), ay(da[1]), az(da[2]), bx(db[0]), by(db[1]), bz(db[2]), cx(dc[0]), cy(dc[1]),
-            cz(dc[2]);
-        six_volume_of_doubles =
-            six_volume_of_doubles + (ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx));
-        continue;
-      }
-      const Rational ax = CGAL::exact(a.x()), ay = CGAL::exact(a.y()), az = CGAL::exact(a.z());
-      const Rational bx = CGAL::exact(b.x()), by = CGAL::exact(b.y()), bz = CGAL::exact(b.z());
-      const Rational cx = CGAL::exact(c.x()), cy = CGAL::exact(c.y()), cz = CGAL::exact(c.z());
-      six_volume += ax * (by * cz - bz * cy) + ay * (bz * cx - bx * cz) + az * (bx * cy - by * cx);
-    }
+    for (auto h = mesh.next(h0); mesh.next(h) != h0; h = mesh.next(h))
+      sum.add(0, a, mesh.point(mesh.target(h)), mesh.point(mesh.target(mesh.next(h))));
   }
-  Rational of_doubles;  // zero, as the export requires
-  six_volume_of_doubles.export_to_mpq_t(of_doubles.get_mpq_t());
-  six_volume += of_doubles;
-  return ExactScalar(std::make_shared<const ExactScalar::Impl>(ExactScalar::Impl{Rational(six_volume / Rational(6))}));
+  return ExactScalar(std::make_shared<const ExactScalar::Impl>(ExactScalar::Impl{sum.volumes()[0]}));
 }
 
 namespace {
