@@ -88,14 +88,7 @@ Mesh boxes_mesh(const std::vector<GridBox>& boxes) {
   for (const GridBox& b : boxes) {
     const Mesh m =
         box({double(b.lo[0]), double(b.lo[1]), double(b.lo[2])}, {double(b.hi[0]), double(b.hi[1]), double(b.hi[2])});
-    const PolygonSoup part = m.to_soup();
-    const uint32_t offset = static_cast<uint32_t>(soup.points.size());
-    soup.points.insert(soup.points.end(), part.points.begin(), part.points.end());
-    for (size_t f = 0; f < part.num_faces(); ++f) {
-      for (uint32_t i = part.face_offsets[f]; i < part.face_offsets[f + 1]; ++i)
-        soup.face_vertices.push_back(part.face_vertices[i] + offset);
-      soup.close_face();
-    }
+    soup.append(m.to_soup());
   }
   return *Mesh::from_closed_manifold_soup(soup);
 }

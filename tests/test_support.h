@@ -22,13 +22,7 @@ inline std::string mesh_path(const std::string& relative) { return data_path("me
 // A soup from points and faces written out as index lists.
 // Both soups in one, b's points after a's.
 inline PolygonSoup joined(PolygonSoup a, const PolygonSoup& b) {
-  const uint32_t base = static_cast<uint32_t>(a.points.size());
-  a.points.insert(a.points.end(), b.points.begin(), b.points.end());
-  for (size_t f = 0; f < b.num_faces(); ++f) {
-    for (uint32_t k = b.face_offsets[f]; k < b.face_offsets[f + 1]; ++k)
-      a.face_vertices.push_back(base + b.face_vertices[k]);
-    a.close_face();
-  }
+  a.append(b);
   return a;
 }
 

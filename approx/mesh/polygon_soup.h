@@ -22,6 +22,23 @@ struct PolygonSoup {
   size_t num_faces() const { return face_offsets.size() - 1; }
   uint32_t face_size(size_t f) const { return face_offsets[f + 1] - face_offsets[f]; }
   void close_face() { face_offsets.push_back(static_cast<uint32_t>(face_vertices.size())); }
+  // Adds `more`'s points after these and its faces, renumbered to them; the normals stay only when
+  // both soups have them.
+  void append(const PolygonSoup& more) {
+    const bool both_have_normals = normals.size() == points.size() && more.normals.size() == more.points.size() &&
+                                   !normals.empty() && !more.normals.empty();
+    const uint32_t base = static_cast<uint32_t>(points.size());
+    points.insert(points.end(), more.points.begin(), more.points.end());
+    if (both_have_normals)
+      normals.insert(normals.end(), more.normals.begin(), more.normals.end());
+    else
+      normals.clear();
+    for (size_t f = 0; f < more.num_faces(); ++f) {
+      for (uint32_t k = more.face_offsets[f]; k < more.face_offsets[f + 1]; ++k)
+        face_vertices.push_back(base + more.face_vertices[k]);
+      close_face();
+    }
+  }
 };
 
 }  // namespace meshpro
