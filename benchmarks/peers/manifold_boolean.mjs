@@ -4,28 +4,13 @@
 //   MANIFOLD_3D=.../node_modules/manifold-3d node manifold_boolean.mjs A.off B.off OPERATION INPUT_NAME REPETITIONS CSV
 // OPERATION is union, intersection or difference. Manifold computes lazily: the boolean is
 // forced by asking for the result's triangle count.
-import { readFileSync, appendFileSync } from 'node:fs';
+import { appendFileSync } from 'node:fs';
 import { performance } from 'node:perf_hooks';
+import { readOff } from './off_mesh.mjs';
 
 const [fileA, fileB, operation, inputName, repetitionsText, csv] = process.argv.slice(2);
 const repetitions = Number(repetitionsText);
 const { default: Module } = await import(`${process.env.MANIFOLD_3D}/manifold.js`);
-
-// Triangular OFF as written by meshpro (counts, points, "3 a b c" faces; '#' comments allowed).
-function readOff(path) {
-  const words = readFileSync(path, 'latin1').replace(/#[^\n]*/g, '').split(/\s+/).filter((w) => w.length);
-  let i = words[0].endsWith('OFF') ? 1 : 0;
-  const nv = Number(words[i++]), nf = Number(words[i++]);
-  i++;  // edge count
-  const vertProperties = new Float32Array(3 * nv);
-  for (let k = 0; k < 3 * nv; ++k) vertProperties[k] = Number(words[i++]);
-  const triVerts = new Uint32Array(3 * nf);
-  for (let f = 0; f < nf; ++f) {
-    if (words[i++] !== '3') throw new Error(`${path}: face ${f} is not a triangle`);
-    for (let k = 0; k < 3; ++k) triVerts[3 * f + k] = Number(words[i++]);
-  }
-  return { numProp: 3, vertProperties, triVerts };
-}
 
 const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
 

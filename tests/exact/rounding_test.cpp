@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include "approx/common/errors.h"
@@ -153,35 +155,47 @@ TEST(PinchedResults, TheUnionOfSolidsTouchingAlongEdgesIsWrittenClosed) {
   EXPECT_EQ(exact_volume(u), 1.5);
 }
 
-// Every shipped boolean pair whose operands the exact path reads: A u B, A n B, A - B and B - A,
-// each a clean solid once rounded, with vol(A u B) = vol(A - B) + vol(B - A) + vol(A n B) to 1e-9
-// of the larger operand's volume.
-TEST(BooleanPairs, AllFourResultsOfEveryPairAreCleanAndTheirVolumesAddUp) {
-  const std::string cgal = "real/booleans/cgal_coplanar_cube/";
-  const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"real/booleans/ballA_ballB/ballA.off", "real/booleans/ballA_ballB/ballB.off"},
-      {"real/booleans/ember582/ember582_A_thingi79741.obj", "real/booleans/ember582/ember582_B_thingi65004.obj"},
-      {"real/booleans/manifold_havocglass8/Havocglass8_left.obj",
-       "real/booleans/manifold_havocglass8/Havocglass8_right.obj"},
-      {"real/booleans/manifold_offset34/Offset3.obj", "real/booleans/manifold_offset34/Offset4.obj"},
-      {"real/booleans/manifold_perturb3/perturb3A.obj", "real/booleans/manifold_perturb3/perturb3B.obj"},
-      {"real/booleans/manifold_self_intersect/self_intersectA.obj",
-       "real/booleans/manifold_self_intersect/self_intersectB.obj"},
-      {"real/booleans/manifold_union_difference/UnionDifference1.obj",
-       "real/booleans/manifold_union_difference/UnionDifference2.obj"},
-      {"real/booleans/mcut_042/src-mesh042.off", "real/booleans/mcut_042/cut-mesh042.off"},
-      {"real/booleans/mcut_052/src-mesh052.off", "real/booleans/mcut_052/cut-mesh052.off"},
-      {"real/booleans/mcut_057/src-mesh057.off", "real/booleans/mcut_057/cut-mesh057.off"},
-      {cgal + "cube.off", cgal + "coplanar_with_cube.off"},
-      {cgal + "cube.off", cgal + "coplanar_with_cube2.off"},
-      {cgal + "cube.off", cgal + "coplanar_with_cube4.off"},
-      {cgal + "cube.off", cgal + "cube_on_cube_edge.off"},
-      {cgal + "cube.off", cgal + "cube_on_cube_corner.off"},
-      {cgal + "cube.off", cgal + "edge_tangent_to_cube.off"},
-  };
-  for (const auto& [first, second] : pairs) {
-    SCOPED_TRACE(first + " with " + second);
-    const ExactMesh a = solid(read_mesh(mesh_path(first))), b = solid(read_mesh(mesh_path(second)));
+// One row of tests/data/reference/manifold_boolean_volumes.tsv: a shipped boolean pair and
+// Manifold's volumes of its operands and of its four results (written by
+// scripts/manifold-reference-volumes.sh).
+struct ReferencePair {
+  std::string first, second, operands, status;
+  double first_volume = 0, second_volume = 0;
+  double union_volume = 0, intersection_volume = 0, first_minus_second = 0, second_minus_first = 0;
+};
+
+std::vector<ReferencePair> reference_pairs() {
+  std::ifstream in(meshpro::testing::data_path("reference/manifold_boolean_volumes.tsv"));
+  std::vector<ReferencePair> pairs;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#' || line.rfind("A\t", 0) == 0) continue;
+    std::vector<std::string> f;
+    std::istringstream fields(line);
+    for (std::string field; std::getline(fields, field, '\t');) f.push_back(field);
+    if (f.size() != 10) {
+      ADD_FAILURE() << "a reference row without its 10 fields: " << line;
+      continue;
+    }
+    pairs.push_back({f[0], f[1], f[2], f[3], std::stod(f[4]), std::stod(f[5]), std::stod(f[6]), std::stod(f[7]),
+                     std::stod(f[8]), std::stod(f[9])});
+  }
+  return pairs;
+}
+
+// Every shipped boolean pair: A u B, A n B, A - B and B - A, each a clean solid once rounded, with
+// vol(A u B) = vol(A - B) + vol(B - A) + vol(A n B) to 1e-9 of the larger operand's volume, and each
+// volume Manifold's to 1e-6 of it where Manifold built the operands themselves to 1e-7. Manifold
+// rounds its input to float32 and collapses faces it finds degenerate: Generic_Twin's CAD operands
+// (coordinates near 2e4) come out 5e-6 and 1.2e-5 of the larger operand away from their volumes, so
+// that pair is compared only with itself. (perturb3 survives float32 well enough to be compared.)
+TEST(BooleanPairs, AllFourResultsOfEveryPairAreCleanAddUpAndAgreeWithManifold) {
+  const std::vector<ReferencePair> pairs = reference_pairs();
+  ASSERT_EQ(pairs.size(), 17u);
+  size_t compared = 0;
+  for (const ReferencePair& pair : pairs) {
+    SCOPED_TRACE(pair.first + " with " + pair.second);
+    const ExactMesh a = solid(read_mesh(mesh_path(pair.first))), b = solid(read_mesh(mesh_path(pair.second)));
     auto rounded_volume = [&](const ExactMesh& x, const ExactMesh& y, BooleanOp op) {
       const Mesh m = round_to_mesh(compute(x, y, op), "test");
       EXPECT_TRUE(is_clean_solid(m));
@@ -191,7 +205,20 @@ TEST(BooleanPairs, AllFourResultsOfEveryPairAreCleanAndTheirVolumesAddUp) {
     const double ab = rounded_volume(a, b, BooleanOp::Difference), ba = rounded_volume(b, a, BooleanOp::Difference);
     const double larger = std::max(exact_volume(a).to_double(), exact_volume(b).to_double());
     EXPECT_NEAR(u, ab + ba + i, 1e-9 * larger);
+    ASSERT_EQ(pair.status, "NoError");
+    // The operands as solids (their own crossings resolved) are A - B plus A n B, and B - A plus A n B.
+    if (std::abs(pair.first_volume - (ab + i)) > 1e-7 * larger ||
+        std::abs(pair.second_volume - (ba + i)) > 1e-7 * larger) {
+      EXPECT_NE(pair.first.find("Generic_Twin"), std::string::npos);
+      continue;
+    }
+    ++compared;
+    EXPECT_NEAR(u, pair.union_volume, 1e-6 * larger);
+    EXPECT_NEAR(i, pair.intersection_volume, 1e-6 * larger);
+    EXPECT_NEAR(ab, pair.first_minus_second, 1e-6 * larger);
+    EXPECT_NEAR(ba, pair.second_minus_first, 1e-6 * larger);
   }
+  EXPECT_EQ(compared, 16u);
 }
 
 }  // namespace

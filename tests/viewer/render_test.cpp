@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,7 @@
 #include "approx/analysis/normals_curvature.h"
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
+#include "approx/mesh/bounding_box.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "test_support.h"
 #include "viewer/controls.h"
@@ -103,6 +105,7 @@ TEST_F(RenderTest, EveryShippedMeshFillsAPlausibleCentredPartOfTheFrame) {
     double area = 0;
     for (Index f = 0; f < mesh.num_faces(); ++f) area += face_area(mesh, f);
     if (area == 0) continue;  // cgal_all_degen: one zero-area face, nothing to see
+    const double radius = bounding_box(mesh).radius();
     Session session(std::move(mesh));
     std::ostringstream out;
     Controls controls(session, out, kSize, kSize);
@@ -111,8 +114,11 @@ TEST_F(RenderTest, EveryShippedMeshFillsAPlausibleCentredPartOfTheFrame) {
     const Coverage c = coverage(image);
     // The whole bounding sphere fits in the frame from 2.5 radii, so a mesh covers at most the
     // disc of the sphere (about 60%); a flat or thin one covers less but not nothing (the wing of
-    // bad-stl-wing, seen end-on, covers 0.25%).
-    EXPECT_GT(c.fraction, 0.001);
+    // bad-stl-wing, seen end-on, covers 0.25%). A mesh whose surface is a small share of its
+    // bounding sphere's covers less again: Cauchy's formula gives a closed surface a mean shadow of a
+    // quarter of its area, so Generic_Twin's scattered rods (area 2e-4 of the sphere's) cover 1.4e-4.
+    const double surface_share = area / (4 * M_PI * radius * radius);
+    EXPECT_GT(c.fraction, std::min(0.001, 0.1 * surface_share));
     EXPECT_LT(c.fraction, 0.65);
     EXPECT_GT(c.min_x, 0);
     EXPECT_LT(c.max_x, kSize - 1);
