@@ -5,11 +5,14 @@
 // any CGAL kernel: the filtered doubles of Epick on input coordinates, the exact kernel on
 // constructed ones.
 #include <CGAL/Bbox_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include "approx/mesh/overlapping_boxes.h"
@@ -35,6 +38,45 @@ SharedCorners shared_corners(const std::array<Id, 3>& a, const std::array<Id, 3>
   return s;
 }
 
+// A filtered 2D orientation of doubles on coordinates (i, j): the sign of det(q - p, r - p) where
+// floating point proves it (Shewchuk's error bound for this formula, "ccwerrboundA"), else 0.
+inline int certain_orientation_2(const double* p, const double* q, const double* r, int i, int j) {
+  const double left = (q[i] - p[i]) * (r[j] - p[j]), right = (q[j] - p[j]) * (r[i] - p[i]);
+  const double det = left - right;
+  const double epsilon = 0x1p-53;
+  const double bound = (3 + 16 * epsilon) * epsilon * (std::abs(left) + std::abs(right));
+  return det > bound ? 1 : det < -bound ? -1 : 0;
+}
+
+// Whether the shadows of two triangles of doubles on the coordinate plane most nearly parallel to
+// `a` are provably apart: one triangle's edge has the other wholly and strictly beyond it (for two
+// convex shapes some edge's line separates them when they are apart). Triangles whose shadows are
+// apart are apart. Cheap and never wrong, so it goes first: nearly coplanar faces whose boxes
+// overlap (a flat part of a rotated model, the pieces of one cut face after rounding) are
+// the usual pairs, and settling them by their planes takes exact arithmetic.
+using DoubleTriangle = std::array<std::array<double, 3>, 3>;
+inline bool shadows_apart(const DoubleTriangle& a, const DoubleTriangle& b) {
+  auto normal_component = [&](int i, int j) {
+    return (a[1][i] - a[0][i]) * (a[2][j] - a[0][j]) - (a[1][j] - a[0][j]) * (a[2][i] - a[0][i]);
+  };
+  const double n[3] = {std::abs(normal_component(1, 2)), std::abs(normal_component(2, 0)),
+                       std::abs(normal_component(0, 1))};
+  const int dropped = n[0] >= n[1] && n[0] >= n[2] ? 0 : n[1] >= n[2] ? 1 : 2;
+  const int i = (dropped + 1) % 3, j = (dropped + 2) % 3;
+  auto edge_separates = [&](const DoubleTriangle& t, const DoubleTriangle& other) {
+    const int inside = certain_orientation_2(t[0].data(), t[1].data(), t[2].data(), i, j);
+    if (inside == 0) return false;  // seen edge-on in this shadow, or too thin to tell
+    for (int e = 0; e < 3; ++e) {
+      const double *p = t[e].data(), *q = t[(e + 1) % 3].data();
+      bool beyond = true;
+      for (int k = 0; k < 3 && beyond; ++k) beyond = certain_orientation_2(p, q, other[k].data(), i, j) == -inside;
+      if (beyond) return true;
+    }
+    return false;
+  };
+  return edge_separates(a, b) || edge_separates(b, a);
+}
+
 // Whether two proper triangles meet other than through the corners they share (ids `a`, `b`,
 // points `pa`, `pb`). CGAL's self_intersections rules: no shared corner, any contact; one shared
 // corner, the edge opposite it in either triangle meets the other triangle; a shared edge, the
@@ -46,6 +88,16 @@ bool triangles_meet(const std::array<Id, 3>& a, const std::array<Id, 3>& b,
   using Triangle = typename Kernel::Triangle_3;
   using Segment = typename Kernel::Segment_3;
   const SharedCorners s = shared_corners(a, b);
+  if constexpr (std::is_same_v<typename Kernel::Point_3, CGAL::Epick::Point_3>) {
+    if (s.count == 0) {
+      auto coordinates = [](const auto& p) {
+        DoubleTriangle t;
+        for (int k = 0; k < 3; ++k) t[k] = {p[k]->x(), p[k]->y(), p[k]->z()};
+        return t;
+      };
+      if (shadows_apart(coordinates(pa), coordinates(pb))) return false;
+    }
+  }
   if (s.count == 0) return CGAL::do_intersect(Triangle(*pa[0], *pa[1], *pa[2]), Triangle(*pb[0], *pb[1], *pb[2]));
   if (s.count == 1) {
     // When b's other corners lie strictly on one side of a's plane, b meets that plane (and a)
