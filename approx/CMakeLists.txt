@@ -4,6 +4,7 @@ add_library(meshpro_approx STATIC
   analysis/components.cpp
   analysis/mesh_report.cpp
   analysis/normals_curvature.cpp
+  analysis/reversed_copies.cpp
   analysis/winding_number.cpp
   common/progress.cpp
   filters/smooth_sharpen_bilateral.cpp

@@ -270,7 +270,7 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
     run_steps(context, inv.steps);
     t0 = std::chrono::steady_clock::now();
     if (inv.output == "-") {
-      const OutputBuffer text = format_off(context.mesh);
+      const OutputBuffer text = format_off(context.mesh, context.output_notation);
       for (const std::string_view piece : text.pieces()) out << piece;
       out << std::flush;
       if (!out) throw OutputError("standard output: write failed");
@@ -282,7 +282,7 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
                        " vertex copies where the solid touches itself will be merged by a reader (OFF, OBJ "
                        "and PLY keep them apart)",
                    LogLevel::Warning);
-      write_mesh(context.mesh, inv.output);
+      write_mesh(context.mesh, inv.output, context.output_notation);
     }
     log_line(context, "",
              "wrote " + (inv.output == "-" ? std::string("standard output") : inv.output) + ": " + elapsed_text(t0));

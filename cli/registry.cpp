@@ -7,6 +7,7 @@
 #include <sstream>
 #include <utility>
 
+#include "approx/analysis/reversed_copies.h"
 #include "cli/operations/families.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
@@ -73,10 +74,15 @@ exact::ExactMesh& exact_working_mesh(Context& c) {
   return *c.exact_mesh;
 }
 
+bool read_as_double_sided(const Mesh& mesh, const PolygonSoup* as_read) {
+  // The reader drops a face on the corners of an earlier one: only then can the faces cancel.
+  return as_read && mesh.num_faces() < as_read->num_faces() && every_face_has_reversed_copy(*as_read);
+}
+
 exact::ExactMesh exact_solid(const Mesh& mesh, const PolygonSoup* as_read, bool* as_given) {
   if (as_given) *as_given = false;
   exact::ExactMesh repaired(mesh);
-  if (!as_read || exact::closed_in_winding_sense(repaired)) return repaired;
+  if (!as_read || (exact::closed_in_winding_sense(repaired) && !read_as_double_sided(mesh, as_read))) return repaired;
   exact::ExactMesh given = exact::exact_faces_as_given(*as_read);
   if (!exact::closed_in_winding_sense(given)) return repaired;
   if (as_given) *as_given = true;

@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "approx/io/output_buffer.h"
 #include "approx/mesh/mesh.h"
 
 namespace meshpro::exact {
@@ -78,6 +79,8 @@ struct Context {
   double voxel_size = kDefaultVoxelSize;  // x radius of the working mesh
   double voxel_adaptivity = 0;
   bool voxel_triangles = false;
+  // How the output's text formats write reals (-hexfloat).
+  RealNotation output_notation = RealNotation::ShortestDecimal;
 };
 
 using Arguments = std::vector<Argument>;
@@ -119,6 +122,9 @@ exact::ExactMesh& exact_working_mesh(Context& context);
 exact::ExactMesh& exact_working_solid(Context& context);
 // The same choice for a file operand; `as_given` says which was taken.
 exact::ExactMesh exact_solid(const Mesh& mesh, const PolygonSoup* as_read, bool* as_given = nullptr);
+// Whether the file's own faces cancel pairwise (every face has a reversed copy: a double-sided
+// export), so that the reader's mesh, which kept one face of each pair, is not what the file means.
+bool read_as_double_sided(const Mesh& mesh, const PolygonSoup* as_read);
 const Operation* find_operation(std::string_view name);  // name without '-'; nullptr if unknown
 
 // "-rotate angle px py pz vx vy vz   rotate by ..." for every operation.

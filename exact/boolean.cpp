@@ -95,6 +95,7 @@ void set_boolean_result(ExactMesh& out, const std::vector<ArrangementOperand>& o
                              : op == BooleanOp::Intersection ? CellSelection::Intersection
                                                              : CellSelection::Difference;
   ArrangementSolid solid = select_cells(operands, keep, &r.arrangement);
+  r.operand_encloses_volume = solid.encloses_volume;
   try {
     r.split_elements = set_selected_surface(out, solid);
   } catch (const PreconditionError& e) {

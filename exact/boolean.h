@@ -1,6 +1,7 @@
 #pragma once
 // Booleans of solids by their exact arrangement (exact/mesh_arrangement): union, intersection,
 // difference.
+#include <array>
 #include <string>
 
 #include "approx/common/boolean_op.h"
@@ -15,6 +16,9 @@ struct BooleanReport {
   bool reoriented_second = false;
   bool non_manifold_result = false;  // the true result touches itself along edges or at vertices
   size_t split_elements = 0;         // then: vertex copies made so the mesh stays valid
+  // Per operand: whether it encloses any volume. One whose faces all cancel (each with a reversed
+  // copy: its winding number is zero everywhere) contributes nothing to the result.
+  std::array<bool, 2> operand_encloses_volume{true, true};
   struct Arrangement {
     size_t cut_faces = 0, constructed_points = 0, coplanar_groups = 0, components = 0;
     size_t meeting_pairs = 0;  // pairs of faces of area that cross, touch or overlap

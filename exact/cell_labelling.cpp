@@ -230,15 +230,18 @@ ArrangementSolid selected_surface(const std::vector<Piece>& pieces, const std::v
   std::vector<int8_t> facing(pieces.size(), 0);  // +1 kept as it faces, -1 kept reversed, 0 dropped
   std::vector<Index> index(table.size(), kInvalid);
   size_t kept = 0, points = 0;
+  ArrangementSolid solid;
   for (size_t t = 0; t < pieces.size(); ++t) {
-    const bool in_front = inside(front[t]), behind = inside(front[t] + pieces[t].delta);
+    const Winding behind_winding = front[t] + pieces[t].delta;
+    for (int k = 0; k < 2; ++k)
+      if ((front[t][k] > 0) != (behind_winding[k] > 0)) solid.encloses_volume[k] = true;
+    const bool in_front = inside(front[t]), behind = inside(behind_winding);
     if (in_front == behind) continue;
     facing[t] = behind ? 1 : -1;  // facing out: the kept side behind
     ++kept;
     for (Id v : pieces[t].v)
       if (index[v] == kInvalid) index[v] = static_cast<Index>(points++);
   }
-  ArrangementSolid solid;
   solid.positions.resize(points);
   solid.corners.reserve(3 * kept);
   for (Id v = 0; v < table.size(); ++v) {

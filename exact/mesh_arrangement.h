@@ -36,6 +36,9 @@ struct ArrangementSolid {
   std::vector<std::pair<Index, Point>> exact_points;  // the points that are not doubles, ascending
   std::vector<Index> corners;                         // three a triangle, outward-oriented
   std::vector<Point> points() const;                  // every point, exact
+  // Per operand: whether some cell lies inside it (winding number above zero). An operand whose
+  // faces all cancel (each with a reversed copy) encloses nothing and adds nothing to any result.
+  std::array<bool, 2> encloses_volume{false, false};
 };
 
 // An operand of the arrangement: a double mesh with the exact points of its constructed vertices

@@ -295,11 +295,19 @@ bool take_self_union(ExactMesh& mesh, ArrangementOperand operand, SelfIntersecti
                      bool unless_nothing_meets = false) {
   ArrangementSolid solid = select_cells({operand}, CellSelection::Inside, &report.arrangement, unless_nothing_meets);
   if (unless_nothing_meets && report.arrangement.meeting_pairs == 0) return false;
+  const size_t faces = operand.mesh ? operand.mesh->num_faces() : operand.surface->number_of_faces();
+  // An empty self-union of faces is no answer a user wants written: a double-sided export.
+  if (faces > 0 && !solid.encloses_volume[0]) throw PreconditionError(encloses_no_volume_refusal());
   report.split_elements = set_selected_surface(mesh, solid);
   report.self_union = true;
   return true;
 }
 }  // namespace
+
+std::string encloses_no_volume_refusal() {
+  return "-fixintersections: every face has a reversed copy, so the mesh encloses no volume (its winding number is "
+         "zero everywhere); deleting one side's faces in a modeller keeps one sheet";
+}
 
 SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   SelfIntersectionReport report;

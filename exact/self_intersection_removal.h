@@ -32,6 +32,10 @@ struct SelfIntersectionReport {
 // self-intersections; otherwise PreconditionError, with the mesh unchanged.
 SelfIntersectionReport fix_self_intersections(ExactMesh& mesh);
 
+// Why a mesh whose winding number is zero everywhere (every face has a reversed copy) is refused:
+// its self-union is empty, and an empty file written as success loses the user's model.
+std::string encloses_no_volume_refusal();
+
 // The self-union that fix_self_intersections gives a double mesh is_closed_outward_triangle_mesh
 // accepts, read in place: the mesh is not copied, and no point of its is made exact. nullopt when
 // no two of its faces of area meet (report->arrangement.meeting_pairs == 0, as many as

@@ -55,7 +55,7 @@ meshpro_test(voxel_tests
   LIBS meshpro_voxel meshpro_exact CGAL::CGAL)
 add_dependencies(voxel_tests meshpro)  # the memory test measures meshpro's own peak
 meshpro_test(cli_tests
-  SOURCES cli/bad_input_test.cpp cli/help_usage_test.cpp cli/large_pipeline_test.cpp cli/malformed_input_test.cpp cli/operations_test.cpp cli/pipeline_test.cpp cli/stress_cases_test.cpp cli/sweep_test.cpp
+  SOURCES cli/bad_input_test.cpp cli/help_usage_test.cpp cli/large_pipeline_test.cpp cli/malformed_input_test.cpp cli/operations_test.cpp cli/pipeline_test.cpp cli/results_test.cpp cli/stress_cases_test.cpp cli/sweep_test.cpp
   LIBS meshpro_cli)
 add_dependencies(cli_tests meshpro meshstress)
 if(MESHPRO_BUILD_VIEWER)

@@ -128,6 +128,6 @@ bool Session::undo() {
   return true;
 }
 
-void Session::save(const std::string& path) const { write_mesh(context_.mesh, path); }
+void Session::save(const std::string& path) const { write_mesh(context_.mesh, path, context_.output_notation); }
 
 }  // namespace meshpro::viewer

@@ -95,14 +95,14 @@ Mesh build_file_mesh(const PolygonSoup& soup, const std::string& path, BuildRepo
   }
 }
 
-OutputBuffer format_mesh(const Mesh& mesh, MeshFormat format) {
+OutputBuffer format_mesh(const Mesh& mesh, MeshFormat format, RealNotation notation) {
   switch (format) {
     case MeshFormat::Off:
-      return format_off(mesh);
+      return format_off(mesh, notation);
     case MeshFormat::Ray:
-      return format_ray(mesh);
+      return format_ray(mesh, notation);
     case MeshFormat::Obj:
-      return format_obj(mesh);
+      return format_obj(mesh, notation);
     case MeshFormat::Ply:
       return format_ply(mesh);
     case MeshFormat::Stl:
@@ -113,9 +113,9 @@ OutputBuffer format_mesh(const Mesh& mesh, MeshFormat format) {
   throw OutputError("images cannot be written as meshes");
 }
 
-void write_mesh(const Mesh& mesh, const std::string& path) {
+void write_mesh(const Mesh& mesh, const std::string& path, RealNotation notation) {
   const MeshFormat format = format_for_writing(path);
-  const OutputBuffer content = format_mesh(mesh, format);
+  const OutputBuffer content = format_mesh(mesh, format, notation);
   if (path == "-") {
     if (!write_all(STDOUT_FILENO, content.pieces()))
       throw OutputError(std::string("standard output: write failed: ") + std::strerror(errno));

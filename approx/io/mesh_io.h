@@ -37,14 +37,14 @@ PolygonSoup parse_stl(std::string_view data, const std::string& name);
 PolygonSoup parse_height_field(std::string_view data, const std::string& name);
 
 // Serializers into memory, in the format's canonical form (PLY: binary little-endian doubles).
-OutputBuffer format_off(const Mesh& mesh);
-OutputBuffer format_ray(const Mesh& mesh);
-OutputBuffer format_obj(const Mesh& mesh);
+OutputBuffer format_off(const Mesh& mesh, RealNotation notation = RealNotation::ShortestDecimal);
+OutputBuffer format_ray(const Mesh& mesh, RealNotation notation = RealNotation::ShortestDecimal);
+OutputBuffer format_obj(const Mesh& mesh, RealNotation notation = RealNotation::ShortestDecimal);
 OutputBuffer format_ply(const Mesh& mesh);
 OutputBuffer format_stl(const Mesh& mesh);
-OutputBuffer format_mesh(const Mesh& mesh, MeshFormat format);
+OutputBuffer format_mesh(const Mesh& mesh, MeshFormat format, RealNotation notation = RealNotation::ShortestDecimal);
 
 // Writes the mesh to path ("-" = OFF on stdout). Throws OutputError.
-void write_mesh(const Mesh& mesh, const std::string& path);
+void write_mesh(const Mesh& mesh, const std::string& path, RealNotation notation = RealNotation::ShortestDecimal);
 
 }  // namespace meshpro

@@ -103,8 +103,8 @@ PolygonSoup parse_obj(std::string_view data, const std::string& name) {
   return soup;
 }
 
-OutputBuffer format_obj(const Mesh& mesh) {
-  OutputBuffer out(mesh.num_vertices() * 70 + mesh.num_faces() * 40);
+OutputBuffer format_obj(const Mesh& mesh, RealNotation notation) {
+  OutputBuffer out(mesh.num_vertices() * 70 + mesh.num_faces() * 40, notation);
   const bool normals = mesh.has_normals();
   out.items_in_parallel(mesh.num_vertices(), 70, [&](OutputBuffer& o, size_t begin, size_t end) {
     for (size_t v = begin; v < end; ++v) o << "v ", o.point(mesh.position(static_cast<Index>(v))) << '\n';

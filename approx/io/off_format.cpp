@@ -197,8 +197,8 @@ PolygonSoup parse_off(std::string_view data, const std::string& name, bool* read
   return soup;
 }
 
-OutputBuffer format_off(const Mesh& mesh) {
-  OutputBuffer out(mesh.num_vertices() * 40 + mesh.num_faces() * 24 + 64);
+OutputBuffer format_off(const Mesh& mesh, RealNotation notation) {
+  OutputBuffer out(mesh.num_vertices() * 40 + mesh.num_faces() * 24 + 64, notation);
   const bool normals = mesh.has_normals();
   out << (normals ? "NOFF\n" : "OFF\n");
   out.integer(mesh.num_vertices()) << ' ';

@@ -1,7 +1,8 @@
 #pragma once
 // The buffer every writer fills. Text reals use the shortest representation that reads back to
 // the same double (std::to_chars), which is what makes every text format round-trip
-// bit-identically; binary values are stored little-endian. Writes go through a raw pointer into
+// bit-identically, or C99 hexadecimal floats (printf's %a) when asked; binary values are stored
+// little-endian. Writes go through a raw pointer into
 // spare capacity: per-character appends to a std::string cost more than the number formatting on
 // million-face meshes. The storage is never zero-filled (std::string's resize would touch every
 // page twice), and what two threads formatted stays in two blocks, written out one after the
@@ -23,9 +24,16 @@
 
 namespace meshpro {
 
+// How text reals are written: the shortest decimal that reads back to the same double, or the
+// double's own binary digits as a C99 hexadecimal float ("-0x1.8p+1"), which any C library reads.
+enum class RealNotation { ShortestDecimal, Hexadecimal };
+
 class OutputBuffer {
  public:
-  explicit OutputBuffer(size_t reserve = 0) { blocks_.emplace_back(std::max<size_t>(reserve, 256)); }
+  explicit OutputBuffer(size_t reserve = 0, RealNotation notation = RealNotation::ShortestDecimal)
+      : notation_(notation) {
+    blocks_.emplace_back(std::max<size_t>(reserve, 256));
+  }
   OutputBuffer& operator<<(std::string_view s) {
     std::memcpy(room(s.size()), s.data(), s.size());
     last().used += s.size();
@@ -39,7 +47,17 @@ class OutputBuffer {
   OutputBuffer& real(double v) {
     if (v == 0) v = 0;  // write -0 as 0
     char* p = room(32);
-    last().used += static_cast<size_t>(std::to_chars(p, p + 32, v).ptr - p);
+    char* end;
+    if (notation_ == RealNotation::Hexadecimal) {
+      // std::to_chars writes the digits without C's "0x" prefix.
+      char* q = p;
+      if (v < 0) *q++ = '-', v = -v;
+      *q++ = '0', *q++ = 'x';
+      end = std::to_chars(q, p + 32, v, std::chars_format::hex).ptr;
+    } else {
+      end = std::to_chars(p, p + 32, v).ptr;
+    }
+    last().used += static_cast<size_t>(end - p);
     return *this;
   }
   OutputBuffer& integer(uint64_t v) {
@@ -71,7 +89,7 @@ class OutputBuffer {
       return *this;
     }
     const size_t middle = count / 2;
-    OutputBuffer second((count - middle) * bytes_per_item);
+    OutputBuffer second((count - middle) * bytes_per_item, notation_);
     std::exception_ptr failure;
     std::thread other([&] {
       try {
@@ -129,6 +147,7 @@ class OutputBuffer {
     return p;
   }
   Block& last() { return blocks_.back(); }
+  RealNotation notation_;
   // Room for n more bytes at the end. realloc moves large blocks by remapping pages, not copying.
   char* room(size_t n) {
     Block& b = last();

@@ -44,8 +44,8 @@ PolygonSoup parse_ray(std::string_view data, const std::string& name) {
   return soup;
 }
 
-OutputBuffer format_ray(const Mesh& mesh) {
-  OutputBuffer out(mesh.num_vertices() * 80 + mesh.num_faces() * 40);
+OutputBuffer format_ray(const Mesh& mesh, RealNotation notation) {
+  OutputBuffer out(mesh.num_vertices() * 80 + mesh.num_faces() * 40, notation);
   const bool normals = mesh.has_normals();
   out << "#vertex_num ";
   out.integer(mesh.num_vertices()) << '\n';

@@ -1,5 +1,5 @@
-// The registry's entries for analysis: normals and curvature kept on the mesh, and the reports (approx/analysis/,
-// cli/info_report).
+// The registry's entries for analysis: normals and curvature kept on the mesh, the reports (approx/analysis/,
+// cli/info_report), and how the output writes its numbers.
 #include "approx/analysis/normals_curvature.h"
 #include "cli/info_report.h"
 #include "cli/operations/families.h"
@@ -33,6 +33,13 @@ std::vector<Operation> analysis_operations() {
          if (out) print_info_json(c.mesh, *out, c.mesh_is_input ? &c.input_repairs : nullptr);
        },
        false},
+      {"hexfloat",
+       {},
+       "write the output's coordinates as C99 hexadecimal floats (printf's %a: the doubles' own bits, "
+       "read by meshpro and any C library) in OFF, OBJ and RAY; binary PLY and STL are unchanged",
+       [](Context& c, const Arguments&) { c.output_notation = RealNotation::Hexadecimal; },
+       false,
+       Operation::Uses::Nothing},
   };
 }
 

@@ -1,4 +1,7 @@
 // The registry's entries for booleans and crops, exact (exact/) or through level sets after -boolean voxel (voxel/).
+#include <array>
+#include <string>
+
 #include "approx/common/boolean_op.h"
 #include "approx/common/errors.h"
 #include "cli/operations/families.h"
@@ -15,6 +18,7 @@ namespace {
 void run_crop(Context& c, const Arguments& a, bool cap) {
   // exact::crop checks what a cap needs (a mesh free of crossings) where it needs to.
   exact::ExactMesh& mesh = exact_working_mesh(c);
+  const bool had_faces = !mesh.empty();
   exact::CropReport r;
   exact::crop(mesh, a[0].number, a[1].number, a[2].number, a[3].number, cap, &r);
   std::string text = std::to_string(r.clipped_faces) + " faces clipped, " + std::to_string(r.in_plane_kept) +
@@ -22,6 +26,23 @@ void run_crop(Context& c, const Arguments& a, bool cap) {
                      " dropped";
   if (cap) text += "; cap: " + std::to_string(r.cap_loops) + " loops, " + std::to_string(r.cap_faces) + " triangles";
   log_line(c, cap ? "cropcap" : "crop", text);
+  if (had_faces && mesh.empty())
+    log_line(c, cap ? "cropcap" : "crop",
+             std::string(cap ? "-cropcap" : "-crop") +
+                 ": the result is empty: no part of the mesh lies on the positive side of the plane",
+             LogLevel::Warning);
+}
+
+// Why an exact boolean's result is empty, given which operands have faces and enclose volume.
+std::string why_empty(BooleanOp kind, const std::string& file, std::array<bool, 2> has_faces,
+                      std::array<bool, 2> encloses) {
+  const std::string names[2] = {"the working mesh", file};
+  if (kind == BooleanOp::Union) return "neither operand encloses any volume";
+  for (int k = 0; k < (kind == BooleanOp::Intersection ? 2 : 1); ++k) {
+    if (!has_faces[k]) return names[k] + " is empty";
+    if (!encloses[k]) return names[k] + " encloses no volume";
+  }
+  return kind == BooleanOp::Intersection ? "the solids do not overlap" : file + " covers the whole working solid";
 }
 
 void run_voxel_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
@@ -31,11 +52,15 @@ void run_voxel_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
 }
 
 void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std::string& op) {
+  const std::array<bool, 2> has_faces = {c.exact_mesh ? !c.exact_mesh->empty() : c.mesh.num_faces() > 0,
+                                         a[0].mesh->num_faces() > 0};
   exact::BooleanReport r;
   exact::SolidOperand first{nullptr, "the working mesh"};
   exact::SolidOperand second{nullptr, a[0].text};
   if (!c.exact_mesh && exact::is_closed_outward_triangle_mesh(c.mesh) &&
-      exact::is_closed_outward_triangle_mesh(*a[0].mesh)) {
+      exact::is_closed_outward_triangle_mesh(*a[0].mesh) &&
+      !read_as_double_sided(c.mesh, c.mesh_is_input ? c.input_soup.get() : nullptr) &&
+      !read_as_double_sided(*a[0].mesh, a[0].soup.get())) {
     // Two solids of doubles with nothing to prepare, read where they are: no copy of either.
     c.exact_mesh = std::make_shared<exact::ExactMesh>(exact::boolean_of_doubles(c.mesh, *a[0].mesh, kind, &r));
   } else {
@@ -51,6 +76,18 @@ void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
                std::to_string(r.arrangement.components) + " connected parts");
   if (first.reoriented) log_line(c, op, "the working mesh was inside-out; reoriented to bound its volume");
   if (second.reoriented) log_line(c, op, a[0].text + " was inside-out; reoriented to bound its volume");
+  const std::string names[2] = {"the working mesh", a[0].text};
+  for (int k = 0; k < 2; ++k)
+    if (has_faces[k] && !r.operand_encloses_volume[k])
+      log_line(c, op,
+               "-" + op + ": " + names[k] +
+                   " encloses no volume (its winding number is zero everywhere: every face has a reversed copy), so "
+                   "it adds nothing to the result",
+               LogLevel::Warning);
+  if (c.exact_mesh->empty() && (has_faces[0] || has_faces[1]))
+    log_line(c, op,
+             "-" + op + ": the result is empty: " + why_empty(kind, a[0].text, has_faces, r.operand_encloses_volume),
+             LogLevel::Warning);
   if (r.non_manifold_result)
     log_line(c, op,
              "the result is non-manifold (the solids touch along edges or at vertices): " +

@@ -1,4 +1,5 @@
 // The registry's entries for topological repair: holes, cracks, self-intersections (exact/, approx/repair/).
+#include "approx/common/errors.h"
 #include "approx/repair/fix_cracks.h"
 #include "cli/operations/families.h"
 #include "cli/operations/operation_support.h"
@@ -56,6 +57,9 @@ std::vector<Operation> repair_operations() {
          const std::string unchanged = "no face crosses another; the mesh is unchanged";
          // A closed double triangle mesh facing out is cut where it is, its crossings found by the
          // cutting itself (as count_self_intersections counts them); with none it passes untouched.
+         // The reader kept one face of each cancelling pair; the file itself encloses nothing.
+         if (c.mesh_is_input && read_as_double_sided(c.mesh, c.input_soup.get()))
+           throw PreconditionError(exact::encloses_no_volume_refusal());
          if (!c.exact_mesh && exact::is_closed_outward_triangle_mesh(c.mesh)) {
            exact::SelfIntersectionReport r;
            std::optional<exact::ExactMesh> cut = exact::self_union_of_doubles(c.mesh, &r);

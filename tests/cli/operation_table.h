@@ -53,6 +53,7 @@ inline const std::map<std::string, Row>& table() {
       {"info", {{}, Input::Triangles, Closed::Kept}},
       {"infojson", {{}, Input::Triangles, Closed::Kept}},
       {"seed", {{"7"}, Input::Triangles, Closed::Kept}},
+      {"hexfloat", {{}, Input::Triangles, Closed::Kept}},
       {"fixintersections", {{}, Input::Triangles, Closed::Kept}},
       {"fixholes", {{}, Input::Quads, Closed::Kept}},
       {"fixcracks", {{"0.001"}, Input::Triangles, Closed::Kept}},

@@ -293,6 +293,12 @@ TEST_P(Sweep, EveryInputEndsInAResultThatKeepsThePromiseOrInAOneLineError) {
       ADD_FAILURE() << "the output does not read back: " << e.what();
       continue;
     }
+    // An exact operation that empties a mesh says why, in one warning line.
+    const bool exact_op =
+        find_operation(op)->uses == Operation::Uses::Exact || op == "fixintersections" || op == "fixholes";
+    if (exact_op && input.num_faces() > 0 && output.num_faces() == 0)
+      EXPECT_NE(o.err.find("meshpro: warning: -" + op + ": the result is empty: "), std::string::npos)
+          << "a non-empty input became an empty result without a word: " << o.err;
     const Promise promise = promise_of(op, input, exact::count_self_intersections(input) == 0);
     const std::string broken = broken_promise(promise, written, output);
     EXPECT_TRUE(broken.empty()) << "exit 0, but the result is " << broken;

@@ -4,9 +4,8 @@
 // and generic ones. The shadow test that settles most of them must never call a touching pair apart.
 #include "exact/triangle_contact.h"
 
-#include <gtest/gtest.h>
-
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <gtest/gtest.h>
 
 #include <array>
 #include <cmath>

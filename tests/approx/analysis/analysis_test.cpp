@@ -1,11 +1,13 @@
 // Normals, curvature and the mesh report, against known geometry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 
 #include "approx/analysis/mesh_report.h"
 #include "approx/analysis/normals_curvature.h"
+#include "approx/analysis/reversed_copies.h"
 #include "approx/io/mesh_io.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "test_support.h"
@@ -149,6 +151,33 @@ TEST(Report, OpenMeshCountsItsBoundary) {
   EXPECT_FALSE(r.closed);
   EXPECT_EQ(r.boundary_edges, 28u);
   EXPECT_EQ(r.faces, 76u);
+}
+
+// A double-sided export cancels face by face, whatever the corners' indices (positions count) and
+// the cycle's starting corner; a face twice the same way is not cancelled by one reversed copy.
+TEST(ReversedCopies, EveryFaceOfADoubleSidedSoupHasOne) {
+  const PolygonSoup cube = read_soup(mesh_path("cos426/cube.off"));
+  EXPECT_FALSE(every_face_has_reversed_copy(cube));
+  PolygonSoup two_sided = cube;
+  for (size_t f = 0; f < cube.num_faces(); ++f) {
+    // Each copy on fresh vertices at the same points, its cycle reversed and rotated by one.
+    std::vector<uint32_t> face(cube.face_vertices.begin() + cube.face_offsets[f],
+                               cube.face_vertices.begin() + cube.face_offsets[f + 1]);
+    std::reverse(face.begin(), face.end());
+    std::rotate(face.begin(), face.begin() + 1, face.end());
+    for (uint32_t v : face) {
+      two_sided.points.push_back(cube.points[v]);
+      two_sided.face_vertices.push_back(static_cast<uint32_t>(two_sided.points.size() - 1));
+    }
+    two_sided.face_offsets.push_back(static_cast<uint32_t>(two_sided.face_vertices.size()));
+  }
+  EXPECT_TRUE(every_face_has_reversed_copy(two_sided));
+  PolygonSoup once_more = two_sided;  // the first face a third time, the same way as at first
+  once_more.face_vertices.insert(once_more.face_vertices.end(), cube.face_vertices.begin(),
+                                 cube.face_vertices.begin() + cube.face_offsets[1]);
+  once_more.face_offsets.push_back(static_cast<uint32_t>(once_more.face_vertices.size()));
+  EXPECT_FALSE(every_face_has_reversed_copy(once_more));
+  EXPECT_FALSE(every_face_has_reversed_copy(PolygonSoup{}));
 }
 
 }  // namespace

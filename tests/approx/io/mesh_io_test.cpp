@@ -6,6 +6,7 @@
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
+#include <bit>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -295,6 +296,39 @@ TEST(TextReaders, HexadecimalFloatsAreReadExactly) {
   EXPECT_EQ(off.points[0], (Vec3{3, -0.25, 16}));
   EXPECT_THROW(parse_obj("v 0x 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj"), InputError);
   EXPECT_THROW(parse_obj("v 0x1p99999 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", "t.obj"), InputError);
+}
+
+// -hexfloat's notation: every coordinate written by the text writers is a C99 hexadecimal float,
+// and reads back bit for bit (the smallest denormal, the largest double and a third included).
+TEST(TextWriters, HexadecimalRealsAreWrittenAsHexAndReadBackBitForBit) {
+  PolygonSoup soup;
+  soup.points = {{-0x1.cf66949252defp-2, 0x1p-1074, 1.0 / 3.0}, {0x1.fffffffffffffp+1023, -3, 0}, {0, 1, -1e-300}};
+  soup.face_vertices = {0, 1, 2};
+  soup.face_offsets = {0, 3};
+  const Mesh mesh = Mesh::from_soup(soup);
+  using Format = OutputBuffer (*)(const Mesh&, RealNotation);
+  using Parse = PolygonSoup (*)(std::string_view, const std::string&);
+  const std::vector<std::pair<Format, Parse>> writers = {
+      {&format_off, [](std::string_view text, const std::string& name) { return parse_off(text, name); }},
+      {&format_obj, &parse_obj},
+      {&format_ray, &parse_ray}};
+  const auto bits = [](double x) {
+    uint64_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+  };
+  for (const auto& [format, parse] : writers) {
+    const std::string text = format(mesh, RealNotation::Hexadecimal).str();
+    SCOPED_TRACE(text);
+    size_t reals = 0;
+    for (size_t at = text.find("0x"); at != std::string::npos; at = text.find("0x", at + 2)) ++reals;
+    EXPECT_GE(reals, 9u);
+    EXPECT_EQ(text.find("0.3333"), std::string::npos);
+    const PolygonSoup back = parse(text, "hex");
+    ASSERT_EQ(back.points.size(), 3u);
+    for (int v = 0; v < 3; ++v)
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(bits(back.points[v][k]), bits(soup.points[v][k]));
+  }
 }
 
 // A face citing a normal the file never defines keeps its vertices; the file's normals are dropped,
