@@ -41,15 +41,16 @@ using CgalExactMesh = CGAL::Surface_mesh<ExactKernel::Point_3>;
 
 // meshpro's boolean as the pipeline runs it: operands made exact and checked (closed in the
 // winding sense, oriented), the exact boolean, and the checked rounding back to doubles.
-Mesh meshpro_boolean(const Mesh& a, const Mesh& b, BooleanOp op) {
+Mesh meshpro_boolean(const Mesh& a, const Mesh& b, BooleanOp op, double& rounding_seconds) {
   // As the pipeline runs -union and the others: solids of doubles read where they are, any other
   // operands copied and prepared; the result rounded as it moves out.
+  rounding_seconds = 0;
   if (exact::is_closed_outward_triangle_mesh(a) && exact::is_closed_outward_triangle_mesh(b))
-    return exact::round_to_mesh(exact::boolean_of_doubles(a, b, op), "boolean");
+    return rounded_and_timed(exact::boolean_of_doubles(a, b, op), "boolean", rounding_seconds);
   exact::ExactMesh x(a), y(b);
   exact::SolidOperand first{&x, "a"}, second{&y, "b"};
   exact::checked_boolean(first, second, op);
-  return exact::round_to_mesh(std::move(x), "boolean");
+  return rounded_and_timed(std::move(x), "boolean", rounding_seconds);
 }
 
 // CGAL's union called from doubles to doubles: Epeck meshes made from the operands, the union,
@@ -93,6 +94,13 @@ size_t cgal_union_from_doubles(const Mesh& a, const Mesh& b, bool checked) {
 
 }  // namespace
 
+Mesh rounded_and_timed(exact::ExactMesh&& mesh, const std::string& op, double& rounding_seconds) {
+  const double t0 = now();
+  Mesh out = exact::round_to_mesh(std::move(mesh), op);
+  rounding_seconds += seconds_since(t0);
+  return out;
+}
+
 const char* operation_name(BooleanOp op) {
   return op == BooleanOp::Union ? "union" : op == BooleanOp::Intersection ? "intersection" : "difference";
 }
@@ -120,8 +128,10 @@ void bench_exact_boolean(const Options& options, const std::string& input, const
                       {{"meshpro",
                         [&] {
                           const double t0 = now();
-                          const Mesh out = meshpro_boolean(a, b, op);
+                          double rounding = 0;
+                          const Mesh out = meshpro_boolean(a, b, op, rounding);
                           Sample sample{seconds_since(t0), out.num_faces()};
+                          sample.rounding_seconds = rounding;
                           // the working mesh and the operand
                           sample.held_bytes = double_mesh_bytes(a) + double_mesh_bytes(b);
                           sample.double_mesh_bytes = sample.held_bytes + double_mesh_bytes(out);
@@ -193,16 +203,21 @@ void bench_self_union(const Options& options, const std::string& name, const Mes
                           if (exact::is_closed_outward_triangle_mesh(both)) cut = exact::self_union_of_doubles(both);
                           if (!cut)
                             throw std::runtime_error("the two spheres in one mesh must cross and bound a volume");
-                          const Mesh out = exact::round_to_mesh(std::move(*cut), "fixintersections");
+                          double rounding = 0;
+                          const Mesh out = rounded_and_timed(std::move(*cut), "fixintersections", rounding);
                           Sample sample{seconds_since(t0), out.num_faces()};
+                          sample.rounding_seconds = rounding;
                           sample.held_bytes = double_mesh_bytes(both);
                           sample.double_mesh_bytes = sample.held_bytes + double_mesh_bytes(out);
                           return sample;
                         }},
                        {"meshpro union of the two apart", [&] {
                           const double t0 = now();
-                          const Mesh out = meshpro_boolean(a, b, BooleanOp::Union);
-                          return Sample{seconds_since(t0), out.num_faces()};
+                          double rounding = 0;
+                          const Mesh out = meshpro_boolean(a, b, BooleanOp::Union, rounding);
+                          Sample sample{seconds_since(t0), out.num_faces()};
+                          sample.rounding_seconds = rounding;
+                          return sample;
                         }}});
 }
 

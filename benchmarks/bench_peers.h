@@ -8,7 +8,15 @@
 #include "approx/mesh/mesh.h"
 #include "harness.h"
 
+namespace meshpro::exact {
+class ExactMesh;
+}
+
 namespace meshpro::bench {
+
+// exact::round_to_mesh, its seconds added to `rounding_seconds` (the part of an exact row's time
+// that the rounding's share reports).
+Mesh rounded_and_timed(exact::ExactMesh&& mesh, const std::string& op, double& rounding_seconds);
 
 // A boolean of a and b: meshpro's exact path against CGAL's corefinement on the exact kernel; for
 // the union, with `union_variants`, also meshpro without its checks, CGAL from doubles to doubles,

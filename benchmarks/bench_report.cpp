@@ -27,6 +27,7 @@ struct Row {
   double quality = -1;
   size_t input_bytes = 0, page_faults = 0;
   double operation_mb = 0, double_meshes_mb = 0;  // what the operation held, against its double meshes
+  double rounding_share = -1;                     // an exact operation's rounding, over its time
 };
 
 std::vector<std::string> split(const std::string& line) {
@@ -105,6 +106,7 @@ int main(int argc, char** argv) {
     if (f.size() > 12 && !f[12].empty()) r.page_faults = std::stoull(f[12]);
     if (f.size() > 14 && !f[13].empty() && !f[14].empty())
       r.operation_mb = std::stod(f[13]), r.double_meshes_mb = std::stod(f[14]);
+    if (f.size() > 15 && !f[15].empty()) r.rounding_share = std::stod(f[15]);
     rows.push_back(r);
   }
   std::vector<std::string> notes;
@@ -199,6 +201,10 @@ int main(int argc, char** argv) {
           note = "meshpro held " + fmt("%.0f", ours->operation_mb) + " MB, " +
                  fmt("%.2f", ours->operation_mb / ours->double_meshes_mb) + " x its double meshes (" +
                  fmt("%.0f", ours->double_meshes_mb) + " MB)" + (note.empty() ? "" : "; " + note);
+        // An exact operation's checked rounding to doubles, as a share of its time.
+        if (first && ours && ours->status == "ok" && ours->rounding_share >= 0)
+          note = "rounding " + fmt("%.0f", 100 * ours->rounding_share) + "% of meshpro's time" +
+                 (note.empty() ? "" : "; " + note);
         std::cout << ' ' << (peer ? peer->tool : "") << " | " << (peer ? seconds(peer) : "") << " | " << ratio << " | "
                   << memory << " | " << output << " | " << note << " |\n";
         first = false;

@@ -90,7 +90,7 @@ size_t minor_faults() {
 
 // What one child reports of its repetitions: the median's figures, and the process's own.
 struct ChildResult {
-  double seconds = 0, quality = -1, peak_mb = 0;
+  double seconds = 0, quality = -1, peak_mb = 0, rounding_seconds = -1;
   size_t faces = 0, bytes = 0, held_kb = 0, mesh_bytes = 0;
   long faults = 0;  // minor page faults over all its repetitions, the program's files' not counted
   std::string verdict = "ok";
@@ -120,11 +120,12 @@ ChildResult run_in_child(const std::string& operation, const std::string& input,
     std::sort(samples.begin(), samples.end(), [](const Sample& a, const Sample& b) { return a.seconds < b.seconds; });
     const Sample median = samples[samples.size() / 2];
     const size_t peak_kb = status_kilobytes("VmHWM:");
-    char line[200];
+    char line[240];
     const size_t held_kb = (peak_kb > start_kb ? peak_kb - start_kb : 0) + median.held_bytes / 1024;
-    const int n = std::snprintf(line, sizeof line, "%.9g %zu %.9g %zu %zu %zu %zu %zu\n", median.seconds,
-                                median.output_faces, median.quality, median.input_bytes, held_kb,
-                                median.double_mesh_bytes, program_files_kb, program_files_faults);
+    const int n =
+        std::snprintf(line, sizeof line, "%.9g %zu %.9g %zu %zu %zu %zu %zu %.9g\n", median.seconds,
+                      median.output_faces, median.quality, median.input_bytes, held_kb, median.double_mesh_bytes,
+                      program_files_kb, program_files_faults, median.rounding_seconds);
     if (::write(fds[1], line, static_cast<size_t>(n)) != n) ::_exit(4);
     ::_exit(0);
   }
@@ -140,8 +141,8 @@ ChildResult run_in_child(const std::string& operation, const std::string& input,
   ChildResult r;
   size_t program_files_kb = 0, program_files_faults = 0;
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 ||
-      std::sscanf(reply.c_str(), "%lf %zu %lf %zu %zu %zu %zu %zu", &r.seconds, &r.faces, &r.quality, &r.bytes,
-                  &r.held_kb, &r.mesh_bytes, &program_files_kb, &program_files_faults) != 8)
+      std::sscanf(reply.c_str(), "%lf %zu %lf %zu %zu %zu %zu %zu %lf", &r.seconds, &r.faces, &r.quality, &r.bytes,
+                  &r.held_kb, &r.mesh_bytes, &program_files_kb, &program_files_faults, &r.rounding_seconds) != 9)
     r.verdict = WIFSIGNALED(status) ? "crashed" : "failed";
   r.peak_mb = (usage.ru_maxrss - static_cast<long>(program_files_kb)) / 1024.0;  // kilobytes on Linux
   r.faults = usage.ru_minflt - static_cast<long>(program_files_faults);
@@ -163,6 +164,8 @@ void write_row(const Options& options, const std::string& operation, const std::
     csv << r.held_kb / 1024.0 << ',' << r.mesh_bytes / (1024.0 * 1024.0);
   else
     csv << ',';
+  csv << ',';
+  if (r.rounding_seconds >= 0 && r.seconds > 0) csv << r.rounding_seconds / r.seconds;
   csv << '\n';
 }
 

@@ -25,8 +25,9 @@ Options parse_options(int argc, char** argv);
 struct Sample {
   double seconds = 0;
   size_t output_faces = 0;
-  double quality = -1;     // an operation's own quality figure (e.g. Hausdorff / radius); -1 when none
-  size_t input_bytes = 0;  // the size of the file a reader read, for its bytes per second; 0 when none
+  double quality = -1;           // an operation's own quality figure (e.g. Hausdorff / radius); -1 when none
+  double rounding_seconds = -1;  // an exact operation's checked rounding to doubles, part of seconds; -1 when none
+  size_t input_bytes = 0;        // the size of the file a reader read, for its bytes per second; 0 when none
   // For the memory of an operation, stated against the double meshes of its inputs and output
   // (double_mesh_bytes; 0 when not stated): what it holds is what its process's peak rose by
   // during the runs, plus the inputs it reads where the caller keeps them (held_bytes), as the
@@ -40,10 +41,11 @@ size_t double_mesh_bytes(const Mesh& mesh);
 
 // Times `run` `repetitions` times in a child process and appends a CSV row
 // operation,input,input_faces,tool,median_seconds,peak_rss_mb,output_faces,repetitions,status,quality,
-// notes,input_bytes,page_faults,operation_mb,double_meshes_mb: the child's minor page faults per
+// notes,input_bytes,page_faults,operation_mb,double_meshes_mb,rounding_share: the child's minor page faults per
 // repetition (set-up included), and when the run states double_mesh_bytes, the memory the
 // operation held (how far the child's peak rose above what it started with, plus held_bytes) and
-// the double meshes, in MB.
+// the double meshes, in MB; and when the run states rounding_seconds, the rounding's share of the
+// median repetition's time.
 // A case that fails (throws, crashes or returns false) is recorded with its status, not dropped.
 void measure(const Options& options, const std::string& operation, const std::string& input, size_t input_faces,
              const std::string& tool, const std::function<Sample()>& run);
