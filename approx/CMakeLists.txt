@@ -28,7 +28,6 @@ add_library(meshpro_approx STATIC
   remeshing/quadric_simplification.cpp
   remeshing/truncate_bevel.cpp
   remeshing/vertex_cluster.cpp
-  repair/fix_cracks.cpp
   subdivision/loop_catmull_clark.cpp
   surfaces/bezier_bspline.cpp
   surfaces/primitive_shapes.cpp

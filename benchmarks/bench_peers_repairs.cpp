@@ -12,8 +12,8 @@
 #include <vector>
 
 #include "approx/analysis/normals_curvature.h"
-#include "approx/repair/fix_cracks.h"
 #include "bench_peers.h"
+#include "exact/crack_fixing.h"
 #include "exact/crop.h"
 #include "exact/exact_mesh.h"
 #include "exact/hole_filling.h"
@@ -119,8 +119,10 @@ void bench_repairs(const Options& options, const std::string& input, const Mesh&
       const double t0 = now();
       exact::ExactMesh m(std::move(working));
       exact::crop(m, 0, -0.3, -1, 0.1, cap);
-      const Mesh out = exact::round_to_mesh(std::move(m), cap ? "cropcap" : "crop");
+      double rounding = 0;
+      const Mesh out = rounded_and_timed(std::move(m), cap ? "cropcap" : "crop", rounding);
       Sample sample{seconds_since(t0), out.num_faces()};
+      sample.rounding_seconds = rounding;
       sample.double_mesh_bytes = double_mesh_bytes(sphere) + double_mesh_bytes(out);
       return sample;
     });
@@ -164,7 +166,7 @@ void bench_repairs(const Options& options, const std::string& input, const Mesh&
     }
     Mesh m = Mesh::from_soup(soup);
     const double t0 = now();
-    fix_cracks(m, 1e-6);
+    exact::fix_cracks(m, 1e-6);
     return Sample{seconds_since(t0), m.num_faces()};
   });
   measure(options, "stitch a seam", input, faces, "CGAL stitch_borders", [&] {

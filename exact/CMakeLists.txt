@@ -2,6 +2,7 @@
 # CGAL's templates stay in these few translation units so the build stays fast on two cores.
 add_library(meshpro_exact STATIC
   boolean.cpp
+  crack_fixing.cpp
   crop.cpp
   exact_mesh.cpp
   hole_filling.cpp

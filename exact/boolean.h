@@ -12,8 +12,8 @@ namespace meshpro::exact {
 using meshpro::BooleanOp;
 
 struct BooleanReport {
-  bool reoriented_first = false;  // an operand whose faces pointed inwards, turned outwards
-  bool reoriented_second = false;
+  // Per operand, the shells that faced inwards and were turned outwards (see prepare_solid).
+  size_t turned_shells_first = 0, turned_shells_second = 0;
   bool non_manifold_result = false;  // the true result touches itself along edges or at vertices
   size_t split_elements = 0;         // then: vertex copies made so the mesh stays valid
   // Per operand: whether it encloses any volume. One whose faces all cancel (each with a reversed
@@ -27,10 +27,11 @@ struct BooleanReport {
 
 // The precondition of the exact path, checked on one operand: fanned into triangles, and closed
 // in the winding sense (every edge, coincident points welded, used as often one way as the
-// other). It may cross itself, hold several shells and be non-manifold. An operand that faces
-// inwards overall (negative volume) is reoriented. `op` and `operand` name it in the
+// other). It may cross itself, hold several shells and be non-manifold. Its shells are oriented by
+// nesting (orient_shell_groups: a group of shells whose boxes overlap that faces inwards overall is
+// turned, and `turned_shells` says how many shells that was). `op` and `operand` name it in the
 // PreconditionError thrown otherwise.
-void prepare_solid(ExactMesh& mesh, const std::string& op, const std::string& operand, bool* reoriented = nullptr);
+void prepare_solid(ExactMesh& mesh, const std::string& op, const std::string& operand, size_t* turned_shells = nullptr);
 
 // Whether every edge of the mesh, coincident points welded, is used as often one way as the other:
 // what prepare_solid requires.
@@ -45,7 +46,7 @@ bool is_closed_outward_triangle_mesh(const Mesh& mesh);
 struct SolidOperand {
   ExactMesh* mesh;
   std::string name;
-  bool reoriented = false;  // set by checked_boolean
+  size_t turned_shells = 0;  // set by checked_boolean
 };
 
 // prepare_solid on both operands, in order (the first failure is the error thrown), then

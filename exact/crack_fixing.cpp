@@ -1,8 +1,12 @@
-#include "approx/repair/fix_cracks.h"
+// Stitching cracks with exact decisions (exact/crack_fixing.h).
+#include "exact/crack_fixing.h"
+
+#include <CGAL/Mpzf.h>
 
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
+#include <string>
 #include <unordered_map>
 #include <vector>
 
@@ -11,17 +15,46 @@
 #include "approx/mesh/bounding_box.h"
 #include "approx/mesh/disjoint_sets.h"
 #include "approx/mesh/grid_cells.h"
+#include "exact/self_intersections.h"
 
-namespace meshpro {
+namespace meshpro::exact {
 
 namespace {
-double squared_distance_to_segment(const Vec3& p, const Vec3& a, const Vec3& b, double* t_out) {
-  const Vec3 ab = b - a;
-  const double length2 = dot(ab, ab);
-  const double t = length2 > 0 ? dot(p - a, ab) / length2 : 0;
-  *t_out = t;
-  const Vec3 closest = a + ab * std::clamp(t, 0.0, 1.0);
-  return dot(p - closest, p - closest);
+using Exact = CGAL::Mpzf;  // products and sums of doubles, exact
+
+Exact exact_dot(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {  // (a - b) . (c - d)
+  Exact sum(0);
+  for (int k = 0; k < 3; ++k) sum = sum + (Exact(a[k]) - Exact(b[k])) * (Exact(c[k]) - Exact(d[k]));
+  return sum;
+}
+
+// Whether |p - q| <= tolerance, exactly. Doubles decide it when the squared distance is clear of
+// tolerance^2 by far more than their rounding (a few ulps of each); exact arithmetic otherwise.
+bool within(const Vec3& p, const Vec3& q, double tolerance) {
+  const Vec3 d = p - q;
+  const double d2 = dot(d, d), t2 = tolerance * tolerance;
+  if (std::isfinite(d2) && t2 > 1e-280) {
+    if (d2 > t2 * (1 + 1e-12)) return false;
+    if (d2 < t2 * (1 - 1e-12)) return true;
+  }
+  return !(Exact(tolerance) * Exact(tolerance) < exact_dot(p, q, p, q));
+}
+
+// Whether p lies within `tolerance` of the inside of segment ab (its foot strictly between a and
+// b), exactly: with d = b - a and w = p - a, 0 < w.d < d.d and |w|^2 d.d - (w.d)^2 <= tolerance^2 d.d.
+// `t` is the foot's parameter in doubles, for ordering the insertions along the edge.
+bool on_segment_inside(const Vec3& p, const Vec3& a, const Vec3& b, double tolerance, double& t) {
+  const Vec3 d = b - a, w = p - a;
+  const double dd = dot(d, d), wd = dot(w, d), ww = dot(w, w);
+  t = dd > 0 ? wd / dd : 0;
+  const double gap = ww * dd - wd * wd, bound = tolerance * tolerance * dd;
+  // Far from the segment in doubles, by a margin beyond their rounding: no exact work.
+  const double scale = ww * dd + bound;
+  if (std::isfinite(scale) && scale > 1e-280 && (gap - bound > 1e-9 * scale || t < -1e-9 || t > 1 + 1e-9)) return false;
+  const Exact edd = exact_dot(b, a, b, a), ewd = exact_dot(p, a, b, a);
+  if (!(Exact(0) < ewd) || !(ewd < edd)) return false;
+  const Exact tol(tolerance);
+  return !(tol * tol * edd < exact_dot(p, a, p, a) * edd - ewd * ewd);
 }
 }  // namespace
 
@@ -33,7 +66,6 @@ CrackReport fix_cracks(Mesh& mesh, double tolerance) {
     report.boundary_loops_after = 0;
     return report;
   }
-  const double tolerance2 = tolerance * tolerance;
   const BoundingBox box = bounding_box(mesh);
   const Vec3 spacing{tolerance, tolerance, tolerance};
 
@@ -53,8 +85,7 @@ CrackReport fix_cracks(Mesh& mesh, double tolerance) {
           const auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
           if (it == cells.end()) continue;
           for (Index w : it->second)
-            if (w > v && dot(mesh.position(w) - mesh.position(v), mesh.position(w) - mesh.position(v)) <= tolerance2)
-              sets.unite(v, w);
+            if (w > v && within(mesh.position(w), mesh.position(v), tolerance)) sets.unite(v, w);
         }
   }
   for (Index v : boundary) report.merged_vertices += sets.find(v) != v;
@@ -98,8 +129,8 @@ CrackReport fix_cracks(Mesh& mesh, double tolerance) {
             if (v == a || v == b) continue;
             const Vec3& p = mesh.position(v);
             double t = 0;
-            if (squared_distance_to_segment(p, pa, pb, &t) > tolerance2 || t <= 0 || t >= 1) continue;
-            if (dot(p - pa, p - pa) <= tolerance2 || dot(p - pb, p - pb) <= tolerance2) continue;
+            if (!on_segment_inside(p, pa, pb, tolerance, t)) continue;
+            if (within(p, pa, tolerance) || within(p, pb, tolerance)) continue;
             insertions[g].emplace_back(t, v);
           }
         }
@@ -125,9 +156,18 @@ CrackReport fix_cracks(Mesh& mesh, double tolerance) {
     });
     soup.close_face();
   }
-  mesh = Mesh::from_soup(soup, &report.rebuild);
+  BuildReport rebuild;
+  Mesh stitched = Mesh::from_soup(soup, &rebuild);
+  // Merging the corners of a sliver that spans the crack flattens it: checked exactly.
+  const size_t flat_before = count_zero_area_faces(mesh), flat_after = count_zero_area_faces(stitched);
+  if (flat_after > flat_before)
+    throw PreconditionError("-fixcracks: stitching within eps would leave " + std::to_string(flat_after - flat_before) +
+                            " more faces of zero area (a sliver's corners merged across the crack); a smaller eps "
+                            "stitches around them");
+  mesh = std::move(stitched);
+  report.rebuild = rebuild;
   report.boundary_loops_after = count_boundary_loops(mesh);
   return report;
 }
 
-}  // namespace meshpro
+}  // namespace meshpro::exact

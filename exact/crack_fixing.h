@@ -1,13 +1,15 @@
 #pragma once
-// Stitching cracks: boundary vertices within a tolerance are merged, boundary vertices lying on a
-// boundary edge within it are inserted into that edge (T-junctions), and the mesh is rebuilt, so
-// a mesh cut into pieces along seams becomes one surface. No new coordinates are made: merged
-// vertices take the position of one of them.
+// Stitching cracks (-fixcracks): boundary vertices within a tolerance are merged, boundary vertices
+// lying on a boundary edge within it are inserted into that edge (T-junctions), and the mesh is
+// rebuilt, so a mesh cut into pieces along seams becomes one surface. No point is constructed:
+// merged vertices take the position of one of them. Which vertex lies within the tolerance of
+// which is decided exactly on the doubles (squared distances compared in exact arithmetic), and the
+// stitched faces are checked exactly: stitching that would make a face zero-area is refused.
 #include <cstddef>
 
 #include "approx/mesh/mesh.h"
 
-namespace meshpro {
+namespace meshpro::exact {
 
 struct CrackReport {
   size_t merged_vertices = 0;  // boundary vertices merged into another one
@@ -17,7 +19,8 @@ struct CrackReport {
   BuildReport rebuild;  // what rebuilding the stitched mesh repaired
 };
 
-// `tolerance` is absolute and must be positive (std::invalid_argument otherwise).
+// `tolerance` is absolute and must be positive (std::invalid_argument otherwise). Throws
+// PreconditionError, leaving the mesh as it was, when a stitched face would have zero area.
 CrackReport fix_cracks(Mesh& mesh, double tolerance);
 
-}  // namespace meshpro
+}  // namespace meshpro::exact

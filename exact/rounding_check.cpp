@@ -12,7 +12,6 @@
 
 #include "approx/analysis/components.h"
 #include "approx/common/errors.h"
-#include "approx/mesh/disjoint_sets.h"
 
 namespace meshpro::exact {
 
@@ -214,19 +213,8 @@ Shells shells_of(const Mesh& mesh, const std::vector<const Point*>* exact) {
 
 // The shells of an exact surface, with each vertex's shell; a surface's shells as a double form's.
 Shells shells_of(const SurfaceMesh& mesh, std::vector<Index>& shell_of_vertex) {
-  const size_t nf = mesh.number_of_faces() + mesh.number_of_removed_faces();
-  DisjointSets sets(nf);
-  for (auto h : mesh.halfedges())
-    if (!mesh.is_border(h) && !mesh.is_border(mesh.opposite(h)))
-      sets.unite(static_cast<Index>(mesh.face(h)), static_cast<Index>(mesh.face(mesh.opposite(h))));
   Shells shells;
-  shells.of_face.assign(nf, kInvalid);
-  std::unordered_map<Index, Index> number;
-  for (auto f : mesh.faces()) {
-    const auto [it, inserted] = number.emplace(sets.find(static_cast<Index>(f)), static_cast<Index>(number.size()));
-    shells.of_face[f] = it->second;
-  }
-  ExactVolumeSums sums(number.size());
+  ExactVolumeSums sums(label_shells(mesh, shells.of_face));
   shell_of_vertex.assign(mesh.number_of_vertices() + mesh.number_of_removed_vertices(), kInvalid);
   for (auto f : mesh.faces()) {
     const auto h0 = mesh.halfedge(f);

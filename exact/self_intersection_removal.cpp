@@ -332,7 +332,7 @@ SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
   if (!find_open_edge({&surface}, open)) {
     // Closed in the winding sense: the self-union of its arrangement (where the winding number is
     // positive), exact everywhere, triple points and coplanar overlaps included.
-    if (volume_sign(surface) < 0) PMP::reverse_face_orientations(surface);
+    report.turned_shells = orient_shell_groups(surface);
     try {
       take_self_union(mesh, &surface, report);
     } catch (...) {

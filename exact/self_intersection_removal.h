@@ -14,6 +14,7 @@ struct SelfIntersectionReport {
   // Closed in the winding sense, the mesh became the self-union of its arrangement (exact).
   bool self_union = false;
   size_t split_elements = 0;  // then: vertex copies where the union touches itself
+  size_t turned_shells = 0;   // shells that faced inwards, turned first (orient_shell_groups)
   BooleanReport::Arrangement arrangement;
   // The faces could not all be cut exactly, so the crossing regions were removed and refilled
   // (CGAL's local repair, in doubles): the shape changes there.

@@ -86,15 +86,19 @@ struct FilteredVolumeSum {
 };
 }  // namespace
 
-// The sign of the enclosed volume: from doubles when their error bound cannot change it, exactly
-// otherwise. The doubles are the midpoints of the points' interval approximations: reading those
-// makes no lazy numbers, and for points that are doubles they are exact.
-int volume_sign(const SurfaceMesh& mesh) {
-  FilteredVolumeSum sum;
-  for (auto f : mesh.faces()) {
+// The sign of the enclosed volume, per group of faces: from doubles when their error bound cannot
+// change it, exactly otherwise (only the undecided groups' faces summed again). The doubles are the
+// midpoints of the points' interval approximations: reading those makes no lazy numbers, and for
+// points that are doubles they are exact.
+std::vector<int> volume_signs(const SurfaceMesh& mesh, const std::vector<Index>& group_of_face, size_t groups) {
+  std::vector<FilteredVolumeSum> sums(groups);
+  auto corners_of = [&](SurfaceMesh::Face_index f) {
     const auto h = mesh.halfedge(f);
-    const Point* t[3] = {&mesh.point(mesh.source(h)), &mesh.point(mesh.target(h)),
-                         &mesh.point(mesh.target(mesh.next(h)))};
+    return std::array<const Point*, 3>{&mesh.point(mesh.source(h)), &mesh.point(mesh.target(h)),
+                                       &mesh.point(mesh.target(mesh.next(h)))};
+  };
+  for (auto f : mesh.faces()) {
+    const std::array<const Point*, 3> t = corners_of(f);
     double c[9], width = 0, largest = 0;
     for (int k = 0; k < 3; ++k) {
       const auto& a = t[k]->approx();
@@ -105,26 +109,53 @@ int volume_sign(const SurfaceMesh& mesh) {
         largest = std::max({largest, std::fabs(xyz[i].inf()), std::fabs(xyz[i].sup())});
       }
     }
-    sum.add(c, width, largest);
+    sums[group_of_face[f]].add(c, width, largest);
   }
-  if (const int sign = sum.sign()) return sign;
-  ExactMesh copy;
-  copy.impl().set_surface(mesh);
-  return exact_volume(copy).sign();
+  std::vector<int> signs(groups);
+  bool undecided = false;
+  for (size_t g = 0; g < groups; ++g) undecided = undecided || (signs[g] = sums[g].sign()) == 0;
+  if (!undecided) return signs;
+  ExactVolumeSums exact(groups);
+  for (auto f : mesh.faces())
+    if (signs[group_of_face[f]] == 0) {
+      const std::array<const Point*, 3> t = corners_of(f);
+      exact.add(group_of_face[f], *t[0], *t[1], *t[2]);
+    }
+  const std::vector<Rational> volumes = exact.volumes();
+  for (size_t g = 0; g < groups; ++g)
+    if (signs[g] == 0) signs[g] = CGAL::sign(volumes[g]);
+  return signs;
 }
 
-int volume_sign(const Mesh& mesh) {
-  FilteredVolumeSum sum;
+std::vector<int> volume_signs(const Mesh& mesh, const std::vector<Index>& group_of_face, size_t groups) {
+  std::vector<FilteredVolumeSum> sums(groups);
   for (Index f = 0; f < mesh.num_faces(); ++f) {
     mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
       const Vec3 &p = mesh.position(a), &q = mesh.position(b), &r = mesh.position(c);
       const double corners[9] = {p.x, p.y, p.z, q.x, q.y, q.z, r.x, r.y, r.z};
-      sum.add(corners);
+      sums[group_of_face[f]].add(corners);
     });
   }
-  if (const int sign = sum.sign()) return sign;
-  const double volume = exact_volume(mesh);  // exact, then rounded: the sign survives
-  return (volume > 0) - (volume < 0);
+  std::vector<int> signs(groups);
+  bool undecided = false;
+  for (size_t g = 0; g < groups; ++g) undecided = undecided || (signs[g] = sums[g].sign()) == 0;
+  if (!undecided) return signs;
+  ExactVolumeSums exact(groups);
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    if (signs[group_of_face[f]] == 0)
+      mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+        exact.add(group_of_face[f], mesh.position(a), mesh.position(b), mesh.position(c));
+      });
+  const std::vector<Rational> volumes = exact.volumes();
+  for (size_t g = 0; g < groups; ++g)
+    if (signs[g] == 0) signs[g] = CGAL::sign(volumes[g]);
+  return signs;
 }
+
+int volume_sign(const SurfaceMesh& mesh) {
+  return volume_signs(mesh, std::vector<Index>(mesh.number_of_faces() + mesh.number_of_removed_faces(), 0), 1)[0];
+}
+
+int volume_sign(const Mesh& mesh) { return volume_signs(mesh, std::vector<Index>(mesh.num_faces(), 0), 1)[0]; }
 
 }  // namespace meshpro::exact

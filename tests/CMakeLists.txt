@@ -29,7 +29,6 @@ meshpro_test(approx_tests
           approx/remeshing/quadric_simplification_test.cpp
           approx/remeshing/truncate_bevel_test.cpp
           approx/remeshing/vertex_cluster_test.cpp
-          approx/repair/fix_cracks_test.cpp
           approx/subdivision/loop_catmull_clark_test.cpp
           approx/surfaces/bezier_bspline_test.cpp
           approx/surfaces/revolution_sweep_test.cpp
@@ -42,7 +41,7 @@ meshpro_test(reference_tests
   SOURCES approx/mesh/mesh_editing_reference_test.cpp approx/subdivision/loop_catmull_clark_reference_test.cpp
   LIBS meshpro_approx CGAL::CGAL OpenMeshCore OpenMeshTools)
 meshpro_test(exact_tests
-  SOURCES exact/boolean_test.cpp exact/crop_test.cpp exact/exact_mesh_test.cpp exact/hole_filling_test.cpp exact/mesh_arrangement_test.cpp exact/rounding_test.cpp exact/self_intersection_removal_test.cpp exact/self_intersections_test.cpp exact/triangle_contact_test.cpp exact/volume_test.cpp
+  SOURCES exact/boolean_test.cpp exact/crack_fixing_test.cpp exact/crop_test.cpp exact/exact_mesh_test.cpp exact/hole_filling_test.cpp exact/mesh_arrangement_test.cpp exact/rounding_test.cpp exact/self_intersection_removal_test.cpp exact/self_intersections_test.cpp exact/triangle_contact_test.cpp exact/volume_test.cpp
   LIBS meshpro_exact)
 set(voxel_test_sources voxel/level_set_test.cpp voxel/level_set_operations_test.cpp)
 if(NOT MESHPRO_SANITIZE)

@@ -23,7 +23,8 @@ bool every_face_has_reversed_copy(const PolygonSoup& soup) {
   size_t faces = 0;
   for (size_t f = 0; f < soup.num_faces(); ++f) {
     std::vector<uint32_t> cycle;
-    for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i) cycle.push_back(id[soup.face_vertices[i]]);
+    for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i)
+      cycle.push_back(id[soup.face_vertices[i]]);
     std::vector<uint32_t> sorted = cycle;
     std::sort(sorted.begin(), sorted.end());
     if (sorted.size() < 3 || std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end()) continue;

@@ -74,8 +74,10 @@ void run_exact_boolean(Context& c, const Arguments& a, BooleanOp kind, const std
            "exact arrangement: " + std::to_string(r.arrangement.cut_faces) + " faces cut, " +
                std::to_string(r.arrangement.constructed_points) + " points constructed, " +
                std::to_string(r.arrangement.components) + " connected parts");
-  if (first.reoriented) log_line(c, op, "the working mesh was inside-out; reoriented to bound its volume");
-  if (second.reoriented) log_line(c, op, a[0].text + " was inside-out; reoriented to bound its volume");
+  for (const exact::SolidOperand* operand : {&first, &second})
+    if (operand->turned_shells > 0)
+      log_line(c, op, "-" + op + ": " + operand->name + ": " + turned_shells_text(operand->turned_shells),
+               LogLevel::Warning);
   const std::string names[2] = {"the working mesh", a[0].text};
   for (int k = 0; k < 2; ++k)
     if (has_faces[k] && !r.operand_encloses_volume[k])

@@ -32,4 +32,9 @@ void run_voxel(Context& c, const std::string& op, double voxel_size_factor,
   log_line(c, op, "voxel " + std::to_string(s.voxel_size) + ": " + r.summary());
 }
 
+std::string turned_shells_text(size_t shells) {
+  return shells == 1 ? "1 shell faced inwards and was turned outwards to bound its volume"
+                     : std::to_string(shells) + " shells faced inwards and were turned outwards to bound their volume";
+}
+
 }  // namespace meshpro::cli

@@ -37,6 +37,10 @@ Vec3 vec(const Arguments& a, size_t first);
 // whatever was given, so the operation is refused naming the mesh, not the value.
 double times_radius(const Context& c, double value, const std::string& op);
 
+// "2 shells faced inwards and were turned outwards to bound their volume": what the exact
+// operations warn when they orient an operand's shells by nesting.
+std::string turned_shells_text(size_t shells);
+
 // Runs a voxel operation on the working mesh. OpenVDB's extraction can emit zero-area faces and
 // faces that cross (adaptive merging, surfaces through grid points, pinches): the result must be
 // free of both by the exact predicates, or the voxel path extracts it again (see VoxelSettings).

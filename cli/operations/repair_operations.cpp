@@ -1,8 +1,8 @@
 // The registry's entries for topological repair: holes, cracks, self-intersections (exact/, approx/repair/).
 #include "approx/common/errors.h"
-#include "approx/repair/fix_cracks.h"
 #include "cli/operations/families.h"
 #include "cli/operations/operation_support.h"
+#include "exact/crack_fixing.h"
 #include "exact/exact_mesh.h"
 #include "exact/hole_filling.h"
 #include "exact/self_intersection_removal.h"
@@ -28,7 +28,7 @@ std::vector<Operation> repair_operations() {
        "merge boundary vertices within eps x radius of one another and insert those within it of a boundary "
        "edge into it, stitching seams and cracks",
        [](Context& c, const Arguments& a) {
-         const CrackReport r = fix_cracks(c.mesh, times_radius(c, a[0].number, "fixcracks"));
+         const exact::CrackReport r = exact::fix_cracks(c.mesh, times_radius(c, a[0].number, "fixcracks"));
          log_line(c, "fixcracks",
                   std::to_string(r.merged_vertices) + " boundary vertices merged, " + std::to_string(r.t_junctions) +
                       " T-junctions stitched; boundary loops " + std::to_string(r.boundary_loops_before) + " -> " +
@@ -42,6 +42,9 @@ std::vector<Operation> repair_operations() {
        "regions removed and refilled where three faces cross at one point",
        [](Context& c, const Arguments&) {
          auto log_cut = [&c](const exact::SelfIntersectionReport& r) {
+           if (r.turned_shells > 0)
+             log_line(c, "fixintersections", "-fixintersections: " + turned_shells_text(r.turned_shells),
+                      LogLevel::Warning);
            if (r.self_union)
              log_line(c, "fixintersections",
                       "the self-union of the exact arrangement: " + std::to_string(r.arrangement.cut_faces) +

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 
+#include "approx/analysis/mesh_report.h"
 #include "approx/io/mesh_io.h"
 #include "cli_test_support.h"
 #include "test_support.h"
@@ -72,7 +73,9 @@ TEST(Results, AnEmptyIntersectionIsWrittenWithOneWarningSayingWhy) {
   const Outcome covered = run({mesh_path("cos426/cube.off"), temp("empty.off"), "-scale", "0.5", "0.5", "0.5",
                                "-subtract", mesh_path("cos426/cube.off")});
   EXPECT_EQ(covered.code, 0) << covered.err;
-  EXPECT_EQ(count_of(covered.err, "the result is empty: " + mesh_path("cos426/cube.off") + " covers the whole working solid"), 1u)
+  EXPECT_EQ(
+      count_of(covered.err, "the result is empty: " + mesh_path("cos426/cube.off") + " covers the whole working solid"),
+      1u)
       << covered.err;
   // A result that is not empty says nothing of the kind.
   EXPECT_EQ(run({mesh_path("cos426/cube.off"), temp("u.off"), "-union", apart}).err.find("empty"), std::string::npos);
@@ -92,8 +95,9 @@ TEST(Results, FixintersectionsRefusesAMeshWhoseFacesAllHaveReversedCopies) {
     std::remove(out.c_str());
     const Outcome r = run({mesh, out, "-fixintersections"});
     EXPECT_EQ(r.code, 3);
-    EXPECT_EQ(count_of(r.err, "meshpro: error: -fixintersections: every face has a reversed copy, so the mesh "
-                              "encloses no volume"),
+    EXPECT_EQ(count_of(r.err,
+                       "meshpro: error: -fixintersections: every face has a reversed copy, so the mesh "
+                       "encloses no volume"),
               1u)
         << r.err;
     EXPECT_FALSE(std::ifstream(out).good()) << "nothing is written";
@@ -102,10 +106,40 @@ TEST(Results, FixintersectionsRefusesAMeshWhoseFacesAllHaveReversedCopies) {
 
 TEST(Results, ABooleanOperandThatEnclosesNothingIsNamed) {
   const std::string two_sided = double_sided(mesh_path("cos426/cube.off"), "two_sided_operand.off");
-  const Outcome r = run({mesh_path("cos426/cube.off"), temp("u.off"), "-translate", "2", "0", "0", "-union", two_sided});
+  const Outcome r =
+      run({mesh_path("cos426/cube.off"), temp("u.off"), "-translate", "2", "0", "0", "-union", two_sided});
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(count_of(r.err, "meshpro: warning: -union: " + two_sided + " encloses no volume"), 1u) << r.err;
   EXPECT_EQ(read_mesh(temp("u.off")).num_faces(), 12u);  // the translated cube alone, fanned
+}
+
+// A cube and, apart from it, a cube whose faces all point inwards (a common STL export defect),
+// united with a box: the inside-out shell is turned on its own, with one warning saying so.
+TEST(Results, AnInsideOutShellBesideTheOthersIsTurnedWithAWarning) {
+  const PolygonSoup cube = read_soup(mesh_path("cos426/cube.off"));  // [-0.5, 0.5]^3
+  std::ostringstream off;
+  off << "OFF\n" << 2 * cube.points.size() << ' ' << 2 * cube.num_faces() << " 0\n";
+  for (const double shift : {0.0, 3.0})
+    for (const Vec3& p : cube.points) off << p.x + shift << ' ' << p.y << ' ' << p.z << '\n';
+  for (const bool inside_out : {false, true})
+    for (size_t f = 0; f < cube.num_faces(); ++f) {
+      const uint32_t first = cube.face_offsets[f], n = cube.face_offsets[f + 1] - first;
+      off << n;
+      for (uint32_t i = 0; i < n; ++i)
+        off << ' ' << cube.face_vertices[inside_out ? first + n - 1 - i : first + i] + (inside_out ? 8 : 0);
+      off << '\n';
+    }
+  const std::string two = temp("two_cubes.off"), box = temp("half_box.off"), out = temp("united.off");
+  std::ofstream(two) << off.str();
+  ASSERT_EQ(run({mesh_path("cos426/cube.off"), box, "-scale", "1", "1", "0.5", "-translate", "0.5", "0", "0"}).code, 0);
+  const Outcome r = run({two, out, "-union", box});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(count_of(r.err,
+                     "meshpro: warning: -union: the working mesh: 1 shell faced inwards and was turned "
+                     "outwards to bound its volume\n"),
+            1u)
+      << r.err;
+  EXPECT_NEAR(report_mesh(read_mesh(out)).volume, 2.25, 1e-12);  // both cubes, and the box's half outside
 }
 
 }  // namespace

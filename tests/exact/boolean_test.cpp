@@ -417,10 +417,55 @@ TEST(BooleanPreconditions, InsideOutOperandIsReoriented) {
   for (size_t f = 0; f < s.num_faces(); ++f)
     std::reverse(s.face_vertices.begin() + s.face_offsets[f], s.face_vertices.begin() + s.face_offsets[f + 1]);
   ExactMesh e(Mesh::from_soup(s));
-  bool reoriented = false;
-  prepare_solid(e, "-union", "inverted", &reoriented);
-  EXPECT_TRUE(reoriented);
+  size_t turned = 0;
+  prepare_solid(e, "-union", "inverted", &turned);
+  EXPECT_EQ(turned, 1u);
   EXPECT_EQ(exact_volume(e).to_double(), 1.0);
+}
+
+Mesh reversed(const Mesh& m) {
+  PolygonSoup s = m.to_soup();
+  for (size_t f = 0; f < s.num_faces(); ++f)
+    std::reverse(s.face_vertices.begin() + s.face_offsets[f], s.face_vertices.begin() + s.face_offsets[f + 1]);
+  return Mesh::from_soup(s);
+}
+
+Mesh joined(Mesh a, const Mesh& b) {
+  append_mesh(a, b);
+  return a;
+}
+
+// Shells are oriented by nesting: a group of shells whose boxes overlap (one with those inside it)
+// that faces in overall is turned, and a shell apart from the others is a group of its own.
+TEST(ShellOrientation, AnInsideOutShellApartFromTheOthersIsTurnedOutwards) {
+  // A unit cube and, apart from it, an inside-out unit cube (volume 0 in all), united with a box
+  // that half overlaps the first: Manifold's answer, not the first cube and the box alone.
+  const Mesh two = joined(unit_cube(), reversed(box({3, 0, 0}, {4, 1, 1})));
+  EXPECT_FALSE(is_closed_outward_triangle_mesh(joined(geodesic_sphere(3), reversed(box({3, 0, 0}, {4, 1, 1})))));
+  ExactMesh a(two);
+  size_t turned = 0;
+  prepare_solid(a, "-union", "two cubes", &turned);
+  EXPECT_EQ(turned, 1u);
+  EXPECT_EQ(exact_volume(a).to_double(), 2.0);
+  const ExactMesh u = compute(a, solid(box({0.5, 0, 0}, {1.5, 1, 0.5})), BooleanOp::Union);
+  EXPECT_TRUE(is_valid_solid(u));
+  EXPECT_EQ(exact_volume(u).to_double(), 2.25);
+}
+
+TEST(ShellOrientation, AReversedShellInsideAnOutwardOneIsACavity) {
+  const Mesh hollow = joined(box({0, 0, 0}, {3, 3, 3}), reversed(box({1, 1, 1}, {2, 2, 2})));
+  EXPECT_EQ(exact_volume(solid(hollow)).to_double(), 26.0);
+  // Inside out as a whole, it is turned into the same ball with its cavity.
+  size_t turned = 0;
+  ExactMesh inside_out(reversed(hollow));
+  prepare_solid(inside_out, "-union", "inside out", &turned);
+  EXPECT_EQ(turned, 2u);
+  EXPECT_EQ(exact_volume(inside_out).to_double(), 26.0);
+  // A same-orientation shell inside adds nothing.
+  EXPECT_EQ(exact_volume(compute(solid(joined(box({0, 0, 0}, {3, 3, 3}), box({1, 1, 1}, {2, 2, 2}))),
+                                 solid(box({5, 0, 0}, {6, 1, 1})), BooleanOp::Union))
+                .to_double(),
+            28.0);
 }
 
 // checked_boolean prepares both operands, in order, then runs the boolean.

@@ -1,8 +1,11 @@
-// Stitching cracks: seams with duplicated, jittered vertices and T-junctions close up.
-#include "approx/repair/fix_cracks.h"
+// Stitching cracks: seams with duplicated, jittered vertices and T-junctions close up, and which
+// vertex is within eps of which is decided exactly.
+#include "exact/crack_fixing.h"
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "approx/analysis/components.h"
@@ -13,7 +16,7 @@
 #include "approx/surfaces/primitive_shapes.h"
 #include "test_support.h"
 
-namespace meshpro {
+namespace meshpro::exact {
 namespace {
 using meshpro::testing::is_valid;
 using meshpro::testing::mesh_path;
@@ -105,5 +108,50 @@ TEST(FixCracks, ShippedCrackMeshesStayValidAndDoNotOpen) {
   }
 }
 
+// Which vertex is within eps of which, decided exactly. eps = 1/8: a vertex exactly eps from
+// another is merged and the next double is not. And across a long, slightly slanted edge (from
+// x = -1000 to 1000), a point at x = 0.3 at the largest y within eps of it (found here with CGAL's
+// exact kernel) is inserted, and at the next double it is not: in doubles the foot of the
+// perpendicular is rounded at the edge's scale, 1e-13, and the point is called outside.
+TEST(FixCracks, DistancesAtEpsAreDecidedExactly) {
+  const double eps = 0.125;
+  auto merged = [&](double gap) {
+    Mesh m = Mesh::from_soup(soup_of({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -gap, 0}, {1, -gap - 1, 0}, {1, -gap, 0}},
+                                     {{0, 1, 2}, {3, 4, 5}}));
+    return fix_cracks(m, eps).merged_vertices;
+  };
+  EXPECT_EQ(merged(eps), 2u);  // (0, 0) with (0, -eps), and (1, 0) with (1, -eps)
+  EXPECT_EQ(merged(std::nextafter(eps, 1.0)), 0u);
+
+  using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+  const Vec3 from{-1000, -2.1938145353255925, 0}, to{1000, 2.084602421623396, 0};
+  const Epeck::Segment_2 edge({from.x, from.y}, {to.x, to.y});
+  auto inside = [&](double y) { return CGAL::squared_distance(edge, Epeck::Point_2(0.3, y)) <= eps * eps; };
+  double y = 0.07103599170542407;  // the largest inside, as a search over the doubles near it found
+  ASSERT_TRUE(inside(y));
+  ASSERT_FALSE(inside(std::nextafter(y, 1.0)));
+  auto inserted = [&](double at) {
+    Mesh m = Mesh::from_soup(
+        soup_of({from, {1000, -1000, 0}, to, {0.3, at, 0}, {0, 1, 0}, {0.7, 5, 0}}, {{0, 1, 2}, {3, 5, 4}}));
+    return fix_cracks(m, eps).t_junctions;
+  };
+  EXPECT_EQ(inserted(y), 1u);
+  EXPECT_EQ(inserted(std::nextafter(y, 1.0)), 0u);
+}
+
+// Stitching that would flatten a face is refused, and the mesh is kept as it was: a sliver whose
+// apex, 1e-7 above its base (an edge it shares), is merged into a vertex of another piece lying on
+// the base's line.
+TEST(FixCracks, StitchingThatFlattensAFaceIsRefused) {
+  Mesh m = Mesh::from_soup(
+      soup_of({{0.5, 0, 0}, {0.6, 1, 0}, {0.4, 1, 0}, {0, 0, 0}, {1, 0, 0}, {0.5, 1e-7, 0}, {0.5, -1, 0}},
+              {{0, 1, 2}, {3, 4, 5}, {3, 6, 4}}));
+  const size_t faces = m.num_faces(), vertices = m.num_vertices();
+  EXPECT_THROW(fix_cracks(m, 1.5e-7), PreconditionError);
+  EXPECT_EQ(m.num_faces(), faces);
+  EXPECT_EQ(m.num_vertices(), vertices);
+  EXPECT_NO_THROW(fix_cracks(m, 0.5e-7));  // within a smaller eps nothing merges
+}
+
 }  // namespace
-}  // namespace meshpro
+}  // namespace meshpro::exact
