@@ -69,8 +69,8 @@ size_t group_shells_by_box(const std::vector<BoundingBox>& boxes, std::vector<In
     if (f != kInvalid) f = group[f];
   return groups;
 }
-}  // namespace
 
+// A double mesh's shells (label_components), grouped by their boxes; returns the number of groups.
 size_t shell_groups(const Mesh& mesh, std::vector<Index>& group_of_face) {
   const size_t shells = label_components(mesh, group_of_face);
   std::vector<BoundingBox> boxes(shells);
@@ -78,6 +78,7 @@ size_t shell_groups(const Mesh& mesh, std::vector<Index>& group_of_face) {
     mesh.for_each_face_halfedge(f, [&](Index h) { boxes[group_of_face[f]].add(mesh.position(mesh.to_vertex(h))); });
   return group_shells_by_box(boxes, group_of_face);
 }
+}  // namespace
 
 size_t label_shells(const SurfaceMesh& mesh, std::vector<Index>& shell_of_face) {
   // Faces joined across their edges, as label_components joins a double mesh's.
@@ -111,11 +112,6 @@ std::vector<BoundingBox> shell_boxes(const SurfaceMesh& mesh, const std::vector<
   return boxes;
 }
 }  // namespace
-
-size_t shell_groups(const SurfaceMesh& mesh, std::vector<Index>& group_of_face) {
-  const size_t shells = label_shells(mesh, group_of_face);
-  return group_shells_by_box(shell_boxes(mesh, group_of_face, shells), group_of_face);
-}
 
 size_t orient_shell_groups(SurfaceMesh& mesh) {
   std::vector<Index> shell_of_face;

@@ -150,14 +150,10 @@ std::vector<int> volume_signs(const Mesh& mesh, const std::vector<Index>& group_
 // Numbers the mesh's shells (faces joined across their edges) in face order, into shell_of_face
 // (indexed by face); returns how many there are (exact/boolean.cpp).
 size_t label_shells(const SurfaceMesh& mesh, std::vector<Index>& shell_of_face);
-// The mesh's shells (faces connected through edges) grouped where their bounding boxes overlap or
-// touch: a shell with those nested in it and those crossing or touching it. Fills group_of_face
-// (indexed by face) and returns the number of groups (exact/boolean.cpp).
-size_t shell_groups(const SurfaceMesh& mesh, std::vector<Index>& group_of_face);
-size_t shell_groups(const Mesh& mesh, std::vector<Index>& group_of_face);
-// Turns each group of shell_groups whose volume is negative outwards (an inside-out shell beside
-// the others, a hollow ball inside out); a shell nested in an outward one keeps its meaning (a
-// reversed one is a cavity). Returns how many shells it turned.
+// Groups the mesh's shells where their bounding boxes overlap or touch (a shell with those nested
+// in it and those crossing or touching it) and turns each group whose volume is negative outwards
+// (an inside-out shell beside the others, a hollow ball inside out); a shell nested in an outward
+// one keeps its meaning (a reversed one is a cavity). Returns how many shells it turned.
 size_t orient_shell_groups(SurfaceMesh& mesh);
 
 // Removes zero-area triangles exactly (collapses and flips that reuse existing points); returns

@@ -86,6 +86,21 @@ struct FilteredVolumeSum {
 };
 }  // namespace
 
+// Each group's sign: its double sum's where that decides it, else its exact sum's, which
+// add_undecided(exact, signs) fills with the triangles of the groups whose sign is still 0.
+template <class AddUndecided>
+std::vector<int> settled_signs(const std::vector<FilteredVolumeSum>& sums, AddUndecided add_undecided) {
+  std::vector<int> signs(sums.size());
+  for (size_t g = 0; g < sums.size(); ++g) signs[g] = sums[g].sign();
+  if (std::find(signs.begin(), signs.end(), 0) == signs.end()) return signs;
+  ExactVolumeSums exact(sums.size());
+  add_undecided(exact, signs);
+  const std::vector<Rational> volumes = exact.volumes();
+  for (size_t g = 0; g < sums.size(); ++g)
+    if (signs[g] == 0) signs[g] = CGAL::sign(volumes[g]);
+  return signs;
+}
+
 // The sign of the enclosed volume, per group of faces: from doubles when their error bound cannot
 // change it, exactly otherwise (only the undecided groups' faces summed again). The doubles are the
 // midpoints of the points' interval approximations: reading those makes no lazy numbers, and for
@@ -111,20 +126,13 @@ std::vector<int> volume_signs(const SurfaceMesh& mesh, const std::vector<Index>&
     }
     sums[group_of_face[f]].add(c, width, largest);
   }
-  std::vector<int> signs(groups);
-  bool undecided = false;
-  for (size_t g = 0; g < groups; ++g) undecided = undecided || (signs[g] = sums[g].sign()) == 0;
-  if (!undecided) return signs;
-  ExactVolumeSums exact(groups);
-  for (auto f : mesh.faces())
-    if (signs[group_of_face[f]] == 0) {
-      const std::array<const Point*, 3> t = corners_of(f);
-      exact.add(group_of_face[f], *t[0], *t[1], *t[2]);
-    }
-  const std::vector<Rational> volumes = exact.volumes();
-  for (size_t g = 0; g < groups; ++g)
-    if (signs[g] == 0) signs[g] = CGAL::sign(volumes[g]);
-  return signs;
+  return settled_signs(sums, [&](ExactVolumeSums& exact, const std::vector<int>& signs) {
+    for (auto f : mesh.faces())
+      if (signs[group_of_face[f]] == 0) {
+        const std::array<const Point*, 3> t = corners_of(f);
+        exact.add(group_of_face[f], *t[0], *t[1], *t[2]);
+      }
+  });
 }
 
 std::vector<int> volume_signs(const Mesh& mesh, const std::vector<Index>& group_of_face, size_t groups) {
@@ -136,20 +144,13 @@ std::vector<int> volume_signs(const Mesh& mesh, const std::vector<Index>& group_
       sums[group_of_face[f]].add(corners);
     });
   }
-  std::vector<int> signs(groups);
-  bool undecided = false;
-  for (size_t g = 0; g < groups; ++g) undecided = undecided || (signs[g] = sums[g].sign()) == 0;
-  if (!undecided) return signs;
-  ExactVolumeSums exact(groups);
-  for (Index f = 0; f < mesh.num_faces(); ++f)
-    if (signs[group_of_face[f]] == 0)
-      mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
-        exact.add(group_of_face[f], mesh.position(a), mesh.position(b), mesh.position(c));
-      });
-  const std::vector<Rational> volumes = exact.volumes();
-  for (size_t g = 0; g < groups; ++g)
-    if (signs[g] == 0) signs[g] = CGAL::sign(volumes[g]);
-  return signs;
+  return settled_signs(sums, [&](ExactVolumeSums& exact, const std::vector<int>& signs) {
+    for (Index f = 0; f < mesh.num_faces(); ++f)
+      if (signs[group_of_face[f]] == 0)
+        mesh.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+          exact.add(group_of_face[f], mesh.position(a), mesh.position(b), mesh.position(c));
+        });
+  });
 }
 
 int volume_sign(const SurfaceMesh& mesh) {

@@ -6,11 +6,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
 
 #include "approx/mesh/mesh.h"
+#include "approx/mesh/mesh_append.h"
 #include "approx/surfaces/primitive_shapes.h"
 #include "test_shapes.h"
 
@@ -19,13 +21,27 @@ namespace meshpro::testing {
 inline std::string data_path(const std::string& relative) { return std::string(MESHPRO_TEST_DATA) + "/" + relative; }
 inline std::string mesh_path(const std::string& relative) { return data_path("meshes/" + relative); }
 
-// A soup from points and faces written out as index lists.
 // Both soups in one, b's points after a's.
 inline PolygonSoup joined(PolygonSoup a, const PolygonSoup& b) {
   a.append(b);
   return a;
 }
 
+// Both meshes in one, b's vertices after a's.
+inline Mesh joined(Mesh a, const Mesh& b) {
+  append_mesh(a, b);
+  return a;
+}
+
+// Every face's corners in the other order: each shell faces the other way.
+inline PolygonSoup reversed(PolygonSoup s) {
+  for (size_t f = 0; f < s.num_faces(); ++f)
+    std::reverse(s.face_vertices.begin() + s.face_offsets[f], s.face_vertices.begin() + s.face_offsets[f + 1]);
+  return s;
+}
+inline Mesh reversed(const Mesh& m) { return Mesh::from_soup(reversed(m.to_soup())); }
+
+// A soup from points and faces written out as index lists.
 inline PolygonSoup soup_of(std::vector<Vec3> points, std::vector<std::vector<uint32_t>> faces) {
   PolygonSoup s;
   s.points = std::move(points);

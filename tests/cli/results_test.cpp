@@ -37,23 +37,26 @@ TEST(Results, HexfloatWritesTheOutputsCoordinatesInHexadecimal) {
   }
 }
 
-// An OFF file of the soup's faces, each once as it is and once reversed (a double-sided export).
-std::string double_sided(const std::string& path, const std::string& name) {
-  const PolygonSoup soup = read_soup(path);
+// The soup written as an OFF file, as it is: the reader's repairs come when a run reads it.
+std::string written(const PolygonSoup& soup, const std::string& name) {
   std::ostringstream off;
   off.precision(17);
-  off << "OFF\n" << soup.points.size() << ' ' << 2 * soup.num_faces() << " 0\n";
+  off << "OFF\n" << soup.points.size() << ' ' << soup.num_faces() << " 0\n";
   for (const Vec3& p : soup.points) off << p.x << ' ' << p.y << ' ' << p.z << '\n';
-  for (size_t f = 0; f < soup.num_faces(); ++f)
-    for (const bool reversed : {false, true}) {
-      const uint32_t first = soup.face_offsets[f], last = soup.face_offsets[f + 1];
-      off << last - first;
-      for (uint32_t i = 0; i < last - first; ++i) off << ' ' << soup.face_vertices[reversed ? last - 1 - i : first + i];
-      off << '\n';
-    }
+  for (size_t f = 0; f < soup.num_faces(); ++f) {
+    off << soup.face_size(f);
+    for (uint32_t i = soup.face_offsets[f]; i < soup.face_offsets[f + 1]; ++i) off << ' ' << soup.face_vertices[i];
+    off << '\n';
+  }
   const std::string out = temp(name);
   std::ofstream(out) << off.str();
   return out;
+}
+
+// The file's faces, each once as it is and once reversed: a double-sided export.
+std::string double_sided(const std::string& path, const std::string& name) {
+  const PolygonSoup soup = read_soup(path);
+  return written(meshpro::testing::joined(soup, meshpro::testing::reversed(soup)), name);
 }
 
 size_t count_of(const std::string& text, const std::string& part) {
@@ -117,20 +120,10 @@ TEST(Results, ABooleanOperandThatEnclosesNothingIsNamed) {
 // united with a box: the inside-out shell is turned on its own, with one warning saying so.
 TEST(Results, AnInsideOutShellBesideTheOthersIsTurnedWithAWarning) {
   const PolygonSoup cube = read_soup(mesh_path("cos426/cube.off"));  // [-0.5, 0.5]^3
-  std::ostringstream off;
-  off << "OFF\n" << 2 * cube.points.size() << ' ' << 2 * cube.num_faces() << " 0\n";
-  for (const double shift : {0.0, 3.0})
-    for (const Vec3& p : cube.points) off << p.x + shift << ' ' << p.y << ' ' << p.z << '\n';
-  for (const bool inside_out : {false, true})
-    for (size_t f = 0; f < cube.num_faces(); ++f) {
-      const uint32_t first = cube.face_offsets[f], n = cube.face_offsets[f + 1] - first;
-      off << n;
-      for (uint32_t i = 0; i < n; ++i)
-        off << ' ' << cube.face_vertices[inside_out ? first + n - 1 - i : first + i] + (inside_out ? 8 : 0);
-      off << '\n';
-    }
-  const std::string two = temp("two_cubes.off"), box = temp("half_box.off"), out = temp("united.off");
-  std::ofstream(two) << off.str();
+  PolygonSoup apart = meshpro::testing::reversed(cube);
+  for (Vec3& p : apart.points) p.x += 3;
+  const std::string two = written(meshpro::testing::joined(cube, apart), "two_cubes.off");
+  const std::string box = temp("half_box.off"), out = temp("united.off");
   ASSERT_EQ(run({mesh_path("cos426/cube.off"), box, "-scale", "1", "1", "0.5", "-translate", "0.5", "0", "0"}).code, 0);
   const Outcome r = run({two, out, "-union", box});
   EXPECT_EQ(r.code, 0) << r.err;

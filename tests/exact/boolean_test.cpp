@@ -28,7 +28,9 @@
 namespace meshpro::exact {
 namespace {
 using meshpro::testing::is_valid;
+using meshpro::testing::joined;
 using meshpro::testing::mesh_path;
+using meshpro::testing::reversed;
 using meshpro::testing::soup_of;
 
 Mesh box(const Vec3& lo, const Vec3& hi) { return axis_box(lo, hi); }
@@ -401,11 +403,7 @@ TEST(BooleanDoubleForm, OnlyClosedOutwardTriangleMeshesAreReadAsTheyAre) {
   EXPECT_TRUE(is_closed_outward_triangle_mesh(geodesic_sphere(4)));
   EXPECT_TRUE(is_closed_outward_triangle_mesh(Mesh()));
   EXPECT_FALSE(is_closed_outward_triangle_mesh(unit_cube()));  // quads
-  PolygonSoup inside_out = geodesic_sphere(4).to_soup();
-  for (size_t f = 0; f < inside_out.num_faces(); ++f)
-    std::reverse(inside_out.face_vertices.begin() + inside_out.face_offsets[f],
-                 inside_out.face_vertices.begin() + inside_out.face_offsets[f + 1]);
-  EXPECT_FALSE(is_closed_outward_triangle_mesh(Mesh::from_soup(inside_out)));
+  EXPECT_FALSE(is_closed_outward_triangle_mesh(reversed(geodesic_sphere(4))));
   PolygonSoup open = geodesic_sphere(4).to_soup();
   open.face_vertices.resize(open.face_offsets[open.num_faces() - 1]);
   open.face_offsets.pop_back();
@@ -413,26 +411,11 @@ TEST(BooleanDoubleForm, OnlyClosedOutwardTriangleMeshesAreReadAsTheyAre) {
 }
 
 TEST(BooleanPreconditions, InsideOutOperandIsReoriented) {
-  PolygonSoup s = unit_cube().to_soup();
-  for (size_t f = 0; f < s.num_faces(); ++f)
-    std::reverse(s.face_vertices.begin() + s.face_offsets[f], s.face_vertices.begin() + s.face_offsets[f + 1]);
-  ExactMesh e(Mesh::from_soup(s));
+  ExactMesh e(reversed(unit_cube()));
   size_t turned = 0;
   prepare_solid(e, "-union", "inverted", &turned);
   EXPECT_EQ(turned, 1u);
   EXPECT_EQ(exact_volume(e).to_double(), 1.0);
-}
-
-Mesh reversed(const Mesh& m) {
-  PolygonSoup s = m.to_soup();
-  for (size_t f = 0; f < s.num_faces(); ++f)
-    std::reverse(s.face_vertices.begin() + s.face_offsets[f], s.face_vertices.begin() + s.face_offsets[f + 1]);
-  return Mesh::from_soup(s);
-}
-
-Mesh joined(Mesh a, const Mesh& b) {
-  append_mesh(a, b);
-  return a;
 }
 
 // Shells are oriented by nesting: a group of shells whose boxes overlap (one with those inside it)

@@ -24,18 +24,12 @@ namespace meshpro::exact {
 namespace {
 using meshpro::testing::is_valid;
 using meshpro::testing::mesh_path;
+using meshpro::testing::reversed;
 
 Mesh merged(std::initializer_list<Mesh> parts) {
   Mesh m;
   for (const Mesh& part : parts) append_mesh(m, part);
   return m;
-}
-
-Mesh reversed(const Mesh& m) {
-  PolygonSoup s = m.to_soup();
-  for (size_t f = 0; f < s.num_faces(); ++f)
-    std::reverse(s.face_vertices.begin() + s.face_offsets[f], s.face_vertices.begin() + s.face_offsets[f + 1]);
-  return Mesh::from_soup(s);
 }
 
 ExactScalar volume_of(const Mesh& m) { return exact_volume(ExactMesh(m, true)); }

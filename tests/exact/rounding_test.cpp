@@ -27,12 +27,8 @@
 namespace meshpro::exact {
 namespace {
 using meshpro::testing::is_valid;
+using meshpro::testing::joined;
 using meshpro::testing::mesh_path;
-
-Mesh joined(Mesh a, const Mesh& b) {
-  append_mesh(a, b);
-  return a;
-}
 
 // A tetrahedron of volume `h` / 6 with a unit right-angled base at `at`: a sliver when h is tiny.
 Mesh sliver(const Vec3& at, double h) {

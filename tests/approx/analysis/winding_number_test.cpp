@@ -7,6 +7,7 @@
 
 #include "approx/surfaces/primitive_shapes.h"
 #include "test_shapes.h"
+#include "test_support.h"
 
 namespace meshpro {
 namespace {
@@ -66,11 +67,7 @@ TEST(WindingNumber, HalfOnTheDiskSpanningAHole) {
 }
 
 TEST(WindingNumber, InsideOutSurfaceGivesMinusOne) {
-  PolygonSoup soup = geodesic_sphere(8).to_soup();
-  for (size_t f = 0; f < soup.num_faces(); ++f)
-    std::reverse(soup.face_vertices.begin() + soup.face_offsets[f],
-                 soup.face_vertices.begin() + soup.face_offsets[f + 1]);
-  EXPECT_NEAR(WindingNumber(Mesh::from_soup(soup))({0.1, 0, 0}), -1.0, 0.03);
+  EXPECT_NEAR(WindingNumber(testing::reversed(geodesic_sphere(8)))({0.1, 0, 0}), -1.0, 0.03);
 }
 
 }  // namespace
