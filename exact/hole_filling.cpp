@@ -8,12 +8,21 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <functional>
 #include <iterator>
-#include <numeric>
+#include <map>
+#include <optional>
+#include <tuple>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
+#include "approx/analysis/components.h"
 #include "approx/common/errors.h"
+#include "exact/exact_mesh.h"
+#include "exact/rounding.h"
+#include "exact/self_intersection_removal.h"
 #include "exact/self_intersections.h"
 
 namespace meshpro::exact {
@@ -127,10 +136,49 @@ std::vector<Index> surroundings_of_holes(const Mesh& mesh, const std::vector<Ind
   return faces;
 }
 
-// What one filling adds: points (numbered after the mesh's vertices) and triangles.
+// The shapes a hole's patch is tried in, best first; a hole whose patch crosses the mesh or another
+// patch takes the next. Smooth: refined to the surroundings' density, faired (a non-planar rim) and
+// remeshed. Refined: only refined. MinimalArea: CGAL's triangulation of the rim alone (Liepa's
+// weight, the largest dihedral angle and then the area), no new point. FittedPlane: the 2D
+// constrained Delaunay triangulation of the rim projected on its least-squares plane, where the rim
+// lies near it (CGAL searches as MinimalArea otherwise).
+enum class PatchShape { Smooth, Refined, MinimalArea, FittedPlane };
+constexpr int kPatchShapes = 4;
+const char* shape_name(PatchShape shape) {
+  switch (shape) {
+    case PatchShape::Smooth:
+      return "smooth";
+    case PatchShape::Refined:
+      return "refined, unfaired";
+    case PatchShape::MinimalArea:
+      return "minimal-area";
+    case PatchShape::FittedPlane:
+      return "fitted-plane Delaunay";
+  }
+  return "";
+}
+
+struct Hole {
+  Index key = kInvalid;  // the smallest edge index on its rim: the same hole in every attempt
+  PatchShape shape = PatchShape::Smooth;
+  size_t rim_edges = 0;
+  Vec3 where;  // the rim's centroid, for messages
+};
+
+std::string hole_text(const Hole& hole) {
+  char text[160];
+  std::snprintf(text, sizeof text, "the hole of %zu rim edges at (%.6g, %.6g, %.6g)", hole.rim_edges, hole.where.x,
+                hole.where.y, hole.where.z);
+  return text;
+}
+
+// What one filling adds: points (numbered after the mesh's vertices) and triangles, each with the
+// hole it fills.
 struct Patches {
   std::vector<Vec3> points;
   std::vector<std::array<Index, 3>> triangles;
+  std::vector<size_t> triangle_hole;  // into holes
+  std::vector<Hole> holes;
   HoleFillingReport report;
 };
 
@@ -142,7 +190,9 @@ std::vector<Index> border_halfedges(const Mesh& mesh) {
   return border;
 }
 
-Patches make_patches(const Mesh& mesh, const std::vector<Index>& border, bool allow_fairing) {
+using ShapeOf = std::function<PatchShape(Index hole_key)>;
+
+Patches make_patches(const Mesh& mesh, const std::vector<Index>& border, const ShapeOf& shape_of) {
   Patches result;
   HoleFillingReport& report = result.report;
   // Only the holes' surroundings become a CGAL mesh; the rest is passed through.
@@ -192,30 +242,68 @@ Patches make_patches(const Mesh& mesh, const std::vector<Index>& border, bool al
   std::vector<bool> seen(sm.number_of_halfedges(), false);
   for (auto h : sm.halfedges()) {
     if (!sm.is_border(h) || seen[h]) continue;
-    for (auto g = h; !seen[g]; g = sm.next(g)) seen[g] = true;
-    const Index from = original_of[sm.source(h)], to = original_of[sm.target(h)];
-    const Index e = mesh.find_halfedge(from, to);
-    if (e != kInvalid && mesh.is_boundary_edge(e >> 1)) loops.push_back(h);
+    Hole hole;
+    for (auto g = h; !seen[g]; g = sm.next(g)) {
+      seen[g] = true;
+      const Index e = mesh.find_halfedge(original_of[sm.source(g)], original_of[sm.target(g)]);
+      if (e == kInvalid || !mesh.is_boundary_edge(e >> 1)) continue;
+      hole.key = std::min(hole.key, e >> 1);
+      const auto& p = sm.point(sm.target(g));
+      hole.where += Vec3(p.x(), p.y(), p.z());
+      ++hole.rim_edges;
+    }
+    if (hole.key == kInvalid) continue;  // where the surroundings end
+    hole.where = hole.where / static_cast<double>(hole.rim_edges);
+    hole.shape = shape_of(hole.key);
+    result.holes.push_back(hole);
+    loops.push_back(h);
   }
   const size_t original_faces = sm.number_of_faces();
-  std::vector<std::vector<SurfaceMesh::Face_index>> patches;
-  for (auto h : loops) {
+  std::vector<std::vector<SurfaceMesh::Face_index>> smooth_patches;
+  for (size_t k = 0; k < loops.size(); ++k) {
+    const auto h = loops[k];
     std::vector<SurfaceMesh::Face_index> faces;
     std::vector<SurfaceMesh::Vertex_index> added;
     ++report.holes;
     const bool planar = is_planar_loop(sm, h);
-    if (planar || !allow_fairing) {
-      PMP::triangulate_and_refine_hole(sm, h, std::back_inserter(faces), std::back_inserter(added));
-      report.planar += planar;
-      report.not_faired += !planar;
-    } else {
+    report.planar += planar;
+    const PatchShape shape = result.holes[k].shape;
+    report.reshaped += shape != PatchShape::Smooth;
+    if (shape == PatchShape::Smooth && !planar) {
       report.not_faired += !std::get<0>(
           PMP::triangulate_refine_and_fair_hole(sm, h, std::back_inserter(faces), std::back_inserter(added)));
+    } else if (shape == PatchShape::Smooth || shape == PatchShape::Refined) {
+      PMP::triangulate_and_refine_hole(sm, h, std::back_inserter(faces), std::back_inserter(added));
+      report.not_faired += !planar;
+    } else {
+      PMP::triangulate_hole(
+          sm, h, std::back_inserter(faces),
+          CGAL::parameters::use_2d_constrained_delaunay_triangulation(shape == PatchShape::FittedPlane));
+      report.not_faired += !planar;
     }
-    if (!faces.empty()) patches.push_back(std::move(faces));
+    if (shape == PatchShape::Smooth && !faces.empty()) smooth_patches.push_back(std::move(faces));
   }
-  remesh_patches(sm, patches);
-  sm.collect_garbage();  // the surroundings' vertices stay first, in order
+  remesh_patches(sm, smooth_patches);
+  // Which hole each patch face fills: the faces joined to the one on its rim across edges inside
+  // the patches (the rims, kept by the remeshing, separate one patch from another).
+  auto hole_of = sm.add_property_map<SurfaceMesh::Face_index, size_t>("f:meshpro_hole", SIZE_MAX).first;
+  for (size_t k = 0; k < loops.size(); ++k) {
+    const auto start = sm.face(loops[k]);
+    if (start == SurfaceMesh::null_face() || hole_of[start] != SIZE_MAX) continue;
+    std::vector<SurfaceMesh::Face_index> stack = {start};
+    hole_of[start] = k;
+    while (!stack.empty()) {
+      const auto f = stack.back();
+      stack.pop_back();
+      for (auto g : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
+        const auto n = sm.face(sm.opposite(g));
+        if (n == SurfaceMesh::null_face() || size_t(n) < original_faces || hole_of[n] != SIZE_MAX) continue;
+        hole_of[n] = k;
+        stack.push_back(n);
+      }
+    }
+  }
+  sm.collect_garbage();  // the surroundings' vertices and faces stay first, in order
   // The patches' points after the mesh's vertices, in the order CGAL holds them.
   std::vector<Index> index(sm.number_of_vertices());
   for (auto v : sm.vertices()) {
@@ -234,6 +322,7 @@ Patches make_patches(const Mesh& mesh, const std::vector<Index>& border, bool al
     for (auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) triangle[n++ % 3] = index[v];
     if (n != 3) throw PreconditionError("-fixholes: CGAL's hole filler made a face of " + std::to_string(n) + " sides");
     result.triangles.push_back(triangle);
+    result.triangle_hole.push_back(hole_of[f]);
   }
   report.faces_added = result.triangles.size();
   report.vertices_added = result.points.size();
@@ -253,98 +342,238 @@ Mesh rebuilt_with(const Mesh& mesh, const Patches& patches) {
   return Mesh::from_soup(soup, nullptr, /*points_distinct=*/true);
 }
 
-HoleFillingReport fill_by_rebuilding(Mesh& mesh, bool allow_fairing) {
-  const Patches patches = make_patches(mesh, border_halfedges(mesh), allow_fairing);
-  mesh = rebuilt_with(mesh, patches);
-  return patches.report;
+// A triangle by its corners' positions, in an order of their own: the same key for a patch
+// triangle and the face it became, whichever way the filled mesh was built.
+using CornerKey = std::array<double, 9>;
+CornerKey corner_key(std::array<Vec3, 3> corners) {
+  std::sort(corners.begin(), corners.end(),
+            [](const Vec3& a, const Vec3& b) { return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z); });
+  CornerKey key;
+  for (int k = 0; k < 3; ++k)
+    for (int i = 0; i < 3; ++i) key[3 * k + i] = corners[k][i] == 0 ? 0.0 : corners[k][i];
+  return key;
 }
 
-// The faces with a corner on a rim vertex of the input or on a vertex the filling added (beyond
-// the input's vertices, which keep their indices): all the filling can have changed, so the only
-// faces whose crossings can differ.
-std::vector<char> faces_at_rims(const Mesh& mesh, const std::vector<char>& rim) {
-  std::vector<char> near(mesh.num_faces(), 0);
-  for (Index f = 0; f < mesh.num_faces(); ++f)
-    mesh.for_each_face_halfedge(f, [&](Index h) {
-      const Index v = mesh.to_vertex(h);
-      if (v >= rim.size() || rim[v]) near[f] = 1;
-    });
-  return near;
-}
+// One filled mesh: the holes closed in place (undone by `closing`) or a rebuilt copy, and which of
+// its faces are patch faces, with the hole of each (kOpenedLoop: a loop the rebuilding opened).
+constexpr size_t kOpenedLoop = SIZE_MAX;
+struct Filling {
+  std::optional<Mesh::BorderClosing> closing;
+  std::optional<Mesh> rebuilt;
+  std::unordered_map<Index, size_t> hole_of_face;
+  HoleFillingReport report;
+  const Mesh& mesh(const Mesh& in_place) const { return rebuilt ? *rebuilt : in_place; }
+};
 
-// Whether any face from `first_new` on crosses another face. The faces before it are the input's,
-// unchanged, so crossings among them are the input's own.
-bool new_faces_cross(const Mesh& mesh, size_t first_new) {
-  std::vector<Index> added(mesh.num_faces() - first_new);
-  std::iota(added.begin(), added.end(), static_cast<Index>(first_new));
-  return !self_intersecting_face_pairs(mesh, added).empty();
-}
-
-// The usual case, in place: the (faired) patches fit the borders, so only their faces are new and
-// only crossings with them need a search. False, with the mesh unchanged, when the patches do not
-// fit or leave it open.
-bool fill_in_place(Mesh& mesh, const std::vector<Index>& border, const Patches& faired, HoleFillingReport& report) {
-  Patches patches = faired;
+// The usual case, in place: the patches fit the borders and take every border halfedge (close_borders
+// takes each at most once), so the input keeps every face and vertex index and the patch faces
+// follow in order.
+bool fill_in_place(Mesh& mesh, const std::vector<Index>& border, const Patches& patches, Filling& filling) {
   auto closing = mesh.close_borders(patches.points, patches.triangles);
   if (!closing) return false;
-  // Faired patches of neighbouring holes can bulge into one another (a band cut out of a sphere);
-  // then every patch is made without fairing.
-  if (patches.report.holes > patches.report.planar && new_faces_cross(mesh, closing->faces)) {
-    mesh.reopen_borders(*closing);
-    patches = make_patches(mesh, border, false);
-    closing = mesh.close_borders(patches.points, patches.triangles);
-    if (!closing) return false;
-  }
-  // Closed when every border halfedge was taken (close_borders takes each at most once).
   if (closing->claimed.size() != border.size()) {
     mesh.reopen_borders(*closing);
     return false;
   }
-  report = patches.report;
+  for (size_t t = 0; t < patches.triangles.size(); ++t)
+    filling.hole_of_face[static_cast<Index>(closing->faces + t)] = patches.triangle_hole[t];
+  filling.closing = std::move(closing);
+  filling.report = patches.report;
   return true;
+}
+
+// Patches that meet the mesh where it has no border to take (a rim through a vertex where two fans
+// meet) go through the repairing build, on a copy. That can split a patch from the mesh in an edge
+// or vertex that already had its faces, opening new, smaller loops; those are filled in turn
+// (refined, unfaired), up to three times. The patch faces are found again by their corners.
+Filling fill_by_rebuilding(const Mesh& mesh, const Patches& patches) {
+  Filling filling;
+  filling.report = patches.report;
+  std::map<CornerKey, size_t> hole_of_key;
+  const auto add_keys = [&hole_of_key](const Mesh& base, const Patches& p, bool opened) {
+    const auto position = [&](Index v) {
+      return v < base.num_vertices() ? base.position(v) : p.points[v - base.num_vertices()];
+    };
+    for (size_t t = 0; t < p.triangles.size(); ++t) {
+      const auto& c = p.triangles[t];
+      hole_of_key[corner_key({position(c[0]), position(c[1]), position(c[2])})] =
+          opened ? kOpenedLoop : p.triangle_hole[t];
+    }
+  };
+  add_keys(mesh, patches, false);
+  Mesh filled = rebuilt_with(mesh, patches);
+  for (int round = 0; round < 3 && !filled.is_closed(); ++round) {
+    const Patches more = make_patches(filled, border_halfedges(filled), [](Index) { return PatchShape::Refined; });
+    add_keys(filled, more, true);
+    filled = rebuilt_with(filled, more);
+    HoleFillingReport& r = filling.report;
+    r.holes += more.report.holes;
+    r.faces_added += more.report.faces_added;
+    r.vertices_added += more.report.vertices_added;
+    r.not_faired += more.report.holes;
+    ++r.extra_rounds;
+  }
+  std::vector<Vec3> corners;
+  for (Index f = 0; f < filled.num_faces(); ++f) {
+    corners.clear();
+    filled.for_each_face_halfedge(f, [&](Index h) { corners.push_back(filled.position(filled.to_vertex(h))); });
+    if (corners.size() != 3) continue;
+    const auto found = hole_of_key.find(corner_key({corners[0], corners[1], corners[2]}));
+    if (found != hole_of_key.end()) filling.hole_of_face[f] = found->second;
+  }
+  filling.rebuilt = std::move(filled);
+  return filling;
+}
+
+// The holes whose patch faces cross a face (of the mesh or of a patch), by the exact predicates on
+// the doubles, sorted. The mesh's own faces are unchanged, so crossings among them are its own.
+std::vector<size_t> crossing_holes(const Mesh& filled, const Filling& filling) {
+  std::vector<Index> patch_faces;
+  for (const auto& [f, hole] : filling.hole_of_face) patch_faces.push_back(f);
+  std::sort(patch_faces.begin(), patch_faces.end());
+  std::vector<size_t> holes;
+  for (const auto& [f, g] : self_intersecting_face_pairs(filled, patch_faces))
+    for (const Index face : {f, g})
+      if (const auto found = filling.hole_of_face.find(face); found != filling.hole_of_face.end())
+        holes.push_back(found->second);
+  std::sort(holes.begin(), holes.end());
+  holes.erase(std::unique(holes.begin(), holes.end()), holes.end());
+  return holes;
+}
+
+// Where every shape of a patch crosses, the filled mesh is closed but not a solid free of
+// crossings: its exact self-union cuts patch and mesh along their crossings and keeps what the
+// surface encloses (winding number positive), rounded by the checked rounding.
+Mesh cut_along_crossings(const Mesh& filled) {
+  // The faces as they are, each with its own corners (a fanned polygon may share an edge with more
+  // than one other face, which a halfedge mesh cannot hold); the arrangement welds equal points.
+  ExactMesh solid = exact_faces_as_given(filled.to_soup());
+  const SelfIntersectionReport cut = fix_self_intersections(solid, /*cancel_reversed_copies=*/true);
+  if (!cut.self_union) throw PreconditionError("the filled mesh is not closed in the winding sense");
+  if (solid.empty()) throw PreconditionError("the filled mesh encloses no volume");
+  Mesh result = round_to_mesh(std::move(solid), "fixholes");
+  if (!result.is_closed() || count_self_intersections(result) != 0)
+    throw PreconditionError("its rounded self-union is not a closed surface free of crossings");
+  return result;
+}
+
+// A part of the mesh with a border whose every vertex lies in one plane (decided exactly) cannot be
+// closed without a patch lying on the part itself: its outline is a hole whose every patch covers
+// the sheet, and the closed result encloses no volume. Returns the first such part's text, or "".
+std::string flat_part_with_border(const Mesh& mesh) {
+  std::vector<Index> component;
+  const size_t parts = label_components(mesh, component);
+  std::vector<std::vector<Index>> corners(parts);  // the vertices of each part, once each
+  std::vector<char> has_border(parts, 0), seen(mesh.num_vertices(), 0);
+  for (Index f = 0; f < mesh.num_faces(); ++f)
+    mesh.for_each_face_halfedge(f, [&](Index h) {
+      has_border[component[f]] |= mesh.is_boundary_edge(h >> 1);
+      if (const Index v = mesh.to_vertex(h); !seen[v]) seen[v] = 1, corners[component[f]].push_back(v);
+    });
+  const auto point = [&mesh](Index v) {
+    const Vec3& p = mesh.position(v);
+    return Kernel::Point_3(p.x, p.y, p.z);
+  };
+  for (size_t part = 0; part < parts; ++part) {
+    if (!has_border[part]) continue;
+    const std::vector<Index>& v = corners[part];
+    size_t second = 1, third = 0;
+    while (second < v.size() && point(v[second]) == point(v[0])) ++second;
+    for (size_t i = second + 1; i < v.size() && third == 0; ++i)
+      if (!CGAL::collinear(point(v[0]), point(v[second]), point(v[i]))) third = i;
+    bool flat = true;
+    for (size_t i = 0; i < v.size() && flat && third != 0; ++i)
+      flat = CGAL::coplanar(point(v[0]), point(v[second]), point(v[third]), point(v[i]));
+    if (flat)
+      return "part " + std::to_string(part + 1) + " of " + std::to_string(parts) + " (" + std::to_string(v.size()) +
+             " vertices) is flat: every vertex lies in one plane, so a patch over its outline would lie on the part "
+             "itself and the closed result would enclose no volume";
+  }
+  return "";
+}
+
+std::string holes_list(const Patches& patches, const std::vector<size_t>& holes) {
+  std::string text;
+  size_t listed = 0;
+  for (const size_t k : holes) {
+    if (k == kOpenedLoop) continue;
+    if (listed == 2) return text + ", ...";
+    text += (listed++ ? "; " : "") + hole_text(patches.holes[k]);
+  }
+  return listed ? text : "loops that rebuilding the patches opened";
 }
 }  // namespace
 
-HoleFillingReport fill_holes(Mesh& mesh) {
+HoleFillingReport fill_holes(Mesh& mesh, const HoleNotes& note) {
   const std::vector<Index> border = border_halfedges(mesh);
   if (border.empty()) return {};
-  const Patches faired = make_patches(mesh, border, true);
-  HoleFillingReport report;
-  if (fill_in_place(mesh, border, faired, report)) return report;
-  // Patches that meet the mesh where it has no border to take (a rim through a vertex where two
-  // fans meet) go through the repairing build, on a copy kept until the result is known closed.
-  // The mesh is as it was, so the faired patches made for it serve.
-  Mesh filled = rebuilt_with(mesh, faired);
-  report = faired.report;
-  // Only crossings at the rims can have changed.
-  std::vector<char> rim(mesh.num_vertices(), 0);
-  for (Index v = 0; v < mesh.num_vertices(); ++v) rim[v] = mesh.is_boundary_vertex(v);
-  if (self_intersecting_face_pairs(filled, faces_at_rims(filled, rim)).size() >
-      self_intersecting_face_pairs(mesh, faces_at_rims(mesh, rim)).size()) {
-    filled = mesh;
-    report = fill_by_rebuilding(filled, false);
+  if (const std::string flat = flat_part_with_border(mesh); !flat.empty())
+    throw PreconditionError("-fixholes: " + flat + "; -offset or -voxelremesh give a sheet thickness");
+  // The shape each hole is tried in next, by its key; a hole whose patch crosses takes the next
+  // shape, and the patches are made again (every hole's: making one costs a few rings around it).
+  std::unordered_map<Index, int> shape_level;
+  const ShapeOf shape_of = [&shape_level](Index key) {
+    const auto found = shape_level.find(key);
+    return found == shape_level.end() ? PatchShape::Smooth : static_cast<PatchShape>(found->second);
+  };
+  for (;;) {
+    const Patches patches = make_patches(mesh, border, shape_of);
+    Filling filling;
+    if (!fill_in_place(mesh, border, patches, filling)) filling = fill_by_rebuilding(mesh, patches);
+    const Mesh& filled = filling.mesh(mesh);
+    const std::vector<size_t> crossing = filled.is_closed() ? crossing_holes(filled, filling) : std::vector<size_t>{};
+    const auto undo = [&] {
+      if (filling.closing) mesh.reopen_borders(*filling.closing);
+    };
+    if (!filled.is_closed()) {
+      undo();
+      size_t boundary_edges = 0;
+      for (Index e = 0; e < filled.num_edges(); ++e) boundary_edges += filled.is_boundary_edge(e);
+      throw PreconditionError(
+          "-fixholes: " + std::to_string(boundary_edges) +
+          " boundary edges are left after filling every hole four times (rims that pass through vertices shared by "
+          "several fans, or cross other faces); the result would not be closed. -fixcracks, -fixintersections or "
+          "-voxelremesh may close this mesh");
+    }
+    bool reshaped = false;
+    for (const size_t k : crossing) {
+      if (k == kOpenedLoop) continue;
+      const Hole& hole = patches.holes[k];
+      if (static_cast<int>(hole.shape) + 1 >= kPatchShapes) continue;
+      shape_level[hole.key] = static_cast<int>(hole.shape) + 1;
+      if (note)
+        note(hole_text(hole) + ": its " + shape_name(hole.shape) + " patch crosses the mesh; next, " +
+             shape_name(static_cast<PatchShape>(static_cast<int>(hole.shape) + 1)));
+      reshaped = true;
+    }
+    if (reshaped) {
+      undo();
+      continue;
+    }
+    HoleFillingReport report = filling.report;
+    if (crossing.empty()) {
+      if (filling.rebuilt) mesh = std::move(*filling.rebuilt);
+      return report;
+    }
+    // Every shape of these patches crosses: cut along the crossings, or refuse with the mesh as it was.
+    Mesh copy = filled;
+    undo();
+    const std::string which = holes_list(patches, crossing);
+    if (note)
+      for (const size_t k : crossing)
+        if (k != kOpenedLoop) note(hole_text(patches.holes[k]) + ": every patch shape crosses the mesh; cutting");
+    try {
+      mesh = cut_along_crossings(copy);
+    } catch (const Error& e) {
+      std::string why = e.what();
+      if (why.rfind("-fixintersections: ", 0) == 0) why.erase(0, std::string("-fixintersections: ").size());
+      throw PreconditionError("-fixholes: the patches of " + std::to_string(crossing.size()) +
+                              " holes cross the mesh in every shape tried (" + which +
+                              "), and cutting them along the crossings failed: " + why);
+    }
+    report.cut_holes = crossing.size();
+    return report;
   }
-  // A patch can meet the rest of the mesh in an edge or a vertex that already had its faces (a rim
-  // through a vertex where two fans meet); rebuilding then splits it apart, which opens new, smaller
-  // loops. Those are filled in turn, unfaired.
-  for (int round = 0; round < 3 && !filled.is_closed(); ++round) {
-    const HoleFillingReport more = fill_by_rebuilding(filled, false);
-    report.holes += more.holes;
-    report.faces_added += more.faces_added;
-    report.vertices_added += more.vertices_added;
-    report.not_faired += more.holes;
-    ++report.extra_rounds;
-  }
-  if (!filled.is_closed()) {
-    size_t boundary_edges = 0;
-    for (Index e = 0; e < filled.num_edges(); ++e) boundary_edges += filled.is_boundary_edge(e);
-    throw PreconditionError("-fixholes: " + std::to_string(boundary_edges) +
-                            " boundary edges are left after filling every hole four times (rims that pass through "
-                            "vertices shared by several fans, or cross other faces); the result would not be closed. "
-                            "-fixcracks, -fixintersections or -voxelremesh may close this mesh");
-  }
-  mesh = std::move(filled);
-  return report;
 }
 
 }  // namespace meshpro::exact

@@ -309,21 +309,22 @@ std::string encloses_no_volume_refusal() {
          "zero everywhere); deleting one side's faces in a modeller keeps one sheet";
 }
 
-SelfIntersectionReport fix_self_intersections(ExactMesh& mesh) {
+SelfIntersectionReport fix_self_intersections(ExactMesh& mesh, bool cancel_reversed_copies) {
   SelfIntersectionReport report;
   // A closed double triangle mesh facing out is read as it is: its self-union is cut from its
   // doubles, making exact points only where faces cross, and when no two faces meet (found on the
   // doubles too) the mesh is left as it is.
   if (const auto& form = mesh.impl().doubles;
       form && form->exact_points.empty() && is_closed_outward_triangle_mesh(form->mesh)) {
-    if (!mesh.free_of_self_intersections) take_self_union(mesh, &*form, report, /*unless_nothing_meets=*/true);
+    if (!mesh.free_of_self_intersections)
+      take_self_union(mesh, &*form, report, /*unless_nothing_meets=*/!cancel_reversed_copies);
     mesh.free_of_self_intersections = true;
     return report;
   }
   SurfaceMesh& surface = mesh.impl().surface();
   const SurfaceMesh input = surface;
   fan_triangulate(surface);
-  if (mesh.free_of_self_intersections || !PMP::does_self_intersect(surface)) {
+  if (mesh.free_of_self_intersections || (!cancel_reversed_copies && !PMP::does_self_intersect(surface))) {
     surface = input;  // nothing to cut: the mesh passes through untouched
     mesh.free_of_self_intersections = true;
     return report;

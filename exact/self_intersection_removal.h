@@ -30,8 +30,11 @@ struct SelfIntersectionReport {
 // (CGAL's autorefine_and_remove_self_intersections); where that is impossible (three faces meeting
 // at one intersection point, which CGAL 5.5 does not handle), the crossing regions are removed and
 // refilled instead, and the report says so. On success the mesh is marked free of
-// self-intersections; otherwise PreconditionError, with the mesh unchanged.
-SelfIntersectionReport fix_self_intersections(ExactMesh& mesh);
+// self-intersections; otherwise PreconditionError, with the mesh unchanged. A closed mesh none of
+// whose faces cross is left as it is, unless `cancel_reversed_copies`: then it too becomes its
+// self-union, in which a face and a reversed copy of it (sharing its corners, so not crossing)
+// cancel.
+SelfIntersectionReport fix_self_intersections(ExactMesh& mesh, bool cancel_reversed_copies = false);
 
 // Why a mesh whose winding number is zero everywhere (every face has a reversed copy) is refused:
 // its self-union is empty, and an empty file written as success loses the user's model.

@@ -15,13 +15,24 @@ std::vector<Operation> repair_operations() {
       {"fixholes",
        {},
        "cover every hole with well-shaped triangles: each boundary loop triangulated, refined to its "
-       "surroundings' density and faired (Liepa); the result is closed",
+       "surroundings' density and faired (Liepa); a patch that crosses the mesh (checked exactly) is made again "
+       "unfaired, minimal-area or in its fitted plane, and where every shape crosses, the filled mesh is cut along "
+       "the crossings (its exact self-union); the result is closed",
        [](Context& c, const Arguments&) {
-         const exact::HoleFillingReport r = exact::fill_holes(c.mesh);
-         log_line(c, "fixholes",
-                  std::to_string(r.holes) + " holes filled with " + std::to_string(r.faces_added) + " triangles and " +
-                      std::to_string(r.vertices_added) + " new vertices" +
-                      (r.not_faired ? ", " + std::to_string(r.not_faired) + " patches not faired" : ""));
+         const exact::HoleFillingReport r =
+             exact::fill_holes(c.mesh, [&c](const std::string& line) { log_line(c, "fixholes", line); });
+         log_line(
+             c, "fixholes",
+             std::to_string(r.holes) + " holes filled with " + std::to_string(r.faces_added) + " triangles and " +
+                 std::to_string(r.vertices_added) + " new vertices" +
+                 (r.not_faired ? ", " + std::to_string(r.not_faired) + " patches not faired" : "") +
+                 (r.reshaped ? ", " + std::to_string(r.reshaped) + " made in another shape as the first crossed" : ""));
+         if (r.cut_holes)
+           log_line(c, "fixholes",
+                    "-fixholes: the patches of " + std::to_string(r.cut_holes) +
+                        " holes cross the mesh in every shape tried; the filled mesh was cut along its crossings "
+                        "(its exact self-union, which also removes the mesh's own crossings)",
+                    LogLevel::Warning);
        }},
       {"fixcracks",
        {real("eps", Bound::Positive)},

@@ -22,6 +22,7 @@
 #include "cli/registry.h"
 #include "cli_test_support.h"
 #include "exact/self_intersections.h"
+#include "exact/volume.h"
 #include "test_support.h"
 
 namespace meshpro::cli {
@@ -613,27 +614,33 @@ TEST(Defects, CropCapOfACrossingMeshIsRefusedAtOnceNamingFixIntersections) {
 }
 
 TEST(Defects, FixHolesRefusesWhatItCannotClose) {
-  // Three triangles on one edge: split on reading into three loose triangles, each its own hole
-  // whose only patch is the triangle itself reversed, a duplicate face that cannot stay.
+  // Three triangles on one edge: split on reading into three loose triangles, each a flat part
+  // whose only patch is the triangle itself reversed, lying on it: refused before anything is made.
   const Outcome r = run({mesh_path("real/nonmanifold/fan3.obj"), temp("fan3_filled.off"), "-fixholes"});
   EXPECT_EQ(r.code, 3) << r.err;
-  EXPECT_NE(r.err.find("boundary edges are left"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("is flat"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::ifstream(temp("fan3_filled.off")).good());
   // Where it succeeds, the written file is closed.
   ASSERT_EQ(run({mesh_path("real/holes/hole_capsule.off"), temp("capsule_filled.off"), "-fixholes"}).code, 0);
   EXPECT_TRUE(read_mesh(temp("capsule_filled.off")).is_closed());
 }
 
-TEST(Defects, FixHolesFansAQuadAcrossTheDiagonalTheMeshDoesNotHave) {
+TEST(Defects, FixHolesCutsAPatchThatLiesOnAQuadTheHoleSharesAnEdgeWith) {
   // A quad whose diagonal 0-2 is also an edge of a neighbouring triangle: fanned from corner 0, its
   // triangle (0, 1, 2) reuses that edge's side and CGAL's surface mesh refuses a face (the old
-  // code then wrote through the null face index).
+  // code then wrote through the null face index). The hole 0-1-2 lies in the quad's plane, so every
+  // patch of it covers half the quad, reversed: a fin of no thickness. Cut along it, the two cancel
+  // and the faces enclose the tetrahedron 0, 2, 3, 4.
   const std::string path = temp("quad_diagonal.off");
   std::ofstream(path) << "OFF\n5 4 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1\n4 0 1 2 3\n3 0 3 4\n3 0 4 2\n3 3 2 4\n";
   const Outcome r = run({path, temp("quad_diagonal_filled.off"), "-fixholes"});
   ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("cut along its crossings"), std::string::npos) << r.err;
   const Mesh out = read_mesh(temp("quad_diagonal_filled.off"));
   EXPECT_TRUE(out.is_closed());
-  EXPECT_EQ(out.num_faces(), 5u);  // the quad kept whole, the triangular hole closed
+  EXPECT_EQ(exact::count_self_intersections(out), 0u);
+  EXPECT_EQ(out.num_faces(), 4u);
+  EXPECT_DOUBLE_EQ(exact::exact_volume(out), 1.0 / 6);
 }
 
 TEST(Defects, FixIntersectionsGivesUpAtItsTimeLimitWhereCgalDoesNotTerminate) {

@@ -9,6 +9,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -194,15 +196,16 @@ const std::vector<Input>& inputs() {
 
 struct Promise {
   bool closed = false, crossing_free = false, no_zero_area = false;
+  bool made_faces_cross_nothing = false;  // no crossing pair involves a face the operation made
 };
 
 Promise promise_of(const std::string& op, const Mesh& input, bool input_crossing_free) {
   Promise p;
   const bool closed = input.is_closed() && input.num_faces() > 0;
-  if (op == "fixholes") p.closed = true;
+  if (op == "fixholes") p.closed = p.made_faces_cross_nothing = true;
   if (op == "fixintersections") p.crossing_free = true, p.closed = closed;
   if (op == "union" || op == "intersect" || op == "subtract") p.closed = p.crossing_free = true;
-  if (op == "cropcap") p.closed = closed, p.crossing_free = input_crossing_free;
+  if (op == "cropcap") p.closed = closed, p.crossing_free = input_crossing_free, p.made_faces_cross_nothing = true;
   if (op == "crop") p.crossing_free = input_crossing_free;
   if (op == "voxelremesh" || op == "offset") p.closed = p.crossing_free = p.no_zero_area = true;
   return p;
@@ -228,7 +231,29 @@ size_t unmatched_edge_uses(const PolygonSoup& soup) {
   return unmatched;
 }
 
-std::string broken_promise(const Promise& p, const PolygonSoup& soup, const Mesh& out) {
+// A face by its corners' positions, in sorted order: the same key wherever the face is numbered.
+std::vector<std::array<double, 3>> corner_key(const Mesh& m, Index f) {
+  std::vector<std::array<double, 3>> key;
+  m.for_each_face_halfedge(f, [&](Index h) {
+    const Vec3& p = m.position(m.to_vertex(h));
+    key.push_back({p.x + 0.0, p.y + 0.0, p.z + 0.0});  // + 0.0: -0 and 0 alike
+  });
+  std::sort(key.begin(), key.end());
+  return key;
+}
+
+// The crossing pairs of `out` with a face that `in` does not have (a face the operation made),
+// counted exactly: what the input's own crossings cannot explain.
+size_t crossings_of_made_faces(const Mesh& in, const Mesh& out) {
+  std::set<std::vector<std::array<double, 3>>> input_faces;
+  for (Index f = 0; f < in.num_faces(); ++f) input_faces.insert(corner_key(in, f));
+  std::vector<Index> made;
+  for (Index f = 0; f < out.num_faces(); ++f)
+    if (!input_faces.count(corner_key(out, f))) made.push_back(f);
+  return exact::self_intersecting_face_pairs(out, made).size();
+}
+
+std::string broken_promise(const Promise& p, const PolygonSoup& soup, const Mesh& in, const Mesh& out) {
   if (p.closed) {
     if (const size_t open = unmatched_edge_uses(soup))
       return "not closed: " + std::to_string(open) + " unmatched edge uses";
@@ -240,6 +265,9 @@ std::string broken_promise(const Promise& p, const PolygonSoup& soup, const Mesh
     const size_t crossings = exact::count_self_intersections(out);
     if (crossings) return std::to_string(crossings) + " crossing face pairs";
   }
+  if (p.made_faces_cross_nothing && !p.crossing_free)
+    if (const size_t crossings = crossings_of_made_faces(in, out))
+      return std::to_string(crossings) + " crossing face pairs with a face the operation made";
   if (p.no_zero_area) {
     const size_t flat = exact::count_zero_area_faces(out);
     if (flat) return std::to_string(flat) + " zero-area faces";
@@ -296,11 +324,12 @@ TEST_P(Sweep, EveryInputEndsInAResultThatKeepsThePromiseOrInAOneLineError) {
     // An exact operation that empties a mesh says why, in one warning line.
     const bool exact_op =
         find_operation(op)->uses == Operation::Uses::Exact || op == "fixintersections" || op == "fixholes";
-    if (exact_op && input.num_faces() > 0 && output.num_faces() == 0)
+    if (exact_op && input.num_faces() > 0 && output.num_faces() == 0) {
       EXPECT_NE(o.err.find("meshpro: warning: -" + op + ": the result is empty: "), std::string::npos)
           << "a non-empty input became an empty result without a word: " << o.err;
+    }
     const Promise promise = promise_of(op, input, exact::count_self_intersections(input) == 0);
-    const std::string broken = broken_promise(promise, written, output);
+    const std::string broken = broken_promise(promise, written, input, output);
     EXPECT_TRUE(broken.empty()) << "exit 0, but the result is " << broken;
   }
   std::cout << "-" << op << ": " << succeeded << " results, " << refused << " refusals over " << inputs().size()
