@@ -4,6 +4,14 @@ add_library(meshpro_process STATIC memory_policy.cpp)
 target_include_directories(meshpro_process PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_options(meshpro_process PRIVATE ${MESHPRO_WARNINGS})
 
+# The version header, written at every build so that it names the commit built.
+set(MESHPRO_VERSION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/meshpro_version.h)
+add_custom_target(meshpro_version_header
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${MESHPRO_VERSION_HEADER}
+          -DVERSION=${PROJECT_VERSION} -P ${PROJECT_SOURCE_DIR}/cmake/write_version.cmake
+  BYPRODUCTS ${MESHPRO_VERSION_HEADER}
+  COMMENT "meshpro version header")
+
 add_library(meshpro_cli STATIC
   info_report.cpp
   operations/analysis_operations.cpp
@@ -19,7 +27,10 @@ add_library(meshpro_cli STATIC
   pipeline.cpp
   registry.cpp
   stress_cases.cpp
+  version.cpp
 )
+add_dependencies(meshpro_cli meshpro_version_header)
+target_include_directories(meshpro_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_options(meshpro_cli PRIVATE ${MESHPRO_WARNINGS})
 target_link_libraries(meshpro_cli PUBLIC meshpro_approx meshpro_exact meshpro_voxel)
 

@@ -28,6 +28,7 @@
 #include "approx/io/mesh_io.h"
 #include "cli/registry.h"
 #include "cli/stress_cases.h"
+#include "cli/version.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "exact/rounding.h"
@@ -45,6 +46,7 @@ const char* verdict_name(Verdict v) {
 }
 
 struct Options {
+  bool version = false;  // -version, --version: print it and exit
   std::string out_dir;
   size_t cases = 120;
   uint64_t seed = 426;
@@ -56,7 +58,7 @@ struct Options {
 [[noreturn]] void usage(const std::string& why) {
   throw UsageError(why +
                    " (usage: meshstress OUT_DIR [-cases N] [-seed S] [-method exact|voxel|auto|all] "
-                   "[-ops union,intersect,subtract] [-family boxes])");
+                   "[-ops union,intersect,subtract] [-family boxes]; meshstress -version)");
 }
 
 unsigned long long parse_count(const std::string& flag, const std::string& text) {
@@ -76,6 +78,10 @@ Options parse(int argc, char** argv) {
       if (i + 1 >= argc) usage(arg + " needs a value");
       return argv[++i];
     };
+    if (cli::is_version_flag(arg)) {
+      o.version = true;
+      return o;
+    }
     if (arg == "-cases") {
       o.cases = parse_count(arg, value());
       if (o.cases == 0) usage("-cases must be at least 1");
@@ -290,6 +296,11 @@ std::string command_line(const std::string& meshpro, const fs::path& folder, con
 
 int run(int argc, char** argv) {
   const Options o = parse(argc, argv);
+  if (o.version) {
+    std::cout << cli::version_line("meshstress") << "\n";
+    return 0;
+  }
+  std::cout << cli::version_line("meshstress") << "\n";
   const fs::path out_dir = fs::absolute(o.out_dir);
   const fs::path results = out_dir / "results", images = out_dir / "images";
   fs::create_directories(results);

@@ -13,6 +13,7 @@
 
 #include "approx/common/errors.h"
 #include "approx/io/mesh_io.h"
+#include "cli/version.h"
 #include "exact/exact_mesh.h"
 
 namespace meshpro::cli {
@@ -183,6 +184,10 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
       inv.verbose = true;
       continue;
     }
+    if (is_version_flag(a)) {
+      inv.version = true;
+      continue;
+    }
     if (a.size() > 1 && a[0] == '-') {
       const Operation* op = find_operation(std::string_view(a).substr(1));
       if (!op) throw UsageError("unknown operation '" + a + "' (meshpro -help lists them)");
@@ -193,7 +198,7 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
     }
     positional.push_back(a);
   }
-  if (inv.help) return inv;
+  if (inv.help || inv.version) return inv;
   if (positional.size() < 2)
     throw UsageError("expected IN and OUT mesh files (usage: meshpro IN OUT [-op [param ...]] ...; meshpro -help)");
   if (positional.size() > 2)
@@ -239,12 +244,17 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
       out << (inv.help_markdown ? markdown_table() : help_text());
       return 0;
     }
+    if (inv.version) {
+      out << version_line("meshpro") << "\n";
+      return 0;
+    }
     check_output_path(inv.input, inv.output);
     Context context;
     context.verbose = inv.verbose;
     // With the mesh on standard output, reports must not mix into it.
     context.report = inv.output == "-" ? &err : &out;
     context.log = &err;
+    log_line(context, "", version_line("meshpro"));
     auto t0 = std::chrono::steady_clock::now();
     {
       auto soup = std::make_shared<const PolygonSoup>(read_soup(inv.input));

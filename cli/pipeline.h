@@ -16,6 +16,7 @@ struct Step {
 struct Invocation {
   bool help = false;
   bool help_markdown = false;
+  bool version = false;  // -version, --version
   bool verbose = false;
   std::string input, output;
   std::vector<Step> steps;

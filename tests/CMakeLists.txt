@@ -10,6 +10,7 @@ function(meshpro_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE
     MESHPRO_TEST_DATA="${MESHPRO_TEST_DATA}"
+    MESHPRO_TEST_VERSION="${PROJECT_VERSION}"
     MESHPRO_BINARY="$<TARGET_FILE:meshpro>")
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})

@@ -23,6 +23,7 @@
 #include "approx/io/mesh_io.h"
 #include "cli/memory_policy.h"
 #include "cli/pipeline.h"
+#include "cli/version.h"
 #include "viewer/controls.h"
 #include "viewer/image_file.h"
 #include "viewer/panel.h"
@@ -47,6 +48,7 @@ const char* const kUsage =
     "  -image_size N      the image is N x N pixels (16 to 8192; default 800)\n"
     "  -v                 timing of reading, operations and drawing on standard error\n"
     "  -help              print this and exit\n"
+    "  -version           print the version and the commit built, and exit\n"
     "keys:\n"
     "  F faces   S smooth/flat shading   A sharp-edge angle (30, 45, 60, 90 degrees, off)\n"
     "  E edges   V vertices   I vertex ids   N normals   C curvature   B bounding box\n"
@@ -60,7 +62,7 @@ struct Arguments {
   std::string input, output_image, output_mesh;
   std::string keys;      // pressed before the first frame, e.g. "EC": edges and curvature
   int image_size = 800;  // of -output_image, square
-  bool exit_immediately = false, verbose = false, help = false;
+  bool exit_immediately = false, verbose = false, help = false, version = false;
 };
 
 Arguments parse(int argc, char** argv) {
@@ -73,6 +75,10 @@ Arguments parse(int argc, char** argv) {
     };
     if (arg == "-help" || arg == "--help" || arg == "-h") {
       a.help = true;
+      return a;
+    }
+    if (cli::is_version_flag(arg)) {
+      a.version = true;
       return a;
     }
     if (arg == "-output_image")
@@ -161,7 +167,12 @@ int run(int argc, char** argv) {
     std::cout << kUsage;
     return 0;
   }
+  if (args.version) {
+    std::cout << cli::version_line("meshview") << "\n";
+    return 0;
+  }
   check_outputs(args);
+  if (args.verbose) std::cerr << "meshview: " << cli::version_line("meshview") << "\n";
   const auto t0 = std::chrono::steady_clock::now();
   BuildReport repairs;
   Mesh mesh = read_mesh(args.input, &repairs);

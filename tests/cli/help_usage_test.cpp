@@ -29,6 +29,23 @@ TEST(Help, ListsEveryRegisteredOperationWithItsParameters) {
   }
 }
 
+// The version line names the project's version and the commit built: the repository's HEAD when
+// the tests run in the clone they were built from (a clone without git says "unknown commit").
+TEST(Version, PrintsTheProjectVersionAndTheCommitAndVerboseRunsStartWithIt) {
+  for (const char* flag : {"-version", "--version"}) {
+    const Outcome r = run({flag});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.out.rfind("meshpro " MESHPRO_TEST_VERSION " (", 0), 0u) << r.out;
+    EXPECT_TRUE(r.out.find("(commit ") != std::string::npos || r.out.find("(unknown commit)") != std::string::npos)
+        << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
+  }
+  const Outcome verbose = run({mesh_path("cos426/tetra.off"), temp("version_tetra.off"), "-v"});
+  EXPECT_EQ(verbose.code, 0) << verbose.err;
+  EXPECT_EQ(verbose.err.rfind("meshpro: meshpro " MESHPRO_TEST_VERSION " (", 0), 0u) << verbose.err;
+  EXPECT_EQ(run({mesh_path("cos426/tetra.off"), temp("version_tetra.off")}).err, "");
+}
+
 std::string repository_file(const std::string& relative) {
   std::ifstream in(std::string(MESHPRO_TEST_DATA) + "/../../" + relative);
   std::stringstream buffer;
