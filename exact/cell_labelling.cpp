@@ -1,8 +1,10 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <optional>
 #include <stdexcept>
 
+#include "approx/mesh/disjoint_sets.h"
 #include "exact/arrangement_pieces.h"
 
 namespace meshpro::exact {
@@ -22,7 +24,122 @@ CGAL::Bbox_3 box_of(const PointTable& table, const Corners& c) {
 // The winding numbers in front of a piece that nothing labelled yet reaches: counted exactly along
 // a ray from its centroid parallel to an axis, the ray's start perturbed symbolically (by e along
 // the next axis, e^2 along the one after) so that it meets no edge or corner.
-Winding seed_winding(const std::vector<Piece>& pieces, const PointTable& table, Id seed) {
+// The pieces a ray along axis `a` from a start in the box `start` can meet are among those whose
+// boxes, projected along `a`, overlap the start's: a uniform grid over those projections answers
+// that with the few pieces over the start, where a scan of every piece costs parts x pieces (10,000
+// disjoint cubes: 10,000 rays, each over 120,000 pieces). Pieces covering more than kMostCells cells
+// are listed apart and offered to every ray.
+class RayCandidates {
+ public:
+  static constexpr size_t kMostCells = 64;
+
+  RayCandidates(const std::vector<CGAL::Bbox_3>& boxes, int axis) : i_((axis + 1) % 3), j_((axis + 2) % 3) {
+    CGAL::Bbox_3 all;
+    for (const auto& b : boxes) all += b;
+    lo_ = {all.min(i_), all.min(j_)};
+    const double extent_i = std::max(all.max(i_) - lo_[0], 1e-300), extent_j = std::max(all.max(j_) - lo_[1], 1e-300);
+    // About one cell per piece, square in the projection.
+    const double n = static_cast<double>(std::max<size_t>(boxes.size(), 1));
+    const double side = std::sqrt(extent_i * extent_j / n);
+    cells_[0] = static_cast<size_t>(std::clamp(extent_i / std::max(side, 1e-300), 1.0, 4096.0));
+    cells_[1] = static_cast<size_t>(std::clamp(extent_j / std::max(side, 1e-300), 1.0, 4096.0));
+    size_[0] = extent_i / cells_[0];
+    size_[1] = extent_j / cells_[1];
+    std::vector<std::array<size_t, 4>> spans(boxes.size());
+    offsets_.assign(cells_[0] * cells_[1] + 1, 0);
+    for (size_t t = 0; t < boxes.size(); ++t) {
+      spans[t] = span(boxes[t].min(i_), boxes[t].max(i_), boxes[t].min(j_), boxes[t].max(j_));
+      const auto& s = spans[t];
+      if ((s[1] - s[0] + 1) * (s[3] - s[2] + 1) > kMostCells) {
+        wide_.push_back(static_cast<Id>(t));
+        continue;
+      }
+      for (size_t x = s[0]; x <= s[1]; ++x)
+        for (size_t y = s[2]; y <= s[3]; ++y) ++offsets_[x * cells_[1] + y + 1];
+    }
+    for (size_t c = 1; c < offsets_.size(); ++c) offsets_[c] += offsets_[c - 1];
+    ids_.resize(offsets_.back());
+    std::vector<size_t> fill(offsets_.begin(), offsets_.end() - 1);
+    for (size_t t = 0; t < boxes.size(); ++t) {
+      const auto& s = spans[t];
+      if ((s[1] - s[0] + 1) * (s[3] - s[2] + 1) > kMostCells) continue;
+      for (size_t x = s[0]; x <= s[1]; ++x)
+        for (size_t y = s[2]; y <= s[3]; ++y) ids_[fill[x * cells_[1] + y]++] = static_cast<Id>(t);
+    }
+    seen_.assign(boxes.size(), 0);
+  }
+
+  // Calls fn(t) once for every piece t whose projected box may overlap the start's.
+  template <class Fn>
+  void for_each(const CGAL::Bbox_3& start, Fn&& fn) {
+    ++stamp_;
+    for (const Id t : wide_) fn(t);
+    const auto s = span(start.min(i_), start.max(i_), start.min(j_), start.max(j_));
+    for (size_t x = s[0]; x <= s[1]; ++x)
+      for (size_t y = s[2]; y <= s[3]; ++y) {
+        const size_t c = x * cells_[1] + y;
+        for (size_t k = offsets_[c]; k < offsets_[c + 1]; ++k)
+          if (const Id t = ids_[k]; seen_[t] != stamp_) seen_[t] = stamp_, fn(t);
+      }
+  }
+
+ private:
+  // The cells [x0, x1] x [y0, y1] a projected box covers, clamped to the grid (boxes beyond it
+  // fall in its edge cells, which hold every piece that reaches there).
+  std::array<size_t, 4> span(double min_i, double max_i, double min_j, double max_j) const {
+    const auto cell = [&](double v, int k) {
+      return static_cast<size_t>(std::clamp((v - lo_[k]) / size_[k], 0.0, static_cast<double>(cells_[k] - 1)));
+    };
+    return {cell(min_i, 0), cell(max_i, 0), cell(min_j, 1), cell(max_j, 1)};
+  }
+
+  int i_, j_;
+  std::array<double, 2> lo_{}, size_{};
+  std::array<size_t, 2> cells_{};
+  std::vector<size_t> offsets_;
+  std::vector<Id> ids_, wide_;
+  std::vector<uint32_t> seen_;
+  uint32_t stamp_ = 0;
+};
+
+// The seed rays' candidates, with their boxes: every piece for the first few seeds, then a grid
+// per ray axis, built when a mesh turns out to have more parts than a scan of every piece affords.
+// A connected part of the arrangement is closed in the winding sense by itself (all the pieces at
+// an edge are of one part), so its winding number is zero outside its box: a ray counts only the
+// pieces of the parts whose boxes hold its start (a row of 100 disjoint cubes: one, not 100).
+class SeedRays {
+ public:
+  SeedRays(const std::vector<Piece>& pieces, const PointTable& table, std::vector<Id> part_of_piece)
+      : part_(std::move(part_of_piece)) {
+    boxes_.reserve(pieces.size());
+    for (const Piece& piece : pieces) boxes_.push_back(box_of(table, piece.v));
+    part_boxes_.resize(pieces.size());
+    for (Id t = 0; t < pieces.size(); ++t) part_boxes_[part_[t]] += boxes_[t];
+  }
+  template <class Fn>
+  void for_each_candidate(Id seed, int axis, const CGAL::Bbox_3& start, Fn&& fn) {
+    const Id own = part_[seed];
+    const auto with_box = [&](Id t) {
+      if (part_[t] != own && !CGAL::do_overlap(part_boxes_[part_[t]], start)) return;
+      fn(t, boxes_[t]);
+    };
+    if (++rays_ <= kScannedRays) {
+      for (Id t = 0; t < boxes_.size(); ++t) with_box(t);
+      return;
+    }
+    if (!grids_[axis]) grids_[axis].emplace(boxes_, axis);
+    grids_[axis]->for_each(start, with_box);
+  }
+
+ private:
+  static constexpr size_t kScannedRays = 8;
+  size_t rays_ = 0;
+  std::vector<Id> part_;                          // each piece's part, named by its smallest piece
+  std::vector<CGAL::Bbox_3> boxes_, part_boxes_;  // per piece; per part (at its name)
+  std::array<std::optional<RayCandidates>, 3> grids_;
+};
+
+Winding seed_winding(const std::vector<Piece>& pieces, const PointTable& table, Id seed, SeedRays& rays) {
   const auto s = corners_of(table, pieces[seed].v);
   const Vector n = CGAL::cross_product(*s[1] - *s[0], *s[2] - *s[0]);
   int a = 0;  // the ray's axis: the one the normal is smallest on, so that it is not along the normal
@@ -40,23 +157,22 @@ Winding seed_winding(const std::vector<Piece>& pieces, const PointTable& table, 
     return y != CGAL::EQUAL ? static_cast<int>(y) : static_cast<int>(CGAL::compare_x(v, u));
   };
   Winding w{0, 0};
-  for (Id t = 0; t < pieces.size(); ++t) {
-    if (t == seed) continue;
-    const CGAL::Bbox_3 b = box_of(table, pieces[t].v);
+  rays.for_each_candidate(seed, a, pb, [&](Id t, const CGAL::Bbox_3& b) {
+    if (t == seed) return;
     if (b.max(a) < pb.min(a) || b.max(i) < pb.min(i) || b.min(i) > pb.max(i) || b.max(j) < pb.min(j) ||
         b.min(j) > pb.max(j))
-      continue;
+      return;
     const auto c = corners_of(table, pieces[t].v);
     const Point2 u(c[0]->cartesian(i), c[0]->cartesian(j)), v(c[1]->cartesian(i), c[1]->cartesian(j)),
         x(c[2]->cartesian(i), c[2]->cartesian(j));
     const int facing = static_cast<int>(CGAL::orientation(u, v, x));  // the sign of the normal along the ray
-    if (facing == 0 || turn(u, v) != facing || turn(v, x) != facing || turn(x, u) != facing) continue;
+    if (facing == 0 || turn(u, v) != facing || turn(v, x) != facing || turn(x, u) != facing) return;
     const int side = static_cast<int>(
         CGAL::sign((p - *c[0]) * CGAL::cross_product(*c[1] - *c[0], *c[2] - *c[0])));  // where p is from its plane
     if (side == 0) throw std::logic_error("a piece's centroid lies on another piece (a bug in the arrangement)");
     // The ray meets the plane ahead of p when p is behind it along the ray's direction.
     if (side != facing) w = w + times(facing, pieces[t].delta);
-  }
+  });
   const int along = static_cast<int>(CGAL::sign(n[a]));
   const int offside =
       CGAL::sign(n[i]) != CGAL::ZERO ? static_cast<int>(CGAL::sign(n[i])) : static_cast<int>(CGAL::sign(n[j]));
@@ -112,6 +228,19 @@ EdgeUses edge_uses(const std::vector<Piece>& pieces, size_t num_points) {
   return result;
 }
 
+// Each piece's connected part (pieces joined at their edges), named by its smallest piece.
+std::vector<Id> parts_of(size_t num_pieces, const EdgeUses& edges) {
+  DisjointSets sets(num_pieces);
+  for (size_t e = 0; e < edges.across.size(); ++e)
+    if (edges.across[e] < edges.crossing_base) sets.unite(static_cast<Index>(e / 3), edges.across[e] / 3);
+  for (size_t g = 0; g + 1 < edges.crossing_offset.size(); ++g)
+    for (Id k = edges.crossing_offset[g] + 1; k < edges.crossing_offset[g + 1]; ++k)
+      sets.unite(edges.crossing_pieces[edges.crossing_offset[g]].first, edges.crossing_pieces[k].first);
+  std::vector<Id> part(num_pieces);
+  for (size_t t = 0; t < num_pieces; ++t) part[t] = sets.find(static_cast<Index>(t));
+  return part;
+}
+
 }  // namespace
 
 std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PiecePlanes& planes, const PointTable& table,
@@ -123,10 +252,11 @@ std::vector<Winding> label_cells(const std::vector<Piece>& pieces, const PiecePl
   std::deque<Id> queue;
   std::vector<std::pair<Id, bool>> around;  // pieces at an edge, and whether they run along it
   components = 0;
+  SeedRays rays(pieces, table, parts_of(pieces.size(), edges));
   for (Id seed = 0; seed < pieces.size(); ++seed) {
     if (known[seed]) continue;
     ++components;
-    in_front[seed] = seed_winding(pieces, table, seed);
+    in_front[seed] = seed_winding(pieces, table, seed, rays);
     known[seed] = 1;
     queue.push_back(seed);
     while (!queue.empty()) {

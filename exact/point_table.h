@@ -29,15 +29,26 @@ inline Doubles key_of(const Point& p) {
   }
   return {d[0] + 0.0, d[1] + 0.0, d[2] + 0.0};  // + 0.0: -0.0 and 0.0 are one point
 }
+// Every bit of the doubles reaches the low bits the table's mask keeps (splitmix64's finalizer):
+// points on a coarse grid have doubles whose low mantissa bits are all zero, and a multiplication
+// alone leaves those zero, so they all fell in a few slots (10,000 grid cubes: 30% of a union's time
+// in probing).
+inline uint64_t mixed_bits(uint64_t x) {
+  x ^= x >> 30;
+  x *= 0xBF58476D1CE4E5B9ull;
+  x ^= x >> 27;
+  x *= 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
 inline size_t hash_of(const Doubles& key) {
-  size_t h = 0;
+  uint64_t h = 0x9E3779B97F4A7C15ull;
   for (double d : key) {
     d += 0.0;  // -0.0 and 0.0 are one point
     uint64_t bits;
     std::memcpy(&bits, &d, sizeof bits);
-    h = (h ^ bits) * 0x9E3779B97F4A7C15ull;
+    h = mixed_bits(h ^ bits);
   }
-  return h ^ (h >> 29);
+  return static_cast<size_t>(h);
 }
 
 class PointTable {

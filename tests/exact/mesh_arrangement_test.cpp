@@ -194,6 +194,33 @@ TEST(Arrangement, NestedShellAddsToTheSolidOrIsACavity) {
   }
 }
 
+// More parts than the labelling scans every piece for (it then asks a grid, and counts only the
+// parts whose boxes hold a ray's start): twelve hollow cubes in a row (24 shells, each cavity a
+// reversed cube), an island inside the first cavity, and a rod through two cavities and the gap
+// between them. Every shell's winding number must still reach the cells inside the others.
+TEST(Arrangement, ManyNestedAndSeparateShellsKeepTheirWindingNumbers) {
+  Mesh row;
+  for (int k = 0; k < 12; ++k) {
+    const double x = 3.0 * k;
+    append_mesh(row, axis_box({x, 0, 0}, {x + 2, 2, 2}));
+    append_mesh(row, reversed(axis_box({x + 0.5, 0.5, 0.5}, {x + 1.5, 1.5, 1.5})));
+  }
+  append_mesh(row, axis_box({0.75, 0.75, 0.75}, {1.25, 1.25, 1.25}));  // the island: 0.125
+  // x in [10, 10.5] and [12.5, 13] in cavities, [11, 12] between cubes: 2 x 0.25^2 = 0.125.
+  const Mesh rod = axis_box({10, 0.875, 0.875}, {13, 1.125, 1.125});
+  const ExactMesh united = boolean_of(row, rod, BooleanOp::Union);
+  EXPECT_TRUE(is_clean_solid(united));
+  EXPECT_TRUE(exact_volume(united) == ExactScalar(12 * 7.0 + 0.125 + 0.125));
+  // The rod inside the walls: x in [10.5, 11] and [12, 12.5].
+  const ExactMesh common = boolean_of(row, rod, BooleanOp::Intersection);
+  EXPECT_TRUE(exact_volume(common) == ExactScalar(2 * 0.5 * 0.0625));
+  // Nothing crosses: the self-union, made all the same, is the row.
+  ExactMesh self(row);
+  EXPECT_TRUE(fix_self_intersections(self, /*cancel_reversed_copies=*/true).self_union);
+  EXPECT_TRUE(is_clean_solid(self));
+  EXPECT_TRUE(exact_volume(self) == ExactScalar(12 * 7.0 + 0.125));
+}
+
 TEST(Arrangement, BackToBackSheetIsRemoved) {
   // A square sheet given twice, facing both ways, through a cube: winding number zero on both
   // sides, so nothing of it bounds the solid.
