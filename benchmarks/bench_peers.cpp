@@ -24,6 +24,7 @@
 #include "approx/io/mesh_io.h"
 #include "approx/mesh/mesh_append.h"
 #include "approx/surfaces/primitive_shapes.h"
+#include "approx/warps/translate_scale_rotate.h"
 #include "exact/boolean.h"
 #include "exact/exact_mesh.h"
 #include "exact/rounding.h"
@@ -221,6 +222,31 @@ void bench_self_union(const Options& options, const std::string& name, const Mes
                         }}});
 }
 
+// The mesh with every polygon fanned into triangles (for CGAL's corefinement, which takes those).
+Mesh fanned(const Mesh& m) {
+  PolygonSoup soup;
+  soup.points = m.positions();
+  for (Index f = 0; f < m.num_faces(); ++f)
+    m.for_each_fan_triangle(f, [&](Index a, Index b, Index c) {
+      soup.face_vertices.insert(soup.face_vertices.end(), {a, b, c});
+      soup.close_face();
+    });
+  return Mesh::from_soup(soup);
+}
+
+// count x count disjoint unit cubes on a grid of pitch 2, in one mesh: many parts, few cut.
+Mesh disjoint_cubes(int count) {
+  Mesh cubes;
+  const Mesh cube = fanned(box_grid(1));
+  for (int i = 0; i < count; ++i)
+    for (int j = 0; j < count; ++j) {
+      Mesh moved = cube;
+      translate(moved, {2.0 * i, 2.0 * j, 0});
+      append_mesh(cubes, moved);
+    }
+  return cubes;
+}
+
 // The booleans of one pair, and the pair written as OFF files (every double as it is) for the peers
 // that run in their own programs (Manifold under node, Blender): a line of `peer-pairs.txt` in the
 // work folder names the case, the two files and the operations, for benchmarks/run.sh.
@@ -275,6 +301,22 @@ int main(int argc, char** argv) {
   const std::string booleans = std::string(MESHPRO_TEST_DATA) + "/meshes/real/booleans/";
   bench_pair(options, "ballA + ballB (real)", "balls", read_mesh(booleans + "ballA_ballB/ballA.off"),
              read_mesh(booleans + "ballA_ballB/ballB.off"), all, true);
+  // Degenerate inputs, which count as much as the spheres: many parts (each placed by its own seed
+  // ray) united with a box across one of them, and a box of n x n quads per side united with a copy
+  // shifted along x (coplanar overlaps on four sides, most cut faces in coplanar groups).
+  {
+    const int per_side = options.quick ? 30 : 100;
+    Mesh across = fanned(box_grid(1));
+    translate(across, {0.5, 0.5, 0.5});
+    bench_pair(options, std::to_string(per_side * per_side) + " disjoint cubes + a box (degenerate)", "cubes",
+               disjoint_cubes(per_side), across, {BooleanOp::Union}, false, /*union_variants=*/false);
+    const int quads = options.quick ? 40 : 100;
+    const Mesh grid = fanned(box_grid(quads));
+    Mesh shifted = grid;
+    translate(shifted, {0.3, 0, 0});
+    bench_pair(options, "box of " + std::to_string(quads) + "^2 quads a side + shifted copy (coplanar)", "gridbox",
+               grid, shifted, {BooleanOp::Union}, false, /*union_variants=*/false);
+  }
   if (!options.quick)
     bench_pair(options, "EMBER 582 (real)", "ember582", read_mesh(booleans + "ember582/ember582_A_thingi79741.obj"),
                read_mesh(booleans + "ember582/ember582_B_thingi65004.obj"), {BooleanOp::Union}, false,

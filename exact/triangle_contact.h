@@ -77,6 +77,35 @@ inline bool shadows_apart(const DoubleTriangle& a, const DoubleTriangle& b) {
   return edge_separates(a, b) || edge_separates(b, a);
 }
 
+// A filtered 3D orientation of doubles: the sign of det(a - d, b - d, c - d) where floating point
+// proves it (Shewchuk's error bound for this formula, "o3derrboundA"), else 0.
+inline int certain_orientation_3(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                                 const std::array<double, 3>& c, const std::array<double, 3>& d) {
+  const double adx = a[0] - d[0], ady = a[1] - d[1], adz = a[2] - d[2];
+  const double bdx = b[0] - d[0], bdy = b[1] - d[1], bdz = b[2] - d[2];
+  const double cdx = c[0] - d[0], cdy = c[1] - d[1], cdz = c[2] - d[2];
+  const double bc = bdy * cdz, cb = bdz * cdy, ca = cdy * adz, ac = cdz * ady, ab = ady * bdz, ba = adz * bdy;
+  const double det = adx * (bc - cb) + bdx * (ca - ac) + cdx * (ab - ba);
+  const double permanent = std::abs(adx) * (std::abs(bc) + std::abs(cb)) +
+                           std::abs(bdx) * (std::abs(ca) + std::abs(ac)) +
+                           std::abs(cdx) * (std::abs(ab) + std::abs(ba));
+  const double epsilon = 0x1p-53;
+  const double bound = (7 + 56 * epsilon) * epsilon * permanent;
+  return det > bound ? 1 : det < -bound ? -1 : 0;
+}
+
+// Whether one triangle of doubles lies provably and strictly on one side of the other's plane:
+// then they are apart. Three filtered orientations, which settle most pairs whose boxes overlap
+// without constructing a triangle; the pairs they leave (nearly coplanar, or crossing) go on.
+inline bool planes_apart(const DoubleTriangle& a, const DoubleTriangle& b) {
+  auto beyond_plane = [](const DoubleTriangle& t, const DoubleTriangle& other) {
+    const int first = certain_orientation_3(t[0], t[1], t[2], other[0]);
+    return first != 0 && certain_orientation_3(t[0], t[1], t[2], other[1]) == first &&
+           certain_orientation_3(t[0], t[1], t[2], other[2]) == first;
+  };
+  return beyond_plane(a, b) || beyond_plane(b, a);
+}
+
 // Whether two proper triangles meet other than through the corners they share (ids `a`, `b`,
 // points `pa`, `pb`). CGAL's self_intersections rules: no shared corner, any contact; one shared
 // corner, the edge opposite it in either triangle meets the other triangle; a shared edge, the
@@ -95,7 +124,8 @@ bool triangles_meet(const std::array<Id, 3>& a, const std::array<Id, 3>& b,
         for (int k = 0; k < 3; ++k) t[k] = {p[k]->x(), p[k]->y(), p[k]->z()};
         return t;
       };
-      if (shadows_apart(coordinates(pa), coordinates(pb))) return false;
+      const DoubleTriangle ta = coordinates(pa), tb = coordinates(pb);
+      if (planes_apart(ta, tb) || shadows_apart(ta, tb)) return false;
     }
   }
   if (s.count == 0) return CGAL::do_intersect(Triangle(*pa[0], *pa[1], *pa[2]), Triangle(*pb[0], *pb[1], *pb[2]));

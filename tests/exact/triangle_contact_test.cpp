@@ -31,7 +31,7 @@ Point turned(double x, double y) {
 }
 
 struct Tally {
-  size_t meeting = 0, apart = 0, shadows_apart = 0;
+  size_t meeting = 0, apart = 0, shadows_apart = 0, planes_apart = 0;
 };
 
 // Every pair of `count` random triangles, the corners drawn by `corner`, compared with CGAL.
@@ -55,6 +55,17 @@ Tally compare_with_cgal(Corner corner, size_t count) {
       if (shadows_apart(da, db)) {
         ++tally.shadows_apart;
         EXPECT_FALSE(expected) << "pair " << i << ", " << j << " touch, and their shadows were called apart";
+      }
+      if (planes_apart(da, db)) {
+        ++tally.planes_apart;
+        EXPECT_FALSE(expected) << "pair " << i << ", " << j << " touch, and a plane was said to separate them";
+        // A plane separates them: CGAL's exact orientations agree, every corner strictly beyond.
+        const auto side = [](const std::array<Point, 3>& t, const std::array<Point, 3>& o) {
+          const auto first = CGAL::orientation(t[0], t[1], t[2], o[0]);
+          return first != CGAL::COPLANAR && CGAL::orientation(t[0], t[1], t[2], o[1]) == first &&
+                 CGAL::orientation(t[0], t[1], t[2], o[2]) == first;
+        };
+        EXPECT_TRUE(side(a, b) || side(b, a)) << "pair " << i << ", " << j;
       }
     }
   return tally;
@@ -94,6 +105,17 @@ TEST(TriangleContact, GenericTrianglesAgreeWithCgal) {
   const Tally t = compare_with_cgal([&] { return Point(unit(random), unit(random), unit(random)); }, 120);
   EXPECT_GT(t.meeting, 500u);
   EXPECT_GT(t.apart, 500u);
+  // Most generic pairs that are apart are settled by a plane, in doubles.
+  EXPECT_GT(t.planes_apart, t.apart / 2);
+}
+
+TEST(TriangleContact, APlaneNeverSeparatesTrianglesThatTouchAtACornerOnTheirPlanes) {
+  // b's corner lies exactly on a's plane (coordinates chosen so that doubles hold it): not apart.
+  const DoubleTriangle a = {{{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}};
+  const DoubleTriangle touching = {{{0.25, 0.25, 0}, {0.25, 0.25, 1}, {1, 1, 1}}};
+  const DoubleTriangle above = {{{0.25, 0.25, 0x1p-40}, {0.25, 0.25, 1}, {1, 1, 1}}};
+  EXPECT_FALSE(planes_apart(a, touching));
+  EXPECT_TRUE(planes_apart(a, above));
 }
 
 }  // namespace
