@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 
 #include "approx/analysis/components.h"
@@ -55,6 +56,18 @@ bool on_segment_inside(const Vec3& p, const Vec3& a, const Vec3& b, double toler
   if (!(Exact(0) < ewd) || !(ewd < edd)) return false;
   const Exact tol(tolerance);
   return !(tol * tol * edd < exact_dot(p, a, p, a) * edd - ewd * ewd);
+}
+
+// The faces with a corner at one of `positions` (in order): all that stitching the boundary
+// vertices there can change, so the only faces whose crossings can differ.
+std::vector<Index> faces_at(const Mesh& mesh, const std::unordered_set<Vec3, Vec3Hash>& positions) {
+  std::vector<Index> faces;
+  for (Index f = 0; f < mesh.num_faces(); ++f) {
+    bool near = false;
+    mesh.for_each_face_halfedge(f, [&](Index h) { near = near || positions.count(mesh.position(mesh.to_vertex(h))); });
+    if (near) faces.push_back(f);
+  }
+  return faces;
 }
 }  // namespace
 
@@ -164,6 +177,17 @@ CrackReport fix_cracks(Mesh& mesh, double tolerance) {
     throw PreconditionError("-fixcracks: stitching within eps would leave " + std::to_string(flat_after - flat_before) +
                             " more faces of zero area (a sliver's corners merged across the crack); a smaller eps "
                             "stitches around them");
+  // A merged vertex moves its faces across the crack, which can carry them through a face there:
+  // the crossings at the stitched rims, counted exactly, are no more than the input's own there.
+  std::unordered_set<Vec3, Vec3Hash> rims;
+  for (Index v : boundary) rims.insert(mesh.position(v));
+  const size_t crossing_before = self_intersecting_face_pairs(mesh, faces_at(mesh, rims)).size();
+  const size_t crossing_after = self_intersecting_face_pairs(stitched, faces_at(stitched, rims)).size();
+  if (crossing_after > crossing_before)
+    throw PreconditionError("-fixcracks: stitching within eps would make " +
+                            std::to_string(crossing_after - crossing_before) +
+                            " more face pairs cross (a merged vertex carries its faces through a face in the crack); "
+                            "a smaller eps stitches around them");
   mesh = std::move(stitched);
   report.rebuild = rebuild;
   report.boundary_loops_after = count_boundary_loops(mesh);

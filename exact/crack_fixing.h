@@ -4,7 +4,8 @@
 // rebuilt, so a mesh cut into pieces along seams becomes one surface. No point is constructed:
 // merged vertices take the position of one of them. Which vertex lies within the tolerance of
 // which is decided exactly on the doubles (squared distances compared in exact arithmetic), and the
-// stitched faces are checked exactly: stitching that would make a face zero-area is refused.
+// stitched faces are checked exactly: stitching that would make a face zero-area, or make faces
+// cross that did not, is refused.
 #include <cstddef>
 
 #include "approx/mesh/mesh.h"
@@ -20,7 +21,8 @@ struct CrackReport {
 };
 
 // `tolerance` is absolute and must be positive (std::invalid_argument otherwise). Throws
-// PreconditionError, leaving the mesh as it was, when a stitched face would have zero area.
+// PreconditionError, leaving the mesh as it was, when a stitched face would have zero area or
+// more face pairs at the stitched rims would cross than crossed there before.
 CrackReport fix_cracks(Mesh& mesh, double tolerance);
 
 }  // namespace meshpro::exact

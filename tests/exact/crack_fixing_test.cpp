@@ -14,6 +14,7 @@
 #include "approx/io/mesh_io.h"
 #include "approx/mesh/bounding_box.h"
 #include "approx/surfaces/primitive_shapes.h"
+#include "exact/self_intersections.h"
 #include "test_support.h"
 
 namespace meshpro::exact {
@@ -151,6 +152,34 @@ TEST(FixCracks, StitchingThatFlattensAFaceIsRefused) {
   EXPECT_EQ(m.num_faces(), faces);
   EXPECT_EQ(m.num_vertices(), vertices);
   EXPECT_NO_THROW(fix_cracks(m, 0.5e-7));  // within a smaller eps nothing merges
+}
+
+// Two squares with a crack of 0.01 between them, and a small upright triangle standing in the
+// crack, apart from both. Merging the right square's rim onto the left's carries its faces over
+// the triangle: a crossing the input did not have, refused; with the triangle away, it stitches.
+TEST(FixCracks, StitchingThatMakesFacesCrossIsRefused) {
+  const std::vector<Vec3> squares = {{0, 0, 0},    {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                     {1.01, 0, 0}, {2, 0, 0}, {2, 1, 0}, {1.01, 1, 0}};
+  const std::vector<std::vector<uint32_t>> faces = {{0, 1, 2}, {0, 2, 3}, {4, 5, 6}, {4, 6, 7}, {8, 9, 10}};
+  auto with_triangle = [&](double x) {
+    std::vector<Vec3> points = squares;
+    points.insert(points.end(), {{x, 0.4, -0.5}, {x, 0.6, -0.5}, {x, 0.5, 0.5}});
+    return Mesh::from_soup(soup_of(points, faces));
+  };
+  Mesh m = with_triangle(1.005);
+  ASSERT_EQ(count_self_intersections(m), 0u);
+  const size_t vertices = m.num_vertices();
+  try {
+    fix_cracks(m, 0.02);
+    ADD_FAILURE() << "stitched across the triangle";
+  } catch (const PreconditionError& e) {
+    EXPECT_NE(std::string(e.what()).find("more face pairs cross"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(m.num_vertices(), vertices);
+  Mesh away = with_triangle(3);
+  const CrackReport r = fix_cracks(away, 0.02);
+  EXPECT_EQ(r.merged_vertices, 2u);
+  EXPECT_EQ(count_self_intersections(away), 0u);
 }
 
 }  // namespace
