@@ -48,6 +48,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)  # CGAL's hole fairing and Garland-H
 include(CGAL_Eigen3_support)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
+include(GNUInstallDirs)
 add_subdirectory(approx)
 add_subdirectory(exact)
 add_subdirectory(voxel)
@@ -63,6 +64,10 @@ endif()
 if(MESHPRO_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+
+# The documentation beside the programs: README, licence and the pages it links to.
+install(FILES README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/docs)
 
 if(MESHPRO_FUZZ)
   enable_testing()

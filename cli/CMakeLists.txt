@@ -45,3 +45,14 @@ target_compile_options(meshstress PRIVATE ${MESHPRO_WARNINGS})
 target_compile_definitions(meshstress PRIVATE MESHPRO_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 target_link_libraries(meshstress PRIVATE meshpro_cli)
 set_target_properties(meshstress PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# meshpro's man page, written by meshpro itself from the registry (-help man), so it cannot drift.
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/man/meshpro.1
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/man
+  COMMAND meshpro -help man > ${PROJECT_BINARY_DIR}/man/meshpro.1
+  DEPENDS meshpro
+  COMMENT "meshpro man page")
+add_custom_target(meshpro_man ALL DEPENDS ${PROJECT_BINARY_DIR}/man/meshpro.1)
+
+install(TARGETS meshpro meshstress RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES ${PROJECT_BINARY_DIR}/man/meshpro.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)

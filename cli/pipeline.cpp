@@ -178,6 +178,7 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
     if (a == "-help" || a == "--help" || a == "-h") {
       inv.help = true;
       if (i < args.size() && args[i] == "markdown") inv.help_markdown = true, ++i;
+      if (i < args.size() && args[i] == "man") inv.help_man = true, ++i;
       continue;
     }
     if (a == "-v") {
@@ -241,7 +242,7 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
   try {
     Invocation inv = parse_arguments(args);
     if (inv.help) {
-      out << (inv.help_markdown ? markdown_table() : help_text());
+      out << (inv.help_man ? man_page() : inv.help_markdown ? markdown_table() : help_text());
       return 0;
     }
     if (inv.version) {

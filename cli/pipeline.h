@@ -16,7 +16,8 @@ struct Step {
 struct Invocation {
   bool help = false;
   bool help_markdown = false;
-  bool version = false;  // -version, --version
+  bool help_man = false;  // -help man: the man page
+  bool version = false;   // -version, --version
   bool verbose = false;
   std::string input, output;
   std::vector<Step> steps;

@@ -149,12 +149,70 @@ std::string help_text() {
   out << "\nflags:\n"
          "  -help"
       << std::string(width - 3, ' ')
-      << "print this list (-help markdown: as the README's table)\n"
+      << "print this list (-help markdown: as the README's table; -help man: the man page)\n"
          "  -v"
       << std::string(width, ' ')
-      << "print per-operation timing and mesh counts on standard error\n"
+      << "print the version, then per-operation timing and mesh counts on standard error\n"
+         "  -version"
+      << std::string(width - 6, ' ')
+      << "print the version and the commit built, and exit\n"
          "\nexit codes: 0 success, 1 usage, 2 unreadable or malformed input, 3 an operation's precondition "
          "failed, 4 output could not be written\n";
+  return out.str();
+}
+
+namespace {
+// Text for troff: a leading dot or quote would start a request, and backslashes and hyphens are
+// escaped (a plain '-' may be typeset as a hyphen, not the minus an option needs).
+std::string troff_text(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '\\')
+      out += "\\e";
+    else if (c == '-')
+      out += "\\-";
+    else
+      out += c;
+  }
+  if (!out.empty() && (out[0] == '.' || out[0] == '\'')) out = "\\&" + out;
+  return out;
+}
+}  // namespace
+
+std::string man_page() {
+  std::ostringstream out;
+  out << ".TH MESHPRO 1 \"\" \"meshpro\" \"User Commands\"\n"
+         ".SH NAME\nmeshpro \\- read a mesh, apply operations in order, write the result\n"
+         ".SH SYNOPSIS\n.B meshpro\n.I IN OUT\n[\\fB\\-op\\fR [\\fIparam\\fR ...]] ...\n"
+         ".SH DESCRIPTION\n"
+      << troff_text(
+             "IN is a mesh (.off .ray .obj .ply .stl) or an image (.png .jpg .ppm) read as a height field; OUT is "
+             ".off .ray .obj .ply (binary) .stl (binary), or - for OFF on standard output. The operations are "
+             "applied in the order given. Parameters marked 'x radius' are multiplied by half the bounding-box "
+             "diagonal of the working mesh. OUT is written to a temporary beside it and renamed into place, "
+             "never left half-written.")
+      << "\n.SH OPERATIONS\n";
+  for (const Operation& op : operations()) {
+    const std::string params = parameter_list(op);
+    if (params.empty())
+      out << ".TP\n.B \\-" << troff_text(op.name);
+    else
+      out << ".TP\n.BI \"\\-" << troff_text(op.name) << " \" \"" << troff_text(params) << "\"";
+    out << "\n" << troff_text(op.help) << "\n";
+  }
+  out << ".SH FLAGS\n"
+         ".TP\n.B \\-help\n"
+      << troff_text(
+             "Print every operation with its parameters (-help markdown: as a Markdown table; -help man: this page).")
+      << "\n.TP\n.B \\-v\n"
+      << troff_text("Print the version, then per-operation timing, mesh counts and repairs, on standard error.")
+      << "\n.TP\n.B \\-version\n"
+      << troff_text("Print the version and the commit built, and exit.")
+      << "\n.SH EXIT STATUS\n"
+         ".TP\n0\nsuccess\n.TP\n1\nusage: an unknown operation, or a missing or malformed parameter\n"
+         ".TP\n2\ninput: a file that cannot be read or is malformed\n"
+         ".TP\n3\nan operation's precondition does not hold and it could not repair it\n"
+         ".TP\n4\noutput: the file could not be written\n";
   return out.str();
 }
 

@@ -131,6 +131,8 @@ const Operation* find_operation(std::string_view name);  // name without '-'; nu
 std::string help_text();
 // The same list as a Markdown table (| op | parameters | what it does |), for the README.
 std::string markdown_table();
+// The man page (troff), generated from the same registry, so it cannot drift: meshpro -help man.
+std::string man_page();
 // "angle px py pz ..." of one operation.
 std::string parameter_list(const Operation& op);
 

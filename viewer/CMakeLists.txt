@@ -24,6 +24,7 @@ add_executable(meshview main.cpp)
 target_compile_options(meshview PRIVATE ${MESHPRO_WARNINGS})
 target_link_libraries(meshview PRIVATE meshview_core meshpro_process)
 set_target_properties(meshview PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS meshview RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The gallery (scripts/gallery.sh): its animation is assembled by this small tool.
 find_package(ZLIB REQUIRED)
