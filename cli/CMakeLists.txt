@@ -53,6 +53,14 @@ add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/man/meshpro.1
   DEPENDS meshpro
   COMMENT "meshpro man page")
 add_custom_target(meshpro_man ALL DEPENDS ${PROJECT_BINARY_DIR}/man/meshpro.1)
+# And its bash completion, the same way, installed where Debian's bash-completion looks.
+add_custom_command(OUTPUT ${PROJECT_BINARY_DIR}/completion/meshpro
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${PROJECT_BINARY_DIR}/completion
+  COMMAND meshpro -help bash > ${PROJECT_BINARY_DIR}/completion/meshpro
+  DEPENDS meshpro
+  COMMENT "meshpro bash completion")
+add_custom_target(meshpro_completion ALL DEPENDS ${PROJECT_BINARY_DIR}/completion/meshpro)
 
 install(TARGETS meshpro meshstress RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(FILES ${PROJECT_BINARY_DIR}/man/meshpro.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES ${PROJECT_BINARY_DIR}/completion/meshpro DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)

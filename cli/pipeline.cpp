@@ -179,6 +179,7 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
       inv.help = true;
       if (i < args.size() && args[i] == "markdown") inv.help_markdown = true, ++i;
       if (i < args.size() && args[i] == "man") inv.help_man = true, ++i;
+      if (i < args.size() && args[i] == "bash") inv.help_bash = true, ++i;
       continue;
     }
     if (a == "-v") {
@@ -242,7 +243,10 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
   try {
     Invocation inv = parse_arguments(args);
     if (inv.help) {
-      out << (inv.help_man ? man_page() : inv.help_markdown ? markdown_table() : help_text());
+      out << (inv.help_bash       ? bash_completion()
+              : inv.help_man      ? man_page()
+              : inv.help_markdown ? markdown_table()
+                                  : help_text());
       return 0;
     }
     if (inv.version) {

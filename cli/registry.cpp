@@ -149,7 +149,7 @@ std::string help_text() {
   out << "\nflags:\n"
          "  -help"
       << std::string(width - 3, ' ')
-      << "print this list (-help markdown: as the README's table; -help man: the man page)\n"
+      << "print this list (-help markdown: as the README's table; -help man: the man page; -help bash: completion)\n"
          "  -v"
       << std::string(width, ' ')
       << "print the version, then per-operation timing and mesh counts on standard error\n"
@@ -214,6 +214,23 @@ std::string man_page() {
          ".TP\n3\nan operation's precondition does not hold and it could not repair it\n"
          ".TP\n4\noutput: the file could not be written\n";
   return out.str();
+}
+
+std::string bash_completion() {
+  std::string words = "-help -v -version";
+  for (const Operation& op : operations()) words += " -" + op.name;
+  return "# bash completion for meshpro, written by `meshpro -help bash` from its registry of operations.\n"
+         "_meshpro() {\n"
+         "  local cur=${COMP_WORDS[COMP_CWORD]}\n"
+         "  if [[ $cur == -* ]]; then\n"
+         "    COMPREPLY=($(compgen -W \"" +
+         words +
+         "\" -- \"$cur\"))\n"
+         "  else\n"
+         "    COMPREPLY=($(compgen -f -- \"$cur\"))\n"
+         "  fi\n"
+         "}\n"
+         "complete -o filenames -F _meshpro meshpro\n";
 }
 
 }  // namespace meshpro::cli

@@ -133,6 +133,9 @@ std::string help_text();
 std::string markdown_table();
 // The man page (troff), generated from the same registry, so it cannot drift: meshpro -help man.
 std::string man_page();
+// Bash completion of operation names (and of file names elsewhere), from the same registry:
+// meshpro -help bash.
+std::string bash_completion();
 // "angle px py pz ..." of one operation.
 std::string parameter_list(const Operation& op);
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# cmake --install into a fresh prefix: the programs, meshpro's man page and the documentation are
-# there; the installed meshpro runs from the prefix (no RUNPATH into the build tree, no library of
+# cmake --install into a fresh prefix: the programs, meshpro's man page, its bash completion and
+# the documentation are there; the installed meshpro runs from the prefix (no RUNPATH into the build tree, no library of
 # the build tree loaded); the man page lists every registered operation.
 #   tests/cli/install_test.sh BUILD_DIR
 set -euo pipefail
@@ -28,6 +28,14 @@ while read -r op; do
   count=$((count + 1))
 done < <("$prefix/bin/meshpro" -help markdown | sed -n 's/^| `-\([a-z0-9]*\)`.*/\1/p')
 [ "$count" -ge 40 ] || fail "only $count operations read from -help markdown"
+# Bash completion: "-fixh" completes to -fixholes, "-" offers every operation.
+completion=$prefix/share/bash-completion/completions/meshpro
+[ -f "$completion" ] || fail "no bash completion at $completion"
+complete_words() {
+  bash -c 'source "$1"; COMP_WORDS=(meshpro in.off out.off "$2"); COMP_CWORD=3; _meshpro; printf "%s\n" "${COMPREPLY[@]}"' _ "$completion" "$1"
+}
+[ "$(complete_words -fixh)" = "-fixholes" ] || fail "-fixh completes to '$(complete_words -fixh)'"
+[ "$(complete_words - | wc -l)" -eq $((count + 3)) ] || fail "'-' offers $(complete_words - | wc -l) words, not $((count + 3))"
 if command -v man > /dev/null; then
   man -l "$page" 2> /dev/null | grep -q "^OPERATIONS" || fail "man cannot format the page"
 fi
