@@ -86,16 +86,31 @@ void remesh_patches(SurfaceMesh& sm, const std::vector<std::vector<SurfaceMesh::
       faces.insert(faces.end(), patch.begin(), patch.end());
       sum += rims[r].mean_length;
     }
+    for (auto e : sm.edges()) constrained[e] = false;  // an earlier group's rims are not this one's
     for (auto f : faces)
       for (auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) {
         const auto o = sm.opposite(h);
         constrained[sm.edge(h)] = sm.is_border(o) || !in_patch(sm.face(o));
       }
+    // CGAL requires every protected edge (the rims, and the border where the surroundings end) to
+    // be at most 4/3 of the target length; a longer one raises the target to fit, and where that
+    // would coarsen the patch by more than half, the group stays as refined and faired.
+    const double mean = sum / (last - first + 1);
+    double longest = 0;
+    for (auto e : sm.edges())
+      if (constrained[e] || sm.is_border(e))
+        longest = std::max(longest, std::sqrt(CGAL::squared_distance(sm.point(sm.source(sm.halfedge(e))),
+                                                                     sm.point(sm.target(sm.halfedge(e))))));
+    const double target = std::max(mean, 0.75 * longest * (1 + 1e-6));
+    if (target > 1.5 * mean) {
+      first = last + 1;
+      continue;
+    }
     // Without projection onto the patch as it was: that is the faired surface the relaxation moves
     // along anyway (a 53-edge hole in a sphere: the same largest distance from it, to 1e-4 of an
     // edge, and the same smallest angle), and the projection's closest-point queries were half the
     // remeshing's time.
-    PMP::isotropic_remeshing(faces, sum / (last - first + 1), sm,
+    PMP::isotropic_remeshing(faces, target, sm,
                              CGAL::parameters::number_of_iterations(5)
                                  .edge_is_constrained_map(constrained)
                                  .protect_constraints(true)
