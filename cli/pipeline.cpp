@@ -177,9 +177,13 @@ Invocation parse_arguments(const std::vector<std::string>& args) {
     const std::string& a = args[i++];
     if (a == "-help" || a == "--help" || a == "-h") {
       inv.help = true;
-      if (i < args.size() && args[i] == "markdown") inv.help_markdown = true, ++i;
-      if (i < args.size() && args[i] == "man") inv.help_man = true, ++i;
-      if (i < args.size() && args[i] == "bash") inv.help_bash = true, ++i;
+      using Format = Invocation::HelpFormat;
+      const std::string next = i < args.size() ? args[i] : "";
+      const Format format = next == "markdown" ? Format::Markdown
+                            : next == "man"    ? Format::Man
+                            : next == "bash"   ? Format::Bash
+                                               : Format::Text;
+      if (format != Format::Text) inv.help_format = format, ++i;
       continue;
     }
     if (a == "-v") {
@@ -243,10 +247,21 @@ int run_meshpro(const std::vector<std::string>& args, std::ostream& out, std::os
   try {
     Invocation inv = parse_arguments(args);
     if (inv.help) {
-      out << (inv.help_bash       ? bash_completion()
-              : inv.help_man      ? man_page()
-              : inv.help_markdown ? markdown_table()
-                                  : help_text());
+      using Format = Invocation::HelpFormat;
+      switch (inv.help_format) {
+        case Format::Text:
+          out << help_text();
+          break;
+        case Format::Markdown:
+          out << markdown_table();
+          break;
+        case Format::Man:
+          out << man_page();
+          break;
+        case Format::Bash:
+          out << bash_completion();
+          break;
+      }
       return 0;
     }
     if (inv.version) {

@@ -15,10 +15,9 @@ struct Step {
 
 struct Invocation {
   bool help = false;
-  bool help_markdown = false;
-  bool help_man = false;   // -help man: the man page
-  bool help_bash = false;  // -help bash: the bash completion script
-  bool version = false;    // -version, --version
+  // -help, -help markdown (the README's table), -help man (the man page), -help bash (completion).
+  enum class HelpFormat { Text, Markdown, Man, Bash } help_format = HelpFormat::Text;
+  bool version = false;  // -version, --version
   bool verbose = false;
   std::string input, output;
   std::vector<Step> steps;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <ostream>
 #include <sstream>
 #include <utility>
@@ -131,6 +132,24 @@ std::string markdown_table() {
   return s;
 }
 
+namespace {
+// The flags, which are not operations: what -help, the man page and the completion list.
+struct Flag {
+  const char* name;
+  const char* help;
+};
+const std::vector<Flag>& flags() {
+  static const std::vector<Flag> list = {
+      {"-help",
+       "print every operation with its parameters (-help markdown: as the README's table; -help man: the man page; "
+       "-help bash: the bash completion)"},
+      {"-v", "print the version, then per-operation timing and mesh counts on standard error"},
+      {"-version", "print the version and the commit built, and exit"},
+  };
+  return list;
+}
+}  // namespace
+
 std::string help_text() {
   std::ostringstream out;
   out << "usage: meshpro IN OUT [-op [param ...]] ...\n"
@@ -146,17 +165,10 @@ std::string help_text() {
     if (!params.empty()) head += " " + params;
     out << "  " << head << std::string(width + 2 - head.size(), ' ') << op.help << "\n";
   }
-  out << "\nflags:\n"
-         "  -help"
-      << std::string(width - 3, ' ')
-      << "print this list (-help markdown: as the README's table; -help man: the man page; -help bash: completion)\n"
-         "  -v"
-      << std::string(width, ' ')
-      << "print the version, then per-operation timing and mesh counts on standard error\n"
-         "  -version"
-      << std::string(width - 6, ' ')
-      << "print the version and the commit built, and exit\n"
-         "\nexit codes: 0 success, 1 usage, 2 unreadable or malformed input, 3 an operation's precondition "
+  out << "\nflags:\n";
+  for (const Flag& flag : flags())
+    out << "  " << flag.name << std::string(width + 2 - std::strlen(flag.name), ' ') << flag.help << "\n";
+  out << "\nexit codes: 0 success, 1 usage, 2 unreadable or malformed input, 3 an operation's precondition "
          "failed, 4 output could not be written\n";
   return out.str();
 }
@@ -200,15 +212,9 @@ std::string man_page() {
       out << ".TP\n.BI \"\\-" << troff_text(op.name) << " \" \"" << troff_text(params) << "\"";
     out << "\n" << troff_text(op.help) << "\n";
   }
-  out << ".SH FLAGS\n"
-         ".TP\n.B \\-help\n"
-      << troff_text(
-             "Print every operation with its parameters (-help markdown: as a Markdown table; -help man: this page).")
-      << "\n.TP\n.B \\-v\n"
-      << troff_text("Print the version, then per-operation timing, mesh counts and repairs, on standard error.")
-      << "\n.TP\n.B \\-version\n"
-      << troff_text("Print the version and the commit built, and exit.")
-      << "\n.SH EXIT STATUS\n"
+  out << ".SH FLAGS\n";
+  for (const Flag& flag : flags()) out << ".TP\n.B " << troff_text(flag.name) << "\n" << troff_text(flag.help) << "\n";
+  out << ".SH EXIT STATUS\n"
          ".TP\n0\nsuccess\n.TP\n1\nusage: an unknown operation, or a missing or malformed parameter\n"
          ".TP\n2\ninput: a file that cannot be read or is malformed\n"
          ".TP\n3\nan operation's precondition does not hold and it could not repair it\n"
@@ -217,7 +223,8 @@ std::string man_page() {
 }
 
 std::string bash_completion() {
-  std::string words = "-help -v -version";
+  std::string words;
+  for (const Flag& flag : flags()) words += std::string(words.empty() ? "" : " ") + flag.name;
   for (const Operation& op : operations()) words += " -" + op.name;
   return "# bash completion for meshpro, written by `meshpro -help bash` from its registry of operations.\n"
          "_meshpro() {\n"

@@ -45,26 +45,25 @@ class RayCandidates {
     cells_[1] = static_cast<size_t>(std::clamp(extent_j / std::max(side, 1e-300), 1.0, 4096.0));
     size_[0] = extent_i / cells_[0];
     size_[1] = extent_j / cells_[1];
-    std::vector<std::array<size_t, 4>> spans(boxes.size());
+    // Counting sort of the gridded pieces by cell: counts, offsets, then the lists.
+    std::vector<std::pair<Id, std::array<size_t, 4>>> gridded;  // a piece and the cells it spans
     offsets_.assign(cells_[0] * cells_[1] + 1, 0);
     for (size_t t = 0; t < boxes.size(); ++t) {
-      spans[t] = span(boxes[t].min(i_), boxes[t].max(i_), boxes[t].min(j_), boxes[t].max(j_));
-      const auto& s = spans[t];
+      const auto s = span(boxes[t].min(i_), boxes[t].max(i_), boxes[t].min(j_), boxes[t].max(j_));
       if ((s[1] - s[0] + 1) * (s[3] - s[2] + 1) > kMostCells) {
         wide_.push_back(static_cast<Id>(t));
         continue;
       }
+      gridded.push_back({static_cast<Id>(t), s});
       for (size_t x = s[0]; x <= s[1]; ++x)
         for (size_t y = s[2]; y <= s[3]; ++y) ++offsets_[x * cells_[1] + y + 1];
     }
     for (size_t c = 1; c < offsets_.size(); ++c) offsets_[c] += offsets_[c - 1];
     ids_.resize(offsets_.back());
     std::vector<size_t> fill(offsets_.begin(), offsets_.end() - 1);
-    for (size_t t = 0; t < boxes.size(); ++t) {
-      const auto& s = spans[t];
-      if ((s[1] - s[0] + 1) * (s[3] - s[2] + 1) > kMostCells) continue;
+    for (const auto& [t, s] : gridded) {
       for (size_t x = s[0]; x <= s[1]; ++x)
-        for (size_t y = s[2]; y <= s[3]; ++y) ids_[fill[x * cells_[1] + y]++] = static_cast<Id>(t);
+        for (size_t y = s[2]; y <= s[3]; ++y) ids_[fill[x * cells_[1] + y]++] = t;
     }
     seen_.assign(boxes.size(), 0);
   }

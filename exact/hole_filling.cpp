@@ -31,17 +31,23 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
+// Whether all the points lie in one plane, decided exactly (true when they are all on a line).
+bool points_coplanar(const std::vector<Kernel::Point_3>& points) {
+  size_t second = 1, third = 0;
+  while (second < points.size() && points[second] == points[0]) ++second;
+  for (size_t i = second + 1; i < points.size() && third == 0; ++i)
+    if (!CGAL::collinear(points[0], points[second], points[i])) third = i;
+  if (third == 0) return true;
+  for (const auto& p : points)
+    if (!CGAL::coplanar(points[0], points[second], points[third], p)) return false;
+  return true;
+}
+
 // Whether every rim vertex lies in one plane, decided exactly.
 bool is_planar_loop(const SurfaceMesh& sm, SurfaceMesh::Halfedge_index h) {
-  std::vector<const Kernel::Point_3*> rim;
-  for (auto g : CGAL::halfedges_around_face(h, sm)) rim.push_back(&sm.point(sm.target(g)));
-  size_t third = 0;
-  for (size_t i = 2; i < rim.size() && third == 0; ++i)
-    if (!CGAL::collinear(*rim[0], *rim[1], *rim[i])) third = i;
-  if (third == 0) return true;
-  for (const auto* p : rim)
-    if (!CGAL::coplanar(*rim[0], *rim[1], *rim[third], *p)) return false;
-  return true;
+  std::vector<Kernel::Point_3> rim;
+  for (auto g : CGAL::halfedges_around_face(h, sm)) rim.push_back(sm.point(sm.target(g)));
+  return points_coplanar(rim);
 }
 }  // namespace
 
@@ -478,29 +484,21 @@ Mesh cut_along_crossings(const Mesh& filled) {
 std::string flat_part_with_border(const Mesh& mesh) {
   std::vector<Index> component;
   const size_t parts = label_components(mesh, component);
-  std::vector<std::vector<Index>> corners(parts);  // the vertices of each part, once each
+  std::vector<std::vector<Kernel::Point_3>> corners(parts);  // the vertices of each part, once each
   std::vector<char> has_border(parts, 0), seen(mesh.num_vertices(), 0);
   for (Index f = 0; f < mesh.num_faces(); ++f)
     mesh.for_each_face_halfedge(f, [&](Index h) {
       has_border[component[f]] |= mesh.is_boundary_edge(h >> 1);
-      if (const Index v = mesh.to_vertex(h); !seen[v]) seen[v] = 1, corners[component[f]].push_back(v);
+      if (const Index v = mesh.to_vertex(h); !seen[v]) {
+        seen[v] = 1;
+        const Vec3& p = mesh.position(v);
+        corners[component[f]].emplace_back(p.x, p.y, p.z);
+      }
     });
-  const auto point = [&mesh](Index v) {
-    const Vec3& p = mesh.position(v);
-    return Kernel::Point_3(p.x, p.y, p.z);
-  };
   for (size_t part = 0; part < parts; ++part) {
-    if (!has_border[part]) continue;
-    const std::vector<Index>& v = corners[part];
-    size_t second = 1, third = 0;
-    while (second < v.size() && point(v[second]) == point(v[0])) ++second;
-    for (size_t i = second + 1; i < v.size() && third == 0; ++i)
-      if (!CGAL::collinear(point(v[0]), point(v[second]), point(v[i]))) third = i;
-    bool flat = true;
-    for (size_t i = 0; i < v.size() && flat && third != 0; ++i)
-      flat = CGAL::coplanar(point(v[0]), point(v[second]), point(v[third]), point(v[i]));
-    if (flat)
-      return "part " + std::to_string(part + 1) + " of " + std::to_string(parts) + " (" + std::to_string(v.size()) +
+    if (has_border[part] && points_coplanar(corners[part]))
+      return "part " + std::to_string(part + 1) + " of " + std::to_string(parts) + " (" +
+             std::to_string(corners[part].size()) +
              " vertices) is flat: every vertex lies in one plane, so a patch over its outline would lie on the part "
              "itself and the closed result would enclose no volume";
   }
@@ -526,17 +524,16 @@ HoleFillingReport fill_holes(Mesh& mesh, const HoleNotes& note) {
     throw PreconditionError("-fixholes: " + flat + "; -offset or -voxelremesh give a sheet thickness");
   // The shape each hole is tried in next, by its key; a hole whose patch crosses takes the next
   // shape, and the patches are made again (every hole's: making one costs a few rings around it).
-  std::unordered_map<Index, int> shape_level;
-  const ShapeOf shape_of = [&shape_level](Index key) {
-    const auto found = shape_level.find(key);
-    return found == shape_level.end() ? PatchShape::Smooth : static_cast<PatchShape>(found->second);
+  std::unordered_map<Index, PatchShape> next_shape;
+  const ShapeOf shape_of = [&next_shape](Index key) {
+    const auto found = next_shape.find(key);
+    return found == next_shape.end() ? PatchShape::Smooth : found->second;
   };
   for (;;) {
     const Patches patches = make_patches(mesh, border, shape_of);
     Filling filling;
     if (!fill_in_place(mesh, border, patches, filling)) filling = fill_by_rebuilding(mesh, patches);
     const Mesh& filled = filling.mesh(mesh);
-    const std::vector<size_t> crossing = filled.is_closed() ? crossing_holes(filled, filling) : std::vector<size_t>{};
     const auto undo = [&] {
       if (filling.closing) mesh.reopen_borders(*filling.closing);
     };
@@ -550,15 +547,17 @@ HoleFillingReport fill_holes(Mesh& mesh, const HoleNotes& note) {
           "several fans, or cross other faces); the result would not be closed. -fixcracks, -fixintersections or "
           "-voxelremesh may close this mesh");
     }
+    const std::vector<size_t> crossing = crossing_holes(filled, filling);
     bool reshaped = false;
     for (const size_t k : crossing) {
       if (k == kOpenedLoop) continue;
       const Hole& hole = patches.holes[k];
       if (static_cast<int>(hole.shape) + 1 >= kPatchShapes) continue;
-      shape_level[hole.key] = static_cast<int>(hole.shape) + 1;
+      const PatchShape next = static_cast<PatchShape>(static_cast<int>(hole.shape) + 1);
+      next_shape[hole.key] = next;
       if (note)
         note(hole_text(hole) + ": its " + shape_name(hole.shape) + " patch crosses the mesh; next, " +
-             shape_name(static_cast<PatchShape>(static_cast<int>(hole.shape) + 1)));
+             shape_name(next));
       reshaped = true;
     }
     if (reshaped) {
